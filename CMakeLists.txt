@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.24)
+project(blocksim VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# Release, but with assertions on: the engine's invariants are cheap to check.
+string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
+
+find_package(PkgConfig REQUIRED)
+find_package(SUNDIALS REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(Boost REQUIRED COMPONENTS graph)
+find_package(tinyxml2 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+find_package(benchmark QUIET)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+
+add_library(blocksim_warnings INTERFACE)
+target_compile_options(blocksim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+add_library(blocksim::warnings ALIAS blocksim_warnings)
+
+add_subdirectory(framework)
+add_subdirectory(blocks)
+add_subdirectory(models)
+# Block libraries register their types from static initialisers, so whoever links
+# them must take every object file: blocksim::all does that.
+add_library(blocksim_all INTERFACE)
+target_link_libraries(blocksim_all INTERFACE
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,blocksim_blocks>"
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,blocksim_models>"
+  blocksim::framework)
+add_library(blocksim::all ALIAS blocksim_all)
+
+add_subdirectory(tools)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,99 @@
+// Block parameters: the schema a block type declares (name, kind, unit, default,
+// validity check, one-line doc) and the resolved values its constructor reads.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace blocksim {
+
+enum class ParamKind {
+  Scalar,   // one finite real, an expression over diagram parameters
+  Integer,  // a whole number, an expression
+  Vector,   // comma-separated expressions: "1, 2*a, 3"
+  Bool,     // true/false/1/0/on/off
+  Text,     // taken literally (signs "+-", an Fcn expression, a mode name)
+};
+
+const char* to_string(ParamKind kind);
+
+struct ParamValue {
+  ParamKind kind = ParamKind::Scalar;
+  double scalar = 0.0;
+  std::vector<double> vector;
+  std::string text;
+  bool flag = false;
+};
+
+// Returns the empty string when the value is acceptable, else why not.
+using ParamCheck = std::function<std::string(const ParamValue&)>;
+
+struct ParamSpec {
+  std::string name;
+  ParamKind kind = ParamKind::Scalar;
+  std::string unit;                   // "-" for dimensionless
+  std::optional<std::string> default_text;  // empty optional: the parameter is required
+  ParamCheck check;                   // may be empty
+  std::string doc;
+  bool allow_infinite = false;        // +-inf accepted (an absent limit); NaN never
+};
+
+// What a block type declares in its static `declare_params(ParamSchema&)`.
+class ParamSchema {
+ public:
+  ParamSchema& scalar(std::string name, std::string unit, std::optional<std::string> def,
+                      std::string doc, ParamCheck check = {});
+  ParamSchema& integer(std::string name, std::optional<std::string> def, std::string doc,
+                       ParamCheck check = {});
+  ParamSchema& vector(std::string name, std::string unit, std::optional<std::string> def,
+                      std::string doc, ParamCheck check = {});
+  ParamSchema& flag(std::string name, bool def, std::string doc);
+  ParamSchema& text(std::string name, std::optional<std::string> def, std::string doc,
+                    ParamCheck check = {});
+
+  // Applies to the parameter declared last: `s.scalar("upper", ...).allow_infinite();`
+  ParamSchema& allow_infinite();
+
+  const std::vector<ParamSpec>& specs() const { return specs_; }
+  const ParamSpec* find(const std::string& name) const;
+
+ private:
+  ParamSchema& add(ParamSpec spec);
+  std::vector<ParamSpec> specs_;
+};
+
+// Resolved, checked values handed to a block's constructor.
+class Params {
+ public:
+  void set(const std::string& name, ParamValue value) { values_[name] = std::move(value); }
+  bool has(const std::string& name) const { return values_.count(name) != 0; }
+
+  double scalar(const std::string& name) const;
+  int integer(const std::string& name) const;
+  const std::vector<double>& vector(const std::string& name) const;
+  bool flag(const std::string& name) const;
+  const std::string& text(const std::string& name) const;
+
+  const std::map<std::string, ParamValue>& values() const { return values_; }
+
+ private:
+  const ParamValue& get(const std::string& name, ParamKind kind) const;
+  std::map<std::string, ParamValue> values_;
+};
+
+// Ready-made checks; they compose with `all_of`.
+namespace checks {
+ParamCheck positive();
+ParamCheck nonnegative();
+ParamCheck in_range(double lo, double hi);  // closed interval
+ParamCheck greater_than(double lo);
+ParamCheck not_empty();                     // vector or text
+ParamCheck chars_in(std::string allowed);   // text made only of these characters
+ParamCheck one_of(std::vector<std::string> choices);
+ParamCheck all_of(std::vector<ParamCheck> parts);
+}  // namespace checks
+
+}  // namespace blocksim

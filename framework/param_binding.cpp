@@ -1,0 +1,113 @@
+#include "framework/param_binding.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <sstream>
+
+#include "framework/error.h"
+
+namespace blocksim {
+namespace {
+
+bool blank(const std::string& s) {
+  return std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isspace(c); });
+}
+
+std::string lower_trimmed(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s)
+    if (!std::isspace(c)) out += static_cast<char>(std::tolower(c));
+  return out;
+}
+
+void require_finite(const ParamSpec& spec, double v, const std::string& text) {
+  bool ok = spec.allow_infinite ? !std::isnan(v) : std::isfinite(v);
+  if (!ok) {
+    std::ostringstream s;
+    s << "parameter '" << spec.name << "' is not finite: '" << text << "' evaluates to " << v;
+    throw ParamError(spec.name, s.str());
+  }
+}
+
+}  // namespace
+
+ParamValue parse_param_value(const ParamSpec& spec, const std::string& text,
+                             const NameLookup& lookup) {
+  ParamValue v;
+  v.kind = spec.kind;
+  try {
+    switch (spec.kind) {
+      case ParamKind::Scalar:
+        v.scalar = evaluate_expression(text, lookup);
+        require_finite(spec, v.scalar, text);
+        break;
+      case ParamKind::Integer: {
+        v.scalar = evaluate_expression(text, lookup);
+        require_finite(spec, v.scalar, text);
+        if (v.scalar != std::round(v.scalar) || std::abs(v.scalar) > 1e9)
+          throw ParamError(spec.name, "parameter '" + spec.name + "' must be a whole number, got '" +
+                                          text + "'");
+        break;
+      }
+      case ParamKind::Vector:
+        if (!blank(text)) {
+          std::string inner = text;
+          // Accept MATLAB-style brackets: "[1 2 1]" is not muparser, "[1, 2, 1]" is fine.
+          auto l = inner.find_first_not_of(" \t\n");
+          auto r = inner.find_last_not_of(" \t\n");
+          if (inner[l] == '[' && inner[r] == ']') inner = inner.substr(l + 1, r - l - 1);
+          if (!blank(inner)) v.vector = evaluate_expressions(inner, lookup);
+        }
+        for (double x : v.vector) require_finite(spec, x, text);
+        break;
+      case ParamKind::Bool: {
+        std::string t = lower_trimmed(text);
+        if (t == "true" || t == "1" || t == "on" || t == "yes") v.flag = true;
+        else if (t == "false" || t == "0" || t == "off" || t == "no") v.flag = false;
+        else
+          throw ParamError(spec.name, "parameter '" + spec.name +
+                                          "' must be true or false, got '" + text + "'");
+        break;
+      }
+      case ParamKind::Text:
+        v.text = text;
+        break;
+    }
+  } catch (const ParamError& e) {
+    if (!e.param().empty()) throw;
+    throw ParamError(spec.name, "parameter '" + spec.name + "': " + e.what());
+  }
+  if (spec.check) {
+    if (std::string why = spec.check(v); !why.empty())
+      throw ParamError(spec.name, "parameter '" + spec.name + "' " + why);
+  }
+  return v;
+}
+
+Params bind_params(const ParamSchema& schema, const std::map<std::string, std::string>& given,
+                   const NameLookup& lookup) {
+  for (const auto& [name, text] : given) {
+    if (schema.find(name)) continue;
+    std::string known;
+    for (const auto& s : schema.specs()) known += (known.empty() ? "" : ", ") + s.name;
+    throw ParamError(name, "unknown parameter '" + name + "'" +
+                               (known.empty() ? " (this block takes none)"
+                                              : " (parameters: " + known + ")"));
+  }
+  Params params;
+  for (const auto& spec : schema.specs()) {
+    auto it = given.find(spec.name);
+    if (it != given.end()) {
+      params.set(spec.name, parse_param_value(spec, it->second, lookup));
+    } else if (spec.default_text) {
+      params.set(spec.name, parse_param_value(spec, *spec.default_text, NameLookup{}));
+    } else {
+      throw ParamError(spec.name, "missing required parameter '" + spec.name + "' [" +
+                                      spec.unit + "]: " + spec.doc);
+    }
+  }
+  return params;
+}
+
+}  // namespace blocksim

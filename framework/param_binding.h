@@ -1,0 +1,22 @@
+// Turns the parameter texts given to a block (XML attributes, test maps) into the
+// checked values its constructor reads, using the block type's schema.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "framework/expression.h"
+#include "framework/param.h"
+
+namespace blocksim {
+
+// Throws ParamError(name, why) for an unknown, missing, malformed, non-finite or
+// rejected parameter. Numeric texts are expressions resolved through `lookup`.
+Params bind_params(const ParamSchema& schema, const std::map<std::string, std::string>& given,
+                   const NameLookup& lookup);
+
+// Parses one value of the given kind (used for defaults and overrides too).
+ParamValue parse_param_value(const ParamSpec& spec, const std::string& text,
+                             const NameLookup& lookup);
+
+}  // namespace blocksim

@@ -1,0 +1,63 @@
+// The registry of block types by name: factory, parameter schema and doc. The XML
+// loader, `blocksim blocks` and the generated docs all read it.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/block.h"
+#include "framework/param.h"
+
+namespace blocksim {
+
+struct BlockType {
+  std::string name;
+  std::string library;  // "sources", "math", ..., "pneumatic"
+  std::string doc;      // one sentence
+  ParamSchema schema;
+  std::function<std::unique_ptr<Block>(const Params&)> create;
+};
+
+class Registry {
+ public:
+  static Registry& instance();
+
+  void add(BlockType type);
+  const BlockType* find(const std::string& name) const;
+  const BlockType& get(const std::string& name) const;  // throws InputError naming near matches
+  std::vector<const BlockType*> all() const;              // sorted by library, then name
+
+ private:
+  std::map<std::string, BlockType> types_;
+};
+
+namespace detail {
+struct Registrar {
+  explicit Registrar(BlockType type) { Registry::instance().add(std::move(type)); }
+};
+template <class B>
+BlockType make_block_type(std::string name, std::string library, std::string doc) {
+  BlockType t;
+  t.name = std::move(name);
+  t.library = std::move(library);
+  t.doc = std::move(doc);
+  B::declare_params(t.schema);
+  t.create = [](const Params& p) -> std::unique_ptr<Block> { return std::make_unique<B>(p); };
+  return t;
+}
+}  // namespace detail
+
+}  // namespace blocksim
+
+#define BLOCKSIM_CONCAT_INNER(a, b) a##b
+#define BLOCKSIM_CONCAT(a, b) BLOCKSIM_CONCAT_INNER(a, b)
+
+// One line per block type, in its .cpp: BLOCKSIM_REGISTER_BLOCK(Gain, "Gain", "math", "y = K*u")
+#define BLOCKSIM_REGISTER_BLOCK(Class, Name, Library, Doc)                          \
+  namespace {                                                                       \
+  const ::blocksim::detail::Registrar BLOCKSIM_CONCAT(registrar_, __LINE__){        \
+      ::blocksim::detail::make_block_type<Class>(Name, Library, Doc)};              \
+  }

@@ -1,0 +1,13 @@
+include(GoogleTest)
+# One test executable per source area; each file there is a suite.
+foreach(area framework blocks models tools)
+  file(GLOB_RECURSE area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
+  if(area_tests)
+    add_executable(${area}_tests ${area_tests})
+    target_link_libraries(${area}_tests PRIVATE blocksim::all blocksim::testing GTest::gtest_main
+                          GTest::gmock blocksim::warnings)
+    target_compile_definitions(${area}_tests PRIVATE
+      BLOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BLOCKSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()
