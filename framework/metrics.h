@@ -1,0 +1,57 @@
+// Performance metrics over sampled signals (MODEL.md section 3): step-response
+// figures for E2 and integral error measures (RMSE for E3/E4, ISE/IAE/ITAE for the
+// tuner). Pure functions over (t, y) sample pairs; no dependency on the engine, so
+// CSV post-processing, the CLI summary and the tuner all compute the same numbers.
+//
+// Conventions shared by every function:
+// - t must be finite and strictly increasing, with at least 2 samples, and every
+//   signal the same length as t; otherwise std::invalid_argument says which.
+// - The signal between samples is taken as piecewise linear (what the solver's
+//   1 ms output grid gives us), so crossings are interpolated linearly and
+//   integrals use the trapezoid rule.
+// - Times that are durations from "the start" (settling, peak, ITAE weight) are
+//   measured from t.front(): the step is assumed to be applied at t.front().
+#pragma once
+
+#include <optional>
+#include <span>
+
+namespace blocksim::metrics {
+
+// Step-response figures (MODEL.md section 3, "Metrics (step, E2)").
+struct StepMetrics {
+  double step_height = 0.0;               // h = x_ref_final - x0, signed
+  std::optional<double> t10;              // first time x reaches x0 + 0.1 h [s from t.front()]
+  std::optional<double> t90;              // first time x reaches x0 + 0.9 h
+  std::optional<double> rise_time;        // t90 - t10 [s]; nullopt if 90 % is never reached
+  std::optional<double> settling_time;    // last exit from the 2 % band [s]; nullopt: not settled
+  double overshoot_percent = 0.0;         // max(0, max((x - x_ref) sign h) / |h|) * 100
+  double peak_time = 0.0;                 // time of the extreme of x in the step direction [s]
+  double peak_value = 0.0;                // x at peak_time
+  double steady_state_error = 0.0;        // |mean(x_ref - x)| over the tail window
+};
+
+// Step metrics of x against a constant final reference x_ref_final, starting
+// from x0 (normally x(0)). Works for negative steps (h < 0) by measuring
+// everything along sign(h). tail_window [s] is the averaging window of the
+// steady-state error (MODEL.md: the last 1 s); it is clipped to the record length.
+// Throws std::invalid_argument for bad samples, h == 0, or tail_window <= 0.
+StepMetrics step_metrics(std::span<const double> t, std::span<const double> x,
+                         double x_ref_final, double x0, double tail_window = 1.0);
+
+// RMSE = sqrt(1/T * integral e^2 dt), T = t.back() - t.front() (MODEL.md section 3,
+// paper eq. 16), trapezoid rule on e^2.
+double rmse(std::span<const double> t, std::span<const double> e);
+
+// Integral of e^2 dt, trapezoid rule on e^2.
+double ise(std::span<const double> t, std::span<const double> e);
+
+// Integral of |e| dt. Trapezoid rule on |e|, with each interval where e changes
+// sign split at its interpolated zero: plain trapezoid on |e| would count a sign
+// change as if the error never passed through zero.
+double iae(std::span<const double> t, std::span<const double> e);
+
+// Integral of (t - t.front()) * |e| dt, same splitting as iae.
+double itae(std::span<const double> t, std::span<const double> e);
+
+}  // namespace blocksim::metrics
