@@ -1,0 +1,58 @@
+#include "models/pneumatic/lugre_friction.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "framework/error.h"
+#include "framework/registry.h"
+
+namespace blocksim::pneumatic {
+
+double lugre_stribeck(double v, const LuGreConstants& c) {
+  const double s = v / c.vs;
+  return c.Fc + (c.Fs - c.Fc) * std::exp(-s * s);
+}
+
+double lugre_z_rate(double v, double z, const LuGreConstants& c) {
+  return v - c.sigma0 * std::abs(v) * z / lugre_stribeck(v, c);
+}
+
+double lugre_force(double v, double z, const LuGreConstants& c) {
+  return c.sigma0 * z + c.sigma1 * lugre_z_rate(v, z, c) + c.B * v;
+}
+
+void LuGreFriction::declare_params(ParamSchema& s) {
+  s.scalar("sigma0", "N/m", "1e5", "bristle stiffness", checks::positive());
+  s.scalar("sigma1", "N s/m", "500", "bristle damping", checks::nonnegative());
+  s.scalar("B", "N s/m", "10", "viscous friction coefficient", checks::nonnegative());
+  s.scalar("Fc", "N", "4", "Coulomb friction force", checks::positive());
+  s.scalar("Fs", "N", "6", "static (breakaway) friction force, >= Fc", checks::positive());
+  s.scalar("vs", "m/s", "0.01", "Stribeck velocity", checks::positive());
+}
+
+LuGreFriction::LuGreFriction(const Params& p)
+    : c_{p.scalar("sigma0"), p.scalar("sigma1"), p.scalar("B"),
+         p.scalar("Fc"),     p.scalar("Fs"),     p.scalar("vs")} {
+  if (c_.Fs < c_.Fc) {
+    std::ostringstream s;
+    s << "parameter 'Fs' (" << c_.Fs << " N) must be >= the Coulomb force Fc (" << c_.Fc
+      << " N)";
+    throw ParamError("Fs", s.str());
+  }
+  z_ = declare_state("z", 0.0, 1e-5, "m");
+  v_ = declare_input("v", 1, "m/s");
+  Ff_ = declare_output("Ff", 1, Depends::on({v_}), "N");
+}
+
+void LuGreFriction::outputs(const Context& c) const {
+  c.out(Ff_) = lugre_force(c.in(v_), c.x(z_), c_);
+}
+
+void LuGreFriction::derivatives(const Context& c) const {
+  c.dx(z_) = lugre_z_rate(c.in(v_), c.x(z_), c_);
+}
+
+}  // namespace blocksim::pneumatic
+
+BLOCKSIM_REGISTER_BLOCK(blocksim::pneumatic::LuGreFriction, "LuGreFriction", "pneumatic",
+                        "LuGre dynamic friction force with Stribeck effect")

@@ -1,0 +1,40 @@
+// LuGreFriction: the LuGre dynamic friction force of the piston seals (MODEL.md 1.5).
+//   g(v)  = Fc + (Fs - Fc)*exp(-(v/vs)^2)                 Stribeck curve [N]
+//   dz/dt = v - sigma0*|v|*z/g(v)                          bristle deflection [m/s]
+//   Ff    = sigma0*z + sigma1*dz/dt + B*v                  friction force [N]
+//   At constant v, z settles at g(v)*sgn(v)/sigma0 and Ff at g(v)*sgn(v) + B*v (eq. 17),
+//   at the rate sigma0*|v|/g(v) (about 1e4/s: stiff).
+// Ports: in v [m/s] sliding velocity; out Ff [N] (feedthrough from v), opposing v.
+// State: z [m] bristle deflection, initial 0, nominal 1e-5 m.
+// Parameters: sigma0 [N/m] bristle stiffness, sigma1 [N s/m] bristle damping, B [N s/m]
+//   viscous coefficient, Fc [N] Coulomb force, Fs [N] static force (>= Fc), vs [m/s]
+//   Stribeck velocity.
+#pragma once
+
+#include "framework/block.h"
+
+namespace blocksim::pneumatic {
+
+struct LuGreConstants {
+  double sigma0, sigma1, B, Fc, Fs, vs;
+};
+
+double lugre_stribeck(double v, const LuGreConstants& c);                // g(v) [N]
+double lugre_z_rate(double v, double z, const LuGreConstants& c);        // dz/dt [m/s]
+double lugre_force(double v, double z, const LuGreConstants& c);         // Ff [N]
+
+class LuGreFriction : public Block {
+ public:
+  static void declare_params(ParamSchema& s);
+  explicit LuGreFriction(const Params& p);
+  void outputs(const Context& c) const override;
+  void derivatives(const Context& c) const override;
+
+ private:
+  LuGreConstants c_;
+  State z_;
+  InputPort v_;
+  OutputPort Ff_;
+};
+
+}  // namespace blocksim::pneumatic

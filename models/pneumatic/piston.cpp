@@ -1,0 +1,91 @@
+#include "models/pneumatic/piston.h"
+
+#include <algorithm>
+#include <numbers>
+#include <sstream>
+
+#include "framework/error.h"
+#include "framework/registry.h"
+
+namespace blocksim::pneumatic {
+
+PistonGeometry piston_geometry(double d, double drod) {
+  const double AA = std::numbers::pi * d * d / 4.0;
+  const double Ar = std::numbers::pi * drod * drod / 4.0;
+  return {AA, Ar, AA - Ar};
+}
+
+double end_stop_force(double x, double v, double L, double kstop, double cstop) {
+  if (x < 0) return std::max(0.0, kstop * (0.0 - x) - cstop * v);
+  if (x > L) return -std::max(0.0, kstop * (x - L) + cstop * v);
+  return 0.0;
+}
+
+double piston_net_force(double PA, double PB, double Ff, double FL, double Fstop, double Pa,
+                        const PistonGeometry& g) {
+  return PA * g.AA - PB * g.AB - Pa * g.Ar - Ff - FL + Fstop;
+}
+
+void Piston::declare_params(ParamSchema& s) {
+  s.scalar("ML", "kg", "2.5", "load mass", checks::nonnegative());
+  s.scalar("Mp", "kg", "0.15", "piston and rod mass", checks::nonnegative());
+  s.scalar("d", "m", "0.015", "bore (piston diameter)", checks::positive());
+  s.scalar("drod", "m", "0.006", "rod diameter, < d", checks::nonnegative());
+  s.scalar("L", "m", "0.5", "stroke; x runs from 0 (retracted) to L", checks::positive());
+  s.scalar("Pa", "Pa", "1e5", "ambient pressure on the rod's outer end, absolute",
+           checks::positive());
+  s.scalar("kstop", "N/m", "1e6", "end-stop stiffness", checks::positive());
+  s.scalar("cstop", "N s/m", "3e3", "end-stop damping", checks::nonnegative());
+  s.scalar("x0", "m", "0.25", "initial position, in [0, L]");
+  s.scalar("v0", "m/s", "0", "initial velocity");
+}
+
+Piston::Piston(const Params& p)
+    : g_(piston_geometry(p.scalar("d"), p.scalar("drod"))),
+      mass_(p.scalar("ML") + p.scalar("Mp")),
+      L_(p.scalar("L")),
+      Pa_(p.scalar("Pa")),
+      kstop_(p.scalar("kstop")),
+      cstop_(p.scalar("cstop")) {
+  if (!(p.scalar("drod") < p.scalar("d"))) {
+    std::ostringstream s;
+    s << "parameter 'drod' (" << p.scalar("drod") << " m) must be smaller than the bore d ("
+      << p.scalar("d") << " m)";
+    throw ParamError("drod", s.str());
+  }
+  if (!(mass_ > 0)) throw ParamError("ML", "the moving mass ML + Mp must be > 0");
+  const double x0 = p.scalar("x0");
+  if (x0 < 0 || x0 > L_) {
+    std::ostringstream s;
+    s << "parameter 'x0' (" << x0 << " m) must lie within the stroke [0, L] = [0, " << L_ << "]";
+    throw ParamError("x0", s.str());
+  }
+  x_ = declare_state("x", x0, 0.1, "m");
+  v_ = declare_state("v", p.scalar("v0"), 0.1, "m/s");
+  PA_ = declare_input("PA", 1, "Pa");
+  PB_ = declare_input("PB", 1, "Pa");
+  Ff_ = declare_input("Ff", 1, "N");
+  FL_ = declare_input("FL", 1, "N");
+  x_out_ = declare_output("x", 1, Depends::none(), "m");
+  v_out_ = declare_output("v", 1, Depends::none(), "m/s");
+  Fstop_out_ = declare_output("Fstop", 1, Depends::none(), "N");
+}
+
+void Piston::outputs(const Context& c) const {
+  const double x = c.x(x_), v = c.x(v_);
+  c.out(x_out_) = x;
+  c.out(v_out_) = v;
+  c.out(Fstop_out_) = end_stop_force(x, v, L_, kstop_, cstop_);
+}
+
+void Piston::derivatives(const Context& c) const {
+  const double x = c.x(x_), v = c.x(v_);
+  const double Fstop = end_stop_force(x, v, L_, kstop_, cstop_);
+  c.dx(x_) = v;
+  c.dx(v_) = piston_net_force(c.in(PA_), c.in(PB_), c.in(Ff_), c.in(FL_), Fstop, Pa_, g_) / mass_;
+}
+
+}  // namespace blocksim::pneumatic
+
+BLOCKSIM_REGISTER_BLOCK(blocksim::pneumatic::Piston, "Piston", "pneumatic",
+                        "Single-rod piston and load: force balance with end stops")

@@ -1,0 +1,50 @@
+#include "models/pneumatic/valve_4way.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "framework/registry.h"
+
+namespace blocksim::pneumatic {
+
+ValveOpening valve_4way_opening(double u, double Cv, double umax) {
+  const double uc = std::clamp(u, -umax, umax);
+  const double X = Cv * uc;
+  const double Av = X * X * std::numbers::pi / 4.0;
+  const double fwd = uc > 0 ? Av : 0.0;
+  const double rev = uc < 0 ? Av : 0.0;
+  return {X, Av, fwd, rev, rev, fwd};
+}
+
+void Valve4Way::declare_params(ParamSchema& s) {
+  s.scalar("Cv", "m/V", "3.158e-4", "spool displacement per volt (Av(10 V) = 7.83e-6 m^2)",
+           checks::positive());
+  s.scalar("umax", "V", "10", "control voltage saturation, |u| <= umax", checks::positive());
+}
+
+Valve4Way::Valve4Way(const Params& p) : Cv_(p.scalar("Cv")), umax_(p.scalar("umax")) {
+  u_ = declare_input("u", 1, "V");
+  const Depends on_u = Depends::on({u_});
+  X_ = declare_output("X", 1, on_u, "m");
+  Av_ = declare_output("Av", 1, on_u, "m^2");
+  PA_ = declare_output("area_PA", 1, on_u, "m^2");
+  AE_ = declare_output("area_AE", 1, on_u, "m^2");
+  PB_ = declare_output("area_PB", 1, on_u, "m^2");
+  BE_ = declare_output("area_BE", 1, on_u, "m^2");
+}
+
+void Valve4Way::outputs(const Context& c) const {
+  const ValveOpening o = valve_4way_opening(c.in(u_), Cv_, umax_);
+  c.out(X_) = o.X;
+  c.out(Av_) = o.Av;
+  c.out(PA_) = o.area_PA;
+  c.out(AE_) = o.area_AE;
+  c.out(PB_) = o.area_PB;
+  c.out(BE_) = o.area_BE;
+}
+
+}  // namespace blocksim::pneumatic
+
+BLOCKSIM_REGISTER_BLOCK(blocksim::pneumatic::Valve4Way, "Valve4Way", "pneumatic",
+                        "Zero-lapped 4-way proportional valve: voltage to spool and path areas")
