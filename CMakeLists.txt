@@ -24,7 +24,8 @@ find_package(benchmark QUIET)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 
 add_library(blocksim_warnings INTERFACE)
-target_compile_options(blocksim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+# -Wno-restrict: g++ 12 misreports std::string concatenation (GCC bug 105329).
+target_compile_options(blocksim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-restrict)
 add_library(blocksim::warnings ALIAS blocksim_warnings)
 
 add_subdirectory(framework)

@@ -17,6 +17,7 @@ void Context::set_x(State s, double value, int i) const {
 void Block::derivatives(const Context&) const {}
 void Block::initialize(const Context&) const {}
 void Block::discontinuities(double, double, std::vector<double>&) const {}
+std::string Block::check_widths(std::span<const int>) const { return ""; }
 
 int Block::find_input(const std::string& name) const {
   for (size_t i = 0; i < inputs_.size(); ++i)

@@ -150,6 +150,9 @@ class Block {
   // Appends the times in [t0, t_end] where this block's outputs jump or kink; the
   // solver stops and restarts there so an edge is never smeared.
   virtual void discontinuities(double t0, double t_end, std::vector<double>& times) const;
+  // Called at compile time with the resolved input widths; returns why they are
+  // unacceptable (e.g. Sum's inputs differ), or "" when fine.
+  virtual std::string check_widths(std::span<const int> input_widths) const;
 
   const std::vector<InputDecl>& inputs() const { return inputs_; }
   const std::vector<OutputDecl>& outputs_decl() const { return outputs_; }

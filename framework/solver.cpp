@@ -1,0 +1,34 @@
+#include "framework/solver.h"
+
+#include "framework/error.h"
+
+namespace blocksim {
+
+std::unique_ptr<Solver> make_cvode_solver(const SolverOptions& options, OdeProblem& problem);
+std::unique_ptr<Solver> make_rk4_solver(const SolverOptions& options, OdeProblem& problem);
+
+const std::vector<std::string>& solver_methods() {
+  static const std::vector<std::string> methods{"cvode-bdf", "cvode-adams", "rk4"};
+  return methods;
+}
+
+SolverStats& SolverStats::operator+=(const SolverStats& o) {
+  steps += o.steps;
+  rhs_evals += o.rhs_evals;
+  jac_evals += o.jac_evals;
+  error_test_failures += o.error_test_failures;
+  nonlinear_failures += o.nonlinear_failures;
+  restarts += o.restarts;
+  return *this;
+}
+
+std::unique_ptr<Solver> make_solver(const SolverOptions& options, OdeProblem& problem) {
+  if (options.method == "cvode-bdf" || options.method == "cvode-adams")
+    return make_cvode_solver(options, problem);
+  if (options.method == "rk4") return make_rk4_solver(options, problem);
+  std::string list;
+  for (const auto& m : solver_methods()) list += (list.empty() ? "" : ", ") + m;
+  throw InputError("unknown solver '" + options.method + "' (solvers: " + list + ")");
+}
+
+}  // namespace blocksim

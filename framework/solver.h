@@ -1,0 +1,59 @@
+// Integrators behind one interface: CVODE BDF (stiff, default), CVODE Adams
+// (non-stiff) and fixed-step classical RK4. The simulation loop drives them with
+// output times and stop times (discontinuities) and restarts them after each stop.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace blocksim {
+
+// The ODE the solver integrates. rhs returns 0 on success, > 0 for a recoverable
+// failure (a non-finite value: the solver may retry with a smaller step), < 0 fatal.
+class OdeProblem {
+ public:
+  virtual ~OdeProblem() = default;
+  virtual int size() const = 0;
+  virtual int rhs(double t, const double* x, double* dx) = 0;
+  virtual const std::vector<double>& nominals() const = 0;  // per-state magnitude
+  virtual const std::vector<std::string>& state_names() const = 0;
+};
+
+struct SolverOptions {
+  std::string method = "cvode-bdf";  // cvode-bdf | cvode-adams | rk4
+  double rtol = 1e-6;
+  double atol = 0;         // absolute tolerance per unit of nominal; 0: same as rtol
+  double max_step = 0;     // 0: unlimited
+  double fixed_step = 1e-4;  // rk4
+  long max_steps = 500000;   // per output interval
+};
+
+// Names accepted by --solver, for help texts and errors.
+const std::vector<std::string>& solver_methods();
+
+struct SolverStats {
+  long steps = 0;
+  long rhs_evals = 0;
+  long jac_evals = 0;
+  long error_test_failures = 0;
+  long nonlinear_failures = 0;
+  long restarts = 0;  // re-initialisations at discontinuities
+  SolverStats& operator+=(const SolverStats& o);
+};
+
+class Solver {
+ public:
+  virtual ~Solver() = default;
+  // (Re)starts at t with state x: at the start and after every discontinuity.
+  virtual void reset(double t, const double* x) = 0;
+  // Integrates to t_out without stepping past t_stop (t_out <= t_stop) and writes the
+  // state at t_out into x. Throws SolverError on failure.
+  virtual void advance(double t_out, double t_stop, double* x) = 0;
+  virtual SolverStats stats() const = 0;
+  virtual std::string name() const = 0;
+};
+
+std::unique_ptr<Solver> make_solver(const SolverOptions& options, OdeProblem& problem);
+
+}  // namespace blocksim
