@@ -2,4 +2,6 @@
 file(GLOB_RECURSE block_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(blocksim_blocks STATIC ${block_sources})
 add_library(blocksim::blocks ALIAS blocksim_blocks)
-target_link_libraries(blocksim_blocks PUBLIC blocksim::framework PRIVATE blocksim::warnings)
+# muparser: Fcn compiles its expression with it directly.
+target_link_libraries(blocksim_blocks PUBLIC blocksim::framework
+                      PRIVATE blocksim::warnings PkgConfig::MUPARSER)

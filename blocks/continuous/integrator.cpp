@@ -1,0 +1,62 @@
+#include "blocks/continuous/integrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "framework/error.h"
+#include "framework/registry.h"
+
+namespace blocksim::blocks {
+
+void Integrator::declare_params(ParamSchema& s) {
+  s.scalar("x0", "-", "0", "initial state, every element")
+      .scalar("upper", "-", "inf", "upper limit of the state (inf: none)")
+      .allow_infinite()
+      .scalar("lower", "-", "-inf", "lower limit of the state (-inf: none)")
+      .allow_infinite()
+      .integer("width", "1", "number of elements", checks::positive());
+}
+
+Integrator::Integrator(const Params& p) : lower_(p.scalar("lower")), upper_(p.scalar("upper")) {
+  const double x0 = p.scalar("x0");
+  if (lower_ > upper_) {
+    std::ostringstream m;
+    m << "parameter 'lower' (" << lower_ << ") is above 'upper' (" << upper_
+      << "); swap them or widen the range";
+    throw ParamError("lower", m.str());
+  }
+  if (x0 < lower_ || x0 > upper_) {
+    std::ostringstream m;
+    m << "parameter 'x0' (" << x0 << ") is outside [lower, upper] = [" << lower_ << ", " << upper_
+      << "]; start inside the limits";
+    throw ParamError("x0", m.str());
+  }
+  const int n = p.integer("width");
+  u_ = declare_input("u", n);
+  y_ = declare_output("y", n, Depends::none());
+  // Nominal magnitude for the absolute tolerance: the start value, at least 1.
+  x_ = declare_state("x", x0, std::max(1.0, std::abs(x0)), "", n);
+}
+
+void Integrator::outputs(const Context& c) const {
+  auto x = c.x_vec(x_);
+  auto y = c.out_vec(y_);
+  // The state may step a little past a limit within one solver step; the output never does.
+  for (size_t i = 0; i < x.size(); ++i) y[i] = std::clamp(x[i], lower_, upper_);
+}
+
+void Integrator::derivatives(const Context& c) const {
+  auto x = c.x_vec(x_);
+  auto u = c.in_vec(u_);
+  auto dx = c.dx_vec(x_);
+  for (size_t i = 0; i < x.size(); ++i) {
+    bool held = (x[i] >= upper_ && u[i] > 0) || (x[i] <= lower_ && u[i] < 0);
+    dx[i] = held ? 0.0 : u[i];
+  }
+}
+
+}  // namespace blocksim::blocks
+
+BLOCKSIM_REGISTER_BLOCK(blocksim::blocks::Integrator, "Integrator", "continuous",
+                        "y = integral of u from x0, optionally held in [lower, upper]")

@@ -1,0 +1,28 @@
+// Integrator: integrates its input, optionally held between limits.
+//   dx/dt = u,  except dx/dt = 0 when x >= upper and u > 0, or x <= lower and u < 0
+//   y     = clamp(x, lower, upper)
+// Ports: in u (width), out y (width; no direct feedthrough, which is what breaks
+// algebraic loops). States: x (width, starts at x0).
+// Parameters: x0 [-], upper [-] (may be inf), lower [-] (may be -inf), width [-].
+#pragma once
+
+#include "framework/block.h"
+
+namespace blocksim::blocks {
+
+class Integrator : public Block {
+ public:
+  static void declare_params(ParamSchema& s);
+  explicit Integrator(const Params& p);
+  void outputs(const Context& c) const override;
+  void derivatives(const Context& c) const override;
+
+ private:
+  double lower_;
+  double upper_;
+  InputPort u_;
+  OutputPort y_;
+  State x_;
+};
+
+}  // namespace blocksim::blocks

@@ -1,0 +1,50 @@
+#include "blocks/discontinuities/switch.h"
+
+#include <algorithm>
+#include <cassert>
+#include <string>
+
+#include "framework/registry.h"
+
+namespace blocksim::blocks {
+
+void Switch::declare_params(ParamSchema& s) {
+  s.scalar("threshold", "-", "0", "compared with in2")
+      .text("criterion", "u2>=threshold", "when in1 passes: u2>=threshold, u2>threshold or u2~=0",
+            checks::one_of({"u2>=threshold", "u2>threshold", "u2~=0"}));
+}
+
+Switch::Switch(const Params& p) : threshold_(p.scalar("threshold")) {
+  const std::string& crit = p.text("criterion");
+  criterion_ = crit == "u2>=threshold"  ? Criterion::AtLeast
+               : crit == "u2>threshold" ? Criterion::Above
+                                        : Criterion::NonZero;
+  in1_ = declare_input("in1", Width::inherited());
+  in2_ = declare_input("in2", 1);
+  in3_ = declare_input("in3", Width::inherited());
+  y_ = declare_output("y", Width::of(in1_), Depends::all_inputs());
+}
+
+bool Switch::passes_first(double u2) const {
+  switch (criterion_) {
+    case Criterion::AtLeast:
+      return u2 >= threshold_;
+    case Criterion::Above:
+      return u2 > threshold_;
+    case Criterion::NonZero:
+      return u2 != 0;
+  }
+  return false;
+}
+
+void Switch::outputs(const Context& c) const {
+  auto src = c.in_vec(passes_first(c.in(in2_)) ? in1_ : in3_);
+  auto y = c.out_vec(y_);
+  assert(src.size() == y.size() && "Switch in1 and in3 must have equal widths");
+  std::copy(src.begin(), src.end(), y.begin());
+}
+
+}  // namespace blocksim::blocks
+
+BLOCKSIM_REGISTER_BLOCK(blocksim::blocks::Switch, "Switch", "discontinuities",
+                        "y = in1 if in2 meets the criterion, else in3")

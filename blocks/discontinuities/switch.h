@@ -1,0 +1,31 @@
+// Switch: passes its first or third input depending on the second.
+//   y = in1 if criterion(in2) holds, else in3
+//   criterion: "u2>=threshold", "u2>threshold" or "u2~=0"
+// Ports: in in1 (any width), in in2 (scalar control), in in3 (width of in1),
+// out y (width of in1). Parameters: threshold [-], criterion [-] (text).
+// Its switching depends on a signal, so it reports no discontinuity times.
+#pragma once
+
+#include "framework/block.h"
+
+namespace blocksim::blocks {
+
+class Switch : public Block {
+ public:
+  static void declare_params(ParamSchema& s);
+  explicit Switch(const Params& p);
+  void outputs(const Context& c) const override;
+
+ private:
+  enum class Criterion { AtLeast, Above, NonZero };
+  bool passes_first(double u2) const;
+
+  double threshold_;
+  Criterion criterion_;
+  InputPort in1_;
+  InputPort in2_;
+  InputPort in3_;
+  OutputPort y_;
+};
+
+}  // namespace blocksim::blocks

@@ -1,0 +1,36 @@
+#include "blocks/math/min_max.h"
+
+#include <algorithm>
+#include <cassert>
+#include <string>
+
+#include "framework/registry.h"
+
+namespace blocksim::blocks {
+
+void MinMax::declare_params(ParamSchema& s) {
+  s.text("function", "min", "\"min\" or \"max\"", checks::one_of({"min", "max"}))
+      .integer("inputs", "2", "number of inputs", checks::greater_than(1));
+}
+
+MinMax::MinMax(const Params& p) : max_(p.text("function") == "max") {
+  for (int i = 1; i <= p.integer("inputs"); ++i)
+    in_.push_back(declare_input("in" + std::to_string(i), Width::inherited()));
+  y_ = declare_output("y", Width::of(in_[0]), Depends::all_inputs());
+}
+
+void MinMax::outputs(const Context& c) const {
+  auto y = c.out_vec(y_);
+  auto first = c.in_vec(in_[0]);
+  std::copy(first.begin(), first.end(), y.begin());
+  for (size_t k = 1; k < in_.size(); ++k) {
+    auto u = c.in_vec(in_[k]);
+    assert(u.size() == y.size() && "MinMax inputs must have equal widths");
+    for (size_t i = 0; i < y.size(); ++i) y[i] = max_ ? std::max(y[i], u[i]) : std::min(y[i], u[i]);
+  }
+}
+
+}  // namespace blocksim::blocks
+
+BLOCKSIM_REGISTER_BLOCK(blocksim::blocks::MinMax, "MinMax", "math",
+                        "y = min or max of the inputs, elementwise")

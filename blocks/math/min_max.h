@@ -1,0 +1,25 @@
+// MinMax: the smallest or largest of its inputs, elementwise.
+//   y = min(in1, ..., inN)  or  y = max(in1, ..., inN)
+// Ports: in in1..inN (any width, all the same), out y (width of in1).
+// Parameters: function [-] ("min" or "max"), inputs [-] (N >= 2).
+#pragma once
+
+#include <vector>
+
+#include "framework/block.h"
+
+namespace blocksim::blocks {
+
+class MinMax : public Block {
+ public:
+  static void declare_params(ParamSchema& s);
+  explicit MinMax(const Params& p);
+  void outputs(const Context& c) const override;
+
+ private:
+  bool max_;
+  std::vector<InputPort> in_;
+  OutputPort y_;
+};
+
+}  // namespace blocksim::blocks

@@ -1,0 +1,41 @@
+#include "blocks/math/product.h"
+
+#include <algorithm>
+#include <cassert>
+#include <string>
+
+#include "framework/registry.h"
+
+namespace blocksim::blocks {
+
+void Product::declare_params(ParamSchema& s) {
+  s.text("ops", "**", "one '*' or '/' per input, in port order: \"*/\" is in1/in2",
+         checks::chars_in("*/"));
+}
+
+Product::Product(const Params& p) {
+  for (char op : p.text("ops")) {
+    divide_.push_back(op == '/');
+    in_.push_back(declare_input("in" + std::to_string(in_.size() + 1), Width::inherited()));
+  }
+  y_ = declare_output("y", Width::of(in_[0]), Depends::all_inputs());
+}
+
+void Product::outputs(const Context& c) const {
+  auto y = c.out_vec(y_);
+  std::fill(y.begin(), y.end(), 1.0);
+  for (size_t k = 0; k < in_.size(); ++k) {
+    auto u = c.in_vec(in_[k]);
+    assert(u.size() == y.size() && "Product inputs must have equal widths");
+    // Division by zero is left to give inf: the engine reports the non-finite signal.
+    if (divide_[k])
+      for (size_t i = 0; i < y.size(); ++i) y[i] /= u[i];
+    else
+      for (size_t i = 0; i < y.size(); ++i) y[i] *= u[i];
+  }
+}
+
+}  // namespace blocksim::blocks
+
+BLOCKSIM_REGISTER_BLOCK(blocksim::blocks::Product, "Product", "math",
+                        "y = product of the inputs; `ops` \"*/\" gives in1/in2")

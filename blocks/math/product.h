@@ -1,0 +1,25 @@
+// Product: multiplies and divides its inputs elementwise, one input per operator.
+//   y = in1 o1 in2 o2 ... inN,  starting from 1; '*' multiplies, '/' divides
+// Ports: in in1..inN (any width, all the same), out y (width of in1).
+// Parameters: ops [-] (text of '*' and '/', one per input, e.g. "*/" = in1/in2).
+#pragma once
+
+#include <vector>
+
+#include "framework/block.h"
+
+namespace blocksim::blocks {
+
+class Product : public Block {
+ public:
+  static void declare_params(ParamSchema& s);
+  explicit Product(const Params& p);
+  void outputs(const Context& c) const override;
+
+ private:
+  std::vector<bool> divide_;
+  std::vector<InputPort> in_;
+  OutputPort y_;
+};
+
+}  // namespace blocksim::blocks

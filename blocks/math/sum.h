@@ -1,0 +1,25 @@
+// Sum: adds and subtracts its inputs elementwise, one input per sign.
+//   y = s1*in1 + s2*in2 + ... + sN*inN,  si = +1 or -1 from `signs`
+// Ports: in in1..inN (any width, all the same), out y (width of in1).
+// Parameters: signs [-] (text of '+' and '-', one per input, e.g. "+-").
+#pragma once
+
+#include <vector>
+
+#include "framework/block.h"
+
+namespace blocksim::blocks {
+
+class Sum : public Block {
+ public:
+  static void declare_params(ParamSchema& s);
+  explicit Sum(const Params& p);
+  void outputs(const Context& c) const override;
+
+ private:
+  std::vector<double> sign_;
+  std::vector<InputPort> in_;
+  OutputPort y_;
+};
+
+}  // namespace blocksim::blocks

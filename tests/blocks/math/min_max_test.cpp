@@ -1,0 +1,39 @@
+#include "blocks/math/min_max.h"
+
+#include <gtest/gtest.h>
+
+#include "framework/testing/block_harness.h"
+#include "tests/blocks/rejects_param.h"
+
+namespace blocksim::blocks {
+namespace {
+
+void set_three(testing::BlockHarness& h) {
+  h.set_input("in1", std::vector{1.0, 5.0});
+  h.set_input("in2", std::vector{3.0, -2.0});
+  h.set_input("in3", std::vector{2.0, 2.0});
+}
+
+TEST(MinMax, MinElementwise) {
+  testing::BlockHarness h("MinMax", {{"function", "min"}, {"inputs", "3"}});
+  set_three(h);
+  h.compute_outputs(0.0);
+  EXPECT_EQ(h.output_vec("y"), (std::vector{1.0, -2.0}));
+}
+
+TEST(MinMax, MaxElementwise) {
+  testing::BlockHarness h("MinMax", {{"function", "max"}, {"inputs", "3"}});
+  set_three(h);
+  h.compute_outputs(0.0);
+  EXPECT_EQ(h.output_vec("y"), (std::vector{3.0, 5.0}));
+  for (int in = 0; in < 3; ++in) EXPECT_TRUE(h.block().feeds_through(0, in));
+}
+
+TEST(MinMax, RejectsBadParameters) {
+  EXPECT_TRUE(test_support::rejects_param("MinMax", {{"function", "median"}}, "function",
+                                          "one of min, max"));
+  EXPECT_TRUE(test_support::rejects_param("MinMax", {{"inputs", "1"}}, "inputs", "> 1"));
+}
+
+}  // namespace
+}  // namespace blocksim::blocks
