@@ -57,6 +57,7 @@ class CompiledModel {
 
   // Logged columns (expanded: a width-3 signal gives name[1..3]) and their values.
   const std::vector<std::string>& log_columns() const { return log_columns_; }
+  const std::vector<std::string>& log_units() const { return log_units_; }  // per column
   void read_logs(double* row) const;
 
  private:
@@ -95,6 +96,7 @@ class CompiledModel {
   std::vector<double> state_initial_;
   std::vector<std::string> order_names_;
   std::vector<std::string> log_columns_;
+  std::vector<std::string> log_units_;
   std::vector<int> log_offsets_;      // per log column: offset into signals_
   std::optional<NonFinite> non_finite_;
 };

@@ -244,6 +244,7 @@ std::unique_ptr<CompiledModel> compile(Diagram diagram) {
     for (int e = 0; e < w.out[o]; ++e) {
       m->log_columns_.push_back(w.out[o] == 1 ? l.column : l.column + "[" + std::to_string(e + 1) + "]");
       m->log_offsets_.push_back(m->out_offset_[o] + e);
+      m->log_units_.push_back(blocks[l.signal.block].block->outputs_decl()[l.signal.port].unit);
     }
   }
   return m;

@@ -444,6 +444,15 @@ class Loader {
   void resolve_pending() {
     for (const auto& p : pending_) diagram_->connect(trace(p.from, p.where), p.to, p.where);
     for (const auto& l : pending_logs_) diagram_->log(trace(l.signal, l.where), l.column, l.where);
+    if (pending_logs_.empty()) {
+      // Nothing asked for: log every output, as a scope on every line would.
+      const auto& blocks = diagram_->blocks();
+      for (size_t b = 0; b < blocks.size(); ++b)
+        for (size_t p = 0; p < blocks[b].block->outputs_decl().size(); ++p) {
+          PortRef ref{static_cast<int>(b), static_cast<int>(p)};
+          diagram_->log(ref, diagram_->output_name(ref), blocks[b].where);
+        }
+    }
   }
 
   void read_simulation(const XMLElement* root, const std::string& file, const ParameterScope& scope,

@@ -1,0 +1,62 @@
+// blocksim check DIAGRAM.xml: validate and show what the engine will execute.
+#include <iostream>
+
+#include "framework/compiled_model.h"
+#include "framework/error.h"
+#include "framework/xml_loader.h"
+#include "tools/cli/commands.h"
+#include "tools/cli/run_support.h"
+
+namespace blocksim::cli {
+
+namespace {
+struct CheckArgs {
+  std::string diagram;
+  std::vector<std::string> sets;
+};
+
+int check(const CheckArgs& a) {
+  LoadOptions options;
+  options.overrides = parse_sets(a.sets);
+  LoadedDiagram loaded = load_diagram(a.diagram, options);
+  std::cout << loaded.file << ": diagram '" << loaded.diagram.name() << "', " << loaded.diagram.blocks().size()
+            << " blocks, " << loaded.diagram.connections().size() << " connections\n";
+  auto loops = find_algebraic_loops(loaded.diagram);
+  if (!loops.empty()) {
+    std::cout << "algebraic loops: " << loops.size() << "\n";
+    for (const auto& l : loops) {
+      std::cout << " ";
+      for (const auto& p : l.ports) std::cout << " " << p;
+      std::cout << "\n";
+    }
+  }
+  auto model = compile(std::move(loaded.diagram));  // throws for loops and other errors
+  std::cout << "parameters:\n";
+  for (const auto& p : loaded.parameters)
+    std::cout << "  " << p.name << " = " << p.value << (p.unit.empty() ? "" : " [" + p.unit + "]")
+              << (p.text != std::to_string(p.value) ? "   (" + p.text + ")" : "") << "\n";
+  std::cout << "execution order:\n";
+  int i = 0;
+  for (const auto& name : model->execution_order()) std::cout << "  " << ++i << ". " << name << "\n";
+  std::cout << "states: " << model->num_states() << "\n";
+  auto x0 = model->initial_states(loaded.simulation.t0);
+  for (int s = 0; s < model->num_states(); ++s)
+    std::cout << "  " << model->state_names()[s] << "  x0 = " << x0[s] << "  nominal " << model->state_nominals()[s]
+              << "\n";
+  std::cout << "algebraic loops: none\nlogged: ";
+  for (size_t c = 0; c < model->log_columns().size(); ++c) std::cout << (c ? ", " : "") << model->log_columns()[c];
+  std::cout << "\nsolver: " << loaded.simulation.solver.method << ", rtol " << loaded.simulation.solver.rtol
+            << ", t_end " << loaded.simulation.t_end << " s\nok\n";
+  return 0;
+}
+}  // namespace
+
+Action add_check_command(CLI::App& app) {
+  auto args = std::make_shared<CheckArgs>();
+  CLI::App* sub = app.add_subcommand("check", "validate a diagram; print execution order, states and loops");
+  sub->add_option("diagram", args->diagram, "diagram XML file")->required()->check(CLI::ExistingFile);
+  sub->add_option("--set", args->sets, "override a parameter: NAME=VALUE (repeatable)");
+  return [args]() { return check(*args); };
+}
+
+}  // namespace blocksim::cli

@@ -1,0 +1,17 @@
+// The subcommands of `blocksim`. Each registers its options on the CLI11 app and
+// returns the action to run once parsing succeeded; the action returns the exit code
+// (0 ok, 2 bad input, 3 solver failure).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace blocksim::cli {
+
+using Action = std::function<int()>;
+
+Action add_run_command(CLI::App& app);
+Action add_check_command(CLI::App& app);
+Action add_blocks_command(CLI::App& app);
+
+}  // namespace blocksim::cli

@@ -1,0 +1,88 @@
+// blocksim run DIAGRAM.xml: simulate, write the CSV (atomically), optionally a JSON
+// summary, a PNG plot and performance metrics.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "framework/error.h"
+#include "framework/metrics.h"
+#include "framework/output_files.h"
+#include "framework/plot.h"
+#include "framework/runner.h"
+#include "tools/cli/commands.h"
+#include "tools/cli/run_support.h"
+
+namespace blocksim::cli {
+
+namespace {
+
+struct RunArgs {
+  std::string diagram;
+  std::vector<std::string> sets;
+  SimulationOverrides sim;
+  std::string output_times;
+  std::string out, json, plot, metrics;
+  std::string metric_signal = "x", metric_ref = "x_ref";
+  bool quiet = false;
+};
+
+int run(const RunArgs& a) {
+  RunRequest request;
+  request.diagram = a.diagram;
+  request.load.overrides = parse_sets(a.sets);
+  request.simulation = a.sim;
+  if (!a.output_times.empty()) request.simulation.output_times = parse_number_list(a.output_times, "--output-times");
+  request.simulation.progress = ::isatty(STDERR_FILENO) != 0;
+  if (!a.metrics.empty() && a.metrics != "step" && a.metrics != "tracking")
+    throw InputError("--metrics must be 'step' or 'tracking', got '" + a.metrics + "'");
+
+  RunOutcome outcome = run_diagram(request);
+  const SimulationResult& r = outcome.result;
+  std::string csv = a.out.empty() ? default_output_path(a.diagram, ".csv") : a.out;
+  write_csv(csv, r);
+
+  nlohmann::json metrics_json;
+  if (!a.metrics.empty() && !r.failure)
+    metrics_json = compute_metrics(r, a.metrics, a.metric_signal, a.metric_ref);
+  if (!a.json.empty()) {
+    nlohmann::json summary = summary_json(outcome);
+    if (!metrics_json.is_null()) summary["metrics"] = metrics_json;
+    AtomicFile file(a.json);
+    file.stream() << summary.dump(2) << "\n";
+    file.commit();
+  }
+  if (!a.plot.empty() && r.rows() > 1) {
+    std::vector<std::string> columns(r.columns.begin(), r.columns.end());
+    plot_csv(default_plot(csv, a.plot, outcome.diagram_name, columns, outcome.units));
+  }
+  if (!a.quiet) print_summary(std::cout, outcome, csv, metrics_json);
+  if (r.failure) {
+    std::cerr << outcome.file << ": error: solver failed at t = " << r.failure_time << ": " << *r.failure
+              << "\n  the CSV keeps the " << r.rows() << " rows computed before the failure: " << csv << "\n";
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Action add_run_command(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* run_app = app.add_subcommand("run", "simulate a diagram and write its logged signals as CSV");
+  run_app->add_option("diagram", args->diagram, "diagram XML file")->required()->check(CLI::ExistingFile);
+  run_app->add_option("--set", args->sets, "override a parameter: NAME=VALUE or SUBSYSTEM/NAME=VALUE (repeatable)");
+  add_simulation_options(*run_app, args->sim, args->output_times);
+  run_app->add_option("--out", args->out, "CSV file (default out/<diagram>.csv)");
+  run_app->add_option("--json", args->json, "JSON summary: parameters, solver statistics, wall times, metrics");
+  run_app->add_option("--plot", args->plot, "PNG plot of the logged signals (gnuplot)");
+  run_app->add_option("--metrics", args->metrics, "step | tracking: performance metrics of --signal against --ref");
+  run_app->add_option("--signal", args->metric_signal, "logged column the metrics judge (default x)");
+  run_app->add_option("--ref", args->metric_ref, "logged reference column (default x_ref)");
+  run_app->add_flag("--quiet,-q", args->quiet, "print nothing on success");
+  return [args]() { return run(*args); };
+}
+
+}  // namespace blocksim::cli

@@ -1,0 +1,140 @@
+#include "tools/cli/run_support.h"
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "framework/error.h"
+#include "framework/expression.h"
+#include "framework/metrics.h"
+
+namespace blocksim::cli {
+
+std::vector<std::pair<std::string, std::string>> parse_sets(const std::vector<std::string>& sets) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& s : sets) {
+    auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == s.size())
+      throw InputError("--set expects NAME=VALUE, got '" + s + "'");
+    out.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  return out;
+}
+
+std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
+  try {
+    return evaluate_expressions(text, NameLookup{});
+  } catch (const ParamError& e) {
+    throw InputError(option + ": " + e.what());
+  }
+}
+
+std::string default_output_path(const std::string& diagram, const std::string& ext) {
+  return (std::filesystem::path("out") / std::filesystem::path(diagram).stem()).string() + ext;
+}
+
+void add_simulation_options(CLI::App& app, SimulationOverrides& sim, std::string& output_times) {
+  app.add_option("--t-end", sim.t_end, "end time [s]");
+  app.add_option("--solver", sim.solver, "cvode-bdf (default, stiff) | cvode-adams | rk4")
+      ->check(CLI::IsMember({"cvode-bdf", "cvode-adams", "rk4"}));
+  app.add_option("--rtol", sim.rtol, "relative tolerance")->check(CLI::PositiveNumber);
+  app.add_option("--atol", sim.atol, "absolute tolerance per unit of each state's nominal magnitude (default rtol)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--output-interval", sim.output_interval, "output grid step [s] (default 1e-3)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--output-times", output_times, "comma-separated output times [s], instead of a grid");
+  app.add_option("--max-step", sim.max_step, "largest solver step [s]")->check(CLI::PositiveNumber);
+  app.add_option("--fixed-step", sim.fixed_step, "rk4 step [s]")->check(CLI::PositiveNumber);
+}
+
+namespace {
+nlohmann::json optional_number(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+}  // namespace
+
+nlohmann::json summary_json(const RunOutcome& o) {
+  const SimulationResult& r = o.result;
+  nlohmann::json j;
+  j["diagram"] = o.diagram_name;
+  j["file"] = o.file;
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& p : o.parameters) params[p.name] = {{"value", p.value}, {"unit", p.unit}, {"expression", p.text}};
+  j["parameters"] = params;
+  j["simulation"] = {{"t_start", o.options.t0},
+                     {"t_end", o.options.t_end},
+                     {"output_interval", o.options.output_times.empty() ? nlohmann::json(o.options.output_interval)
+                                                                        : nlohmann::json(nullptr)},
+                     {"rows", r.rows()},
+                     {"blocks", o.num_blocks},
+                     {"states", o.num_states}};
+  j["solver"] = {{"name", r.solver},
+                 {"rtol", o.options.solver.rtol},
+                 {"atol", o.options.solver.atol > 0 ? o.options.solver.atol : o.options.solver.rtol},
+                 {"steps", r.stats.steps},
+                 {"rhs_evals", r.stats.rhs_evals},
+                 {"jac_evals", r.stats.jac_evals},
+                 {"error_test_failures", r.stats.error_test_failures},
+                 {"nonlinear_failures", r.stats.nonlinear_failures},
+                 {"restarts", r.stats.restarts}};
+  j["wall_s"] = {{"load", o.load_seconds}, {"solve", r.solve_seconds}};
+  j["status"] = r.failure ? "failed" : "ok";
+  if (r.failure) j["failure"] = {{"time", r.failure_time}, {"message", *r.failure}};
+  j["columns"] = r.columns;
+  return j;
+}
+
+nlohmann::json compute_metrics(const SimulationResult& r, const std::string& kind, const std::string& signal,
+                               const std::string& ref) {
+  auto column = [&](const std::string& name) {
+    try {
+      return r.column(name);
+    } catch (const std::out_of_range&) {
+      std::string list;
+      for (const auto& c : r.columns) list += (list.empty() ? "" : ", ") + c;
+      throw InputError("--metrics " + kind + " needs a logged column '" + name + "' (columns: " + list + ")");
+    }
+  };
+  std::vector<double> t = column("time"), x = column(signal), xr = column(ref);
+  nlohmann::json j;
+  if (kind == "step") {
+    auto m = metrics::step_metrics(t, x, xr.back(), x.front());
+    j = {{"rise_time_s", optional_number(m.rise_time)},
+         {"settling_time_s", optional_number(m.settling_time)},
+         {"overshoot_percent", m.overshoot_percent},
+         {"steady_state_error", m.steady_state_error},
+         {"peak_time_s", m.peak_time}};
+  } else {
+    std::vector<double> e(t.size());
+    for (size_t i = 0; i < t.size(); ++i) e[i] = xr[i] - x[i];
+    j = {{"rmse", metrics::rmse(t, e)}, {"ise", metrics::ise(t, e)}, {"iae", metrics::iae(t, e)},
+         {"itae", metrics::itae(t, e)}};
+  }
+  j["kind"] = kind;
+  j["signal"] = signal;
+  j["reference"] = ref;
+  return j;
+}
+
+void print_summary(std::ostream& out, const RunOutcome& o, const std::string& csv, const nlohmann::json& metrics) {
+  const SimulationResult& r = o.result;
+  out << o.diagram_name << ": " << o.num_blocks << " blocks, " << o.num_states << " states, t = " << o.options.t0
+      << " .. " << o.options.t_end << " s, " << r.rows() << " rows -> " << csv << "\n";
+  out << "  solver " << r.solver << ": " << r.stats.steps << " steps, " << r.stats.rhs_evals << " rhs evals, "
+      << r.stats.jac_evals << " Jacobians, " << r.stats.error_test_failures << " error-test fails, "
+      << r.stats.nonlinear_failures << " nonlinear fails, " << r.stats.restarts << " restarts\n";
+  out << std::fixed << std::setprecision(4) << "  wall: load " << o.load_seconds << " s, solve " << r.solve_seconds
+      << " s\n" << std::defaultfloat;
+  if (!metrics.is_null()) {
+    out << "  metrics (" << metrics["kind"].get<std::string>() << ", " << metrics["signal"].get<std::string>()
+        << " vs " << metrics["reference"].get<std::string>() << "):";
+    for (const auto& [k, v] : metrics.items()) {
+      if (k == "kind" || k == "signal" || k == "reference") continue;
+      out << " " << k << "=" << (v.is_null() ? std::string("n/a") : v.dump());
+    }
+    out << "\n";
+  }
+}
+
+}  // namespace blocksim::cli
