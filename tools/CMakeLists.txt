@@ -4,3 +4,4 @@ if(cli_sources)
   target_link_libraries(blocksim PRIVATE blocksim::all CLI11::CLI11 nlohmann_json::nlohmann_json
                         blocksim::warnings Threads::Threads)
 endif()
+add_subdirectory(bench)
