@@ -4,6 +4,7 @@
 #include <cassert>
 #include <string>
 
+#include "blocks/equal_widths.h"
 #include "framework/registry.h"
 
 namespace blocksim::blocks {
@@ -42,6 +43,10 @@ void Switch::outputs(const Context& c) const {
   auto y = c.out_vec(y_);
   assert(src.size() == y.size() && "Switch in1 and in3 must have equal widths");
   std::copy(src.begin(), src.end(), y.begin());
+}
+
+std::string Switch::check_widths(std::span<const int> widths) const {
+  return equal_widths(inputs(), widths, {in1_.index, in3_.index});
 }
 
 }  // namespace blocksim::blocks

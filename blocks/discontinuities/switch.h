@@ -6,6 +6,9 @@
 // Its switching depends on a signal, so it reports no discontinuity times.
 #pragma once
 
+#include <span>
+#include <string>
+
 #include "framework/block.h"
 
 namespace blocksim::blocks {
@@ -15,6 +18,7 @@ class Switch : public Block {
   static void declare_params(ParamSchema& s);
   explicit Switch(const Params& p);
   void outputs(const Context& c) const override;
+  std::string check_widths(std::span<const int> widths) const override;
 
  private:
   enum class Criterion { AtLeast, Above, NonZero };

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <string>
 
+#include "blocks/equal_widths.h"
 #include "framework/registry.h"
 
 namespace blocksim::blocks {
@@ -28,6 +29,10 @@ void MinMax::outputs(const Context& c) const {
     assert(u.size() == y.size() && "MinMax inputs must have equal widths");
     for (size_t i = 0; i < y.size(); ++i) y[i] = max_ ? std::max(y[i], u[i]) : std::min(y[i], u[i]);
   }
+}
+
+std::string MinMax::check_widths(std::span<const int> widths) const {
+  return equal_widths(inputs(), widths);
 }
 
 }  // namespace blocksim::blocks

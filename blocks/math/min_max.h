@@ -4,6 +4,8 @@
 // Parameters: function [-] ("min" or "max"), inputs [-] (N >= 2).
 #pragma once
 
+#include <span>
+#include <string>
 #include <vector>
 
 #include "framework/block.h"
@@ -15,6 +17,7 @@ class MinMax : public Block {
   static void declare_params(ParamSchema& s);
   explicit MinMax(const Params& p);
   void outputs(const Context& c) const override;
+  std::string check_widths(std::span<const int> widths) const override;
 
  private:
   bool max_;

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <string>
 
+#include "blocks/equal_widths.h"
 #include "framework/registry.h"
 
 namespace blocksim::blocks {
@@ -33,6 +34,10 @@ void Product::outputs(const Context& c) const {
     else
       for (size_t i = 0; i < y.size(); ++i) y[i] *= u[i];
   }
+}
+
+std::string Product::check_widths(std::span<const int> widths) const {
+  return equal_widths(inputs(), widths);
 }
 
 }  // namespace blocksim::blocks

@@ -4,6 +4,8 @@
 // Parameters: ops [-] (text of '*' and '/', one per input, e.g. "*/" = in1/in2).
 #pragma once
 
+#include <span>
+#include <string>
 #include <vector>
 
 #include "framework/block.h"
@@ -15,6 +17,7 @@ class Product : public Block {
   static void declare_params(ParamSchema& s);
   explicit Product(const Params& p);
   void outputs(const Context& c) const override;
+  std::string check_widths(std::span<const int> widths) const override;
 
  private:
   std::vector<bool> divide_;

@@ -4,6 +4,8 @@
 // Parameters: signs [-] (text of '+' and '-', one per input, e.g. "+-").
 #pragma once
 
+#include <span>
+#include <string>
 #include <vector>
 
 #include "framework/block.h"
@@ -15,6 +17,7 @@ class Sum : public Block {
   static void declare_params(ParamSchema& s);
   explicit Sum(const Params& p);
   void outputs(const Context& c) const override;
+  std::string check_widths(std::span<const int> widths) const override;
 
  private:
   std::vector<double> sign_;

@@ -1,5 +1,6 @@
 #include "blocks/discontinuities/switch.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "framework/testing/block_harness.h"
@@ -42,6 +43,13 @@ TEST(Switch, NonZero) {
 TEST(Switch, RejectsUnknownCriterion) {
   EXPECT_TRUE(test_support::rejects_param("Switch", {{"criterion", "u2<threshold"}}, "criterion",
                                           "one of u2>=threshold"));
+}
+
+TEST(Switch, ChecksThatInputWidthsAgree) {
+  testing::BlockHarness h("Switch", {});
+  EXPECT_EQ(h.block().check_widths(std::vector<int>{3, 1, 3}), "");
+  EXPECT_THAT(h.block().check_widths(std::vector<int>{3, 1, 2}),
+              ::testing::HasSubstr("'in1' has width 3 and 'in3' has width 2"));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "blocks/math/min_max.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "framework/testing/block_harness.h"
@@ -33,6 +34,13 @@ TEST(MinMax, RejectsBadParameters) {
   EXPECT_TRUE(test_support::rejects_param("MinMax", {{"function", "median"}}, "function",
                                           "one of min, max"));
   EXPECT_TRUE(test_support::rejects_param("MinMax", {{"inputs", "1"}}, "inputs", "> 1"));
+}
+
+TEST(MinMax, ChecksThatInputWidthsAgree) {
+  testing::BlockHarness h("MinMax", {{"inputs", "3"}});
+  EXPECT_EQ(h.block().check_widths(std::vector<int>{4, 4, 4}), "");
+  EXPECT_THAT(h.block().check_widths(std::vector<int>{4, 2, 4}),
+              ::testing::HasSubstr("'in1' has width 4 and 'in2' has width 2"));
 }
 
 }  // namespace

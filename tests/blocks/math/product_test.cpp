@@ -1,5 +1,6 @@
 #include "blocks/math/product.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "framework/testing/block_harness.h"
@@ -37,6 +38,13 @@ TEST(Product, DefaultMultipliesTwoInputs) {
 TEST(Product, RejectsOtherCharacters) {
   EXPECT_TRUE(
       test_support::rejects_param("Product", {{"ops", "*+"}}, "ops", "only the characters"));
+}
+
+TEST(Product, ChecksThatInputWidthsAgree) {
+  testing::BlockHarness h("Product", {{"ops", "*/"}});
+  EXPECT_EQ(h.block().check_widths(std::vector<int>{3, 3}), "");
+  EXPECT_THAT(h.block().check_widths(std::vector<int>{1, 3}),
+              ::testing::HasSubstr("'in1' has width 1 and 'in2' has width 3"));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "blocks/math/sum.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "framework/testing/block_harness.h"
@@ -45,6 +46,13 @@ TEST(Sum, RejectsOtherCharacters) {
   EXPECT_TRUE(
       test_support::rejects_param("Sum", {{"signs", "+*"}}, "signs", "only the characters"));
   EXPECT_TRUE(test_support::rejects_param("Sum", {{"signs", ""}}, "signs", "empty"));
+}
+
+TEST(Sum, ChecksThatInputWidthsAgree) {
+  testing::BlockHarness h("Sum", {{"signs", "+-+"}});
+  EXPECT_EQ(h.block().check_widths(std::vector<int>{2, 2, 2}), "");
+  EXPECT_THAT(h.block().check_widths(std::vector<int>{2, 2, 1}),
+              ::testing::HasSubstr("'in1' has width 2 and 'in3' has width 1"));
 }
 
 }  // namespace
