@@ -121,7 +121,7 @@ std::string loop_text(const Diagram& d, const FeedthroughGraph& g, const std::ve
 // depths of the graph (a Chamber's pressure comes from its state, its volume from
 // its input) is evaluated where each is needed; evaluations that nothing reads
 // before the block's next one are merged away.
-std::vector<int> evaluation_order(const Diagram& d, const FeedthroughGraph& g) {
+std::vector<int> evaluation_order(const FeedthroughGraph& g) {
   struct Eval {
     int block;
     std::vector<int> outputs;
@@ -156,10 +156,29 @@ std::vector<int> evaluation_order(const Diagram& d, const FeedthroughGraph& g) {
                               evals[j].outputs.end());
     }
   }
+  // Then the other way: a later evaluation whose outputs depend only on what is
+  // computed before the block's previous evaluation joins that one (a PID's u and
+  // u_unsat placed apart by the sort).
+  std::vector<std::vector<int>> preds(g.num_outputs());
+  for (int o = 0; o < g.num_outputs(); ++o)
+    for (int s : g.successors()[o]) preds[s].push_back(o);
+  for (size_t k = 0; k < evals.size(); ++k) {
+    if (removed[k]) continue;
+    int j = static_cast<int>(k) - 1;
+    while (j >= 0 && (removed[j] || evals[j].block != evals[k].block)) --j;
+    if (j < 0) continue;
+    bool ready = true;
+    for (int o : evals[k].outputs)
+      for (int p : preds[o]) ready &= eval_of_output[p] < j;
+    if (ready) {
+      removed[k] = true;
+      for (int o : evals[k].outputs) eval_of_output[o] = j;
+      evals[j].outputs.insert(evals[j].outputs.end(), evals[k].outputs.begin(), evals[k].outputs.end());
+    }
+  }
   std::vector<int> order;
   for (size_t j = 0; j < evals.size(); ++j)
     if (!removed[j]) order.push_back(evals[j].block);
-  (void)d;
   return order;
 }
 
@@ -236,7 +255,7 @@ std::unique_ptr<CompiledModel> compile(Diagram diagram) {
     x += block.num_states();
   }
 
-  m->output_order_ = evaluation_order(d, g);
+  m->output_order_ = evaluation_order(g);
   for (int b : m->output_order_) m->order_names_.push_back(blocks[b].path);
 
   for (const auto& l : d.logs()) {
@@ -244,7 +263,7 @@ std::unique_ptr<CompiledModel> compile(Diagram diagram) {
     for (int e = 0; e < w.out[o]; ++e) {
       m->log_columns_.push_back(w.out[o] == 1 ? l.column : l.column + "[" + std::to_string(e + 1) + "]");
       m->log_offsets_.push_back(m->out_offset_[o] + e);
-      m->log_units_.push_back(blocks[l.signal.block].block->outputs_decl()[l.signal.port].unit);
+      m->log_units_.push_back(!l.unit.empty() ? l.unit : blocks[l.signal.block].block->outputs_decl()[l.signal.port].unit);
     }
   }
   return m;

@@ -85,11 +85,11 @@ void Diagram::log(const std::string& signal, std::string column, SourceLocation 
   log(p, column.empty() ? signal : std::move(column), std::move(where));
 }
 
-void Diagram::log(PortRef p, std::string column, SourceLocation where) {
+void Diagram::log(PortRef p, std::string column, SourceLocation where, std::string unit) {
   for (const auto& l : logs_)
     if (l.column == column) throw InputError(where, "duplicate log column '" + column + "'");
   if (column == "time") throw InputError(where, "log column 'time' is reserved");
-  logs_.push_back({p, std::move(column), std::move(where)});
+  logs_.push_back({p, std::move(column), std::move(where), std::move(unit)});
 }
 
 std::string Diagram::output_name(PortRef p) const {

@@ -37,6 +37,7 @@ struct LogRequest {
   PortRef signal;  // an output
   std::string column;
   SourceLocation where;
+  std::string unit;  // overrides the port's declared unit when not empty
 };
 
 class Diagram {
@@ -60,7 +61,7 @@ class Diagram {
   void connect(const std::string& from, const std::string& to, SourceLocation where = {});
   // Logs an output under a CSV column name (default: the spec itself).
   void log(const std::string& signal, std::string column = "", SourceLocation where = {});
-  void log(PortRef signal, std::string column, SourceLocation where = {});
+  void log(PortRef signal, std::string column, SourceLocation where = {}, std::string unit = "");
 
   int find_block(const std::string& path) const;  // -1 if absent
   const std::vector<BlockInstance>& blocks() const { return blocks_; }

@@ -56,7 +56,16 @@ ParamValue parse_param_value(const ParamSpec& spec, const std::string& text,
           // Accept MATLAB-style brackets: "[1 2 1]" is not muparser, "[1, 2, 1]" is fine.
           auto l = inner.find_first_not_of(" \t\n");
           auto r = inner.find_last_not_of(" \t\n");
-          if (inner[l] == '[' && inner[r] == ']') inner = inner.substr(l + 1, r - l - 1);
+          if (inner[l] == '[' && inner[r] == ']') {
+            inner = inner.substr(l + 1, r - l - 1);
+            // MATLAB's "[1 3 2]": without commas, whitespace separates the elements.
+            if (inner.find(',') == std::string::npos) {
+              std::istringstream words(inner);
+              std::string word, joined;
+              while (words >> word) joined += (joined.empty() ? "" : ",") + word;
+              inner = joined;
+            }
+          }
           if (!blank(inner)) v.vector = evaluate_expressions(inner, lookup);
         }
         for (double x : v.vector) require_finite(spec, x, text);

@@ -272,12 +272,15 @@ class Loader {
         for (const auto& t : targets) wire(from, sink(level, t, where), where);
       } else if (tag == "outport" && c->Attribute("from")) {
         End from = source(level, c->Attribute("from"), where);
-        wire(from, virtual_end(level.path, "out", c->Attribute("name")), where);
+        End port = virtual_end(level.path, "out", c->Attribute("name"));
+        if (const char* unit = c->Attribute("unit")) port_units_[port.key] = unit;
+        wire(from, port, where);
       } else if (tag == "log") {
-        check_attributes(c, file, {"signal", "as"});
+        check_attributes(c, file, {"signal", "as", "unit"});
         std::string signal = required(c, file, "signal");
         std::string column = c->Attribute("as") ? c->Attribute("as") : signal;
-        pending_logs_.push_back({source(level, signal, where), level.prefix() + column, where});
+        pending_logs_.push_back({source(level, signal, where), level.prefix() + column, where,
+                                 c->Attribute("unit") ? c->Attribute("unit") : ""});
       }
     }
   }
@@ -424,9 +427,11 @@ class Loader {
     drivers_[to.key] = {from, where};
   }
 
-  // Follows subsystem ports back to the block output that drives them.
-  PortRef trace(End e, const SourceLocation& where) {
+  // Follows subsystem ports back to the block output that drives them; `unit` gets
+  // the unit declared on the outermost subsystem outport passed, if any.
+  PortRef trace(End e, const SourceLocation& where, std::string* unit = nullptr) {
     for (int depth = 0; e.is_virtual; ++depth) {
+      if (auto u = port_units_.find(e.key); unit && unit->empty() && u != port_units_.end()) *unit = u->second;
       auto it = drivers_.find(e.key);
       if (it == drivers_.end()) {
         bool is_input = e.key.find("#in.") != std::string::npos;
@@ -443,7 +448,11 @@ class Loader {
 
   void resolve_pending() {
     for (const auto& p : pending_) diagram_->connect(trace(p.from, p.where), p.to, p.where);
-    for (const auto& l : pending_logs_) diagram_->log(trace(l.signal, l.where), l.column, l.where);
+    for (const auto& l : pending_logs_) {
+      std::string unit = l.unit;
+      PortRef signal = trace(l.signal, l.where, &unit);
+      diagram_->log(signal, l.column, l.where, unit);
+    }
     if (pending_logs_.empty()) {
       // Nothing asked for: log every output, as a scope on every line would.
       const auto& blocks = diagram_->blocks();
@@ -530,6 +539,7 @@ class Loader {
     End signal;
     std::string column;
     SourceLocation where;
+    std::string unit;
   };
 
   Diagram* diagram_ = nullptr;
@@ -543,6 +553,7 @@ class Loader {
   std::list<std::unique_ptr<ParameterScope>> scopes_;
   std::map<std::string, std::pair<End, SourceLocation>> drivers_;
   std::map<std::string, SourceLocation> instance_where_;
+  std::map<std::string, std::string> port_units_;  // subsystem outport key -> declared unit
   std::vector<PendingWire> pending_;
   std::vector<PendingLog> pending_logs_;
 };

@@ -1,0 +1,38 @@
+<?xml version="1.0"?>
+<!-- MODEL.md E3, classical PID tracking x_ref = x_mid + amp sin(2 pi f t); set f (Hz) and amp (m) with --set. -->
+<diagram name="tracking_pid" version="1">
+  <parameters>
+    <param name="ML" value="2.5" unit="kg" doc="load mass (2.5, 5 or 8 in the paper)"/>
+    <param name="Kp" value="126.82" unit="V/m" doc="position PID proportional gain (Table 1)"/>
+    <param name="Ki" value="99.24" unit="V/(m s)" doc="position PID integral gain (Table 1)"/>
+    <param name="Kd" value="16.98" unit="V s/m" doc="position PID derivative gain (Table 1)"/>
+    <param name="f" value="0.5" unit="Hz" doc="reference frequency (0.2, 0.5 or 1)"/>
+    <param name="amp" value="0.1" unit="m" doc="reference amplitude"/>
+    <param name="x_mid" value="0.25" unit="m" doc="reference centre (mid-stroke)"/>
+  </parameters>
+  <include file="lib/pneumatic_actuator.xml"/>
+  <include file="lib/controllers.xml"/>
+  <block type="Sine" name="ref_source" amplitude="amp" frequency="f" bias="x_mid"/>
+  <block type="Gain" name="ref" K="1"/>
+  <connect from="ref_source.y" to="ref"/>
+  <block type="Terminator" name="dref"/>
+  <connect from="ref_source.dy" to="dref"/>
+  <subsystem type="PidPositionController" name="ctrl" Kp="Kp" Ki="Ki" Kd="Kd"/>
+  <subsystem type="PneumaticActuator" name="plant" ML="ML"/>
+  <connect from="ref" to="ctrl.ref"/>
+  <connect from="plant.x" to="ctrl.x"/>
+  <connect from="ctrl.u" to="plant.u"/>
+
+  <log signal="plant.X" as="X" unit="m"/>
+  <log signal="ctrl.u" as="u" unit="V"/>
+  <log signal="plant.x" as="x" unit="m"/>
+  <log signal="plant.v" as="v" unit="m/s"/>
+  <log signal="plant.PA" as="PA" unit="Pa"/>
+  <log signal="plant.PB" as="PB" unit="Pa"/>
+  <log signal="plant.mA" as="mA" unit="kg/s"/>
+  <log signal="plant.mB" as="mB" unit="kg/s"/>
+  <log signal="plant.Ff" as="Ff" unit="N"/>
+  <log signal="ref" as="x_ref" unit="m"/>
+  <log signal="ctrl.e" as="e" unit="m"/>
+  <simulation t_end="10" solver="cvode-bdf" rtol="1e-6" output_interval="1e-3"/>
+</diagram>
