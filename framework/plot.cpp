@@ -14,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 #include <locale>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -134,12 +135,31 @@ bool has_png_signature(const fs::path& p) {
                     [](unsigned char a, char b) { return a == static_cast<unsigned char>(b); });
 }
 
-void validate(const PlotSpec& spec, const std::vector<std::string>& header) {
-  if (header.empty() || header.front() != "time") {
-    throw std::invalid_argument("plot: " + spec.csv.string() +
-                                ": first column must be 'time', got '" +
-                                (header.empty() ? std::string() : header.front()) + "'");
-  }
+using Headers = std::map<fs::path, std::vector<std::string>>;
+
+const fs::path& series_csv(const PlotSpec& spec, const PlotSeries& s) {
+  return s.csv.empty() ? spec.csv : s.csv;
+}
+
+// The header of every CSV the spec reads, each checked to start with `time`.
+Headers read_headers(const PlotSpec& spec) {
+  Headers headers;
+  auto add = [&](const fs::path& csv) {
+    if (headers.count(csv)) return;
+    std::vector<std::string> header = read_csv_header(csv);
+    if (header.empty() || header.front() != "time") {
+      throw std::invalid_argument("plot: " + csv.string() + ": first column must be 'time', got '" +
+                                  (header.empty() ? std::string() : header.front()) + "'");
+    }
+    headers[csv] = std::move(header);
+  };
+  add(spec.csv);
+  for (const PlotPanel& panel : spec.panels)
+    for (const PlotSeries& s : panel.series) add(series_csv(spec, s));
+  return headers;
+}
+
+void validate(const PlotSpec& spec, const Headers& headers) {
   if (spec.panels.empty()) throw std::invalid_argument("plot: no panels to draw");
   if (spec.width <= 0 || spec.panel_height <= 0) {
     throw std::invalid_argument("plot: width and panel_height must be positive");
@@ -150,11 +170,12 @@ void validate(const PlotSpec& spec, const std::vector<std::string>& header) {
       throw std::invalid_argument("plot: panel " + std::to_string(p + 1) + " has no signals");
     }
     for (const PlotSeries& s : panel.series) {
+      const auto& header = headers.at(series_csv(spec, s));
       if (std::find(header.begin(), header.end(), s.column) == header.end()) {
         std::string known;
         for (std::size_t i = 1; i < header.size(); ++i) known += (i > 1 ? ", " : "") + header[i];
         throw std::invalid_argument("plot: unknown column '" + s.column + "' in " +
-                                    spec.csv.string() + " (columns: " + known + ")");
+                                    series_csv(spec, s).string() + " (columns: " + known + ")");
       }
     }
     if (panel.x_range) {
@@ -168,12 +189,11 @@ void validate(const PlotSpec& spec, const std::vector<std::string>& header) {
   }
 }
 
-std::string make_script(const PlotSpec& spec, const std::vector<std::string>& header,
-                        const fs::path& png_tmp) {
-  const auto column_index = [&](const std::string& name) {
-    return std::find(header.begin(), header.end(), name) - header.begin() + 1;  // gnuplot is 1-based
+std::string make_script(const PlotSpec& spec, const Headers& headers, const fs::path& png_tmp) {
+  const auto column_index = [&](const PlotSeries& s) {
+    const auto& header = headers.at(series_csv(spec, s));
+    return std::find(header.begin(), header.end(), s.column) - header.begin() + 1;  // gnuplot is 1-based
   };
-  const std::string csv = quote(fs::absolute(spec.csv).string(), "CSV path");
   const int height = spec.panel_height * static_cast<int>(spec.panels.size()) + 40;
   std::ostringstream gp;
   gp.imbue(std::locale::classic());
@@ -200,7 +220,9 @@ std::string make_script(const PlotSpec& spec, const std::vector<std::string>& he
     gp << "plot ";
     for (std::size_t i = 0; i < panel.series.size(); ++i) {
       const PlotSeries& s = panel.series[i];
-      gp << (i == 0 ? csv : std::string("''")) << " using 1:" << column_index(s.column)
+      const bool same_file = i > 0 && series_csv(spec, s) == series_csv(spec, panel.series[i - 1]);
+      gp << (same_file ? std::string("''") : quote(fs::absolute(series_csv(spec, s)).string(), "CSV path"))
+         << " using 1:" << column_index(s)
          << " with lines linewidth 1.5 title "
          << quote(s.label.empty() ? s.column : s.label, "legend label")
          << (i + 1 < panel.series.size() ? ", \\\n     " : "\n");
@@ -258,14 +280,14 @@ std::vector<std::string> read_csv_header(const fs::path& csv_path) {
 }
 
 void plot_csv(const PlotSpec& spec) {
-  const std::vector<std::string> header = read_csv_header(spec.csv);
-  validate(spec, header);
+  const Headers headers = read_headers(spec);
+  validate(spec, headers);
 
   // Same directory as the target, so the final rename cannot cross file systems.
   RemoveOnExit png_tmp(temporary_sibling(spec.png));
   TempFile script(fs::temp_directory_path() / "blocksim-plot-XXXXXX.gp", 3);
   {
-    const std::string text = make_script(spec, header, png_tmp.path());
+    const std::string text = make_script(spec, headers, png_tmp.path());
     std::ofstream out(script.path());
     out << text;
     if (!out.flush()) throw std::runtime_error("plot: cannot write " + script.path().string());
@@ -314,7 +336,7 @@ PlotSpec default_plot(const fs::path& csv_path, const fs::path& png_path,
       it = panel_units.end() - 1;
     }
     const auto p = static_cast<std::size_t>(it - panel_units.begin());
-    spec.panels[p].series.push_back({columns[i], columns[i]});
+    spec.panels[p].series.push_back({columns[i], columns[i], {}});
     panel_names[p].push_back(columns[i]);
   }
   if (spec.panels.empty()) throw std::invalid_argument("plot: no signals to plot");

@@ -16,10 +16,12 @@
 
 namespace blocksim {
 
-// One curve: a CSV column and its legend text (the column name when empty).
+// One curve: a CSV column and its legend text (the column name when empty), from
+// the spec's CSV or, to compare runs in one panel, from a CSV of its own.
 struct PlotSeries {
   std::string column;
   std::string label;
+  std::filesystem::path csv;  // empty: PlotSpec::csv
 };
 
 // One stacked panel: its curves share the y axis.
