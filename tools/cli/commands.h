@@ -13,5 +13,6 @@ using Action = std::function<int()>;
 Action add_run_command(CLI::App& app);
 Action add_check_command(CLI::App& app);
 Action add_blocks_command(CLI::App& app);
+Action add_reproduce_paper_command(CLI::App& app);
 
 }  // namespace blocksim::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   add(blocksim::cli::add_run_command);
   add(blocksim::cli::add_check_command);
   add(blocksim::cli::add_blocks_command);
+  add(blocksim::cli::add_reproduce_paper_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
