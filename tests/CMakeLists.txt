@@ -9,7 +9,7 @@ foreach(area framework blocks models diagrams tools)
     target_compile_definitions(${area}_tests PRIVATE
       BLOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BLOCKSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
     if(area STREQUAL "tools")
-      target_link_libraries(${area}_tests PRIVATE blocksim::baseline)
+      target_link_libraries(${area}_tests PRIVATE blocksim::baseline blocksim::paper)
     endif()
     gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
   endif()
