@@ -1,6 +1,7 @@
 #include "tools/cli/run_support.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
@@ -131,7 +132,13 @@ void print_summary(std::ostream& out, const RunOutcome& o, const std::string& cs
         << " vs " << metrics["reference"].get<std::string>() << "):";
     for (const auto& [k, v] : metrics.items()) {
       if (k == "kind" || k == "signal" || k == "reference") continue;
-      out << " " << k << "=" << (v.is_null() ? std::string("n/a") : v.dump());
+      std::string text = "n/a";
+      if (v.is_number()) {
+        char buffer[32];
+        std::snprintf(buffer, sizeof buffer, "%.4g", v.get<double>());
+        text = buffer;
+      }
+      out << " " << k << "=" << text;
     }
     out << "\n";
   }
