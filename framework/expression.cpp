@@ -27,7 +27,9 @@ void prepare(mu::Parser& p, Storage& storage, const std::string& text) {
 }
 
 std::string describe(const mu::Parser::exception_type& e) {
-  return "cannot evaluate '" + e.GetExpr() + "': " + e.GetMsg();
+  std::string expr = e.GetExpr();  // muparser appends a blank to the text it was given
+  while (!expr.empty() && expr.back() == ' ') expr.pop_back();
+  return "cannot evaluate '" + expr + "': " + e.GetMsg();
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ void ParameterScope::override_value(const std::string& name, std::string text) {
   Entry& e = entries_.at(name);
   e.text = std::move(text);
   e.eval_scope = nullptr;
+  e.from_set = true;
   cache_.clear();
 }
 
@@ -45,12 +46,14 @@ double ParameterScope::value_of(const std::string& name) const {
     v = evaluate_expression(e.text, scope->lookup_function());
   } catch (const ParamError& err) {
     evaluating_.clear();
-    throw InputError(e.where, "parameter '" + name + "' in " + label_ + ": " + err.what());
+    throw InputError(e.where, "parameter '" + name + "' in " + label_ + (e.from_set ? " (set by --set)" : "") +
+                                  ": " + err.what());
   }
   evaluating_.pop_back();
   if (!std::isfinite(v)) {
     std::ostringstream s;
-    s << "parameter '" << name << "' in " << label_ << " is not finite: '" << e.text
+    s << "parameter '" << name << "' in " << label_ << (e.from_set ? " (set by --set)" : "")
+      << " is not finite: '" << e.text
       << "' evaluates to " << v;
     throw InputError(e.where, s.str());
   }

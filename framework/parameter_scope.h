@@ -42,6 +42,7 @@ class ParameterScope {
     std::string unit;
     SourceLocation where;
     const ParameterScope* eval_scope = nullptr;
+    bool from_set = false;  // text given by --set: errors say so (the line is the <param>'s)
   };
   // Names in definition order with their values (evaluates them all).
   std::vector<std::pair<Entry, double>> evaluated() const;

@@ -1,7 +1,11 @@
 // Classical fourth-order Runge-Kutta with a fixed step. Each advance splits the
 // interval to the next output time into equal steps no longer than `fixed_step`,
-// so output and stop times are hit exactly.
+// so output and stop times are hit exactly. A step that ends on a stop time (a
+// source's edge) evaluates its last stage just before it, as CVODE does: the
+// segment sees the left limit, the next one starts from the right limit.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "framework/error.h"
@@ -25,7 +29,8 @@ class Rk4Solver : public Solver {
     started_ = true;
   }
 
-  void advance(double t_out, double, double* x) override {
+  void advance(double t_out, double t_stop, double* x) override {
+    t_left_ = std::nextafter(t_stop, -std::numeric_limits<double>::infinity());
     double span = t_out - t_;
     if (span > 0) {
       long steps = static_cast<long>(std::ceil(span / h_max_ - 1e-9));
@@ -42,7 +47,8 @@ class Rk4Solver : public Solver {
  private:
   void eval(double t, const std::vector<double>& x, std::vector<double>& k) {
     ++stats_.rhs_evals;
-    if (problem_.rhs(t, x.data(), k.data()) != 0) {
+    // t + h may also round past the stop: either way the edge is not crossed here.
+    if (problem_.rhs(std::min(t, t_left_), x.data(), k.data()) != 0) {
       std::ostringstream s;
       s << "rk4: the right-hand side failed at t = " << t;
       throw SolverError(t, s.str());
@@ -65,6 +71,7 @@ class Rk4Solver : public Solver {
   double h_max_;
   int n_;
   double t_ = 0;
+  double t_left_ = 0;  // largest time this segment may evaluate: just before its stop
   bool started_ = false;
   std::vector<double> x_, k1_, k2_, k3_, k4_, tmp_;
   SolverStats stats_;

@@ -137,8 +137,14 @@ SimulationResult simulate(CompiledModel& model, const SimulationOptions& o) {
       progress.update(t_out);
     }
   } catch (const SolverError& e) {
-    r.failure = model.non_finite() ? non_finite_message(*model.non_finite()) + " (" + e.what() + ")"
-                                   : std::string(e.what());
+    // A non-finite value the solver tripped over explains its failure; one found while
+    // recording already is the whole message.
+    std::string why = e.what();
+    if (model.non_finite()) {
+      std::string nf = non_finite_message(*model.non_finite());
+      why = why == nf ? nf : nf + " (" + why + ")";
+    }
+    r.failure = why;
     r.failure_time = e.time();
   }
   r.stats = solver->stats();

@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <list>
 #include <map>
@@ -96,7 +97,10 @@ class Loader {
     LoadedDiagram out{Diagram(name), {}, {}, file};
     diagram_ = &out.diagram;
     loaded_files_.insert(fs::weakly_canonical(file).string());
+    // On the stack too, so a library that includes the diagram back is a cycle.
+    include_stack_.push_back(fs::weakly_canonical(file).string());
     collect_definitions(root, file);
+    include_stack_.pop_back();
 
     auto& scope = new_scope("diagram '" + name + "'", nullptr);
     define_parameters(root, file, scope, nullptr, nullptr, "");
@@ -107,8 +111,8 @@ class Loader {
     resolve_pending();
     for (const auto& [path, params] : overrides_) {
       if (used_override_paths_.count(path)) continue;
-      throw InputError("--set " + path + "/" + params.begin()->first +
-                       ": no subsystem instance '" + path + "' in " + file);
+      throw InputError({file, 0}, "--set " + path + "/" + params.begin()->first +
+                                      ": no subsystem instance '" + path + "'");
     }
 
     for (const auto& [entry, value] : scope.evaluated())
@@ -135,9 +139,10 @@ class Loader {
 
   void include(const fs::path& path, const SourceLocation& where) {
     std::string canonical = fs::weakly_canonical(path).string();
-    if (std::find(include_stack_.begin(), include_stack_.end(), canonical) != include_stack_.end()) {
+    if (auto first = std::find(include_stack_.begin(), include_stack_.end(), canonical);
+        first != include_stack_.end()) {
       std::string chain;
-      for (const auto& f : include_stack_) chain += f + " -> ";
+      for (auto f = first; f != include_stack_.end(); ++f) chain += *f + " -> ";
       throw InputError(where, "include cycle: " + chain + canonical);
     }
     if (!loaded_files_.insert(canonical).second) return;  // included already: once is enough
@@ -235,8 +240,8 @@ class Loader {
       if (!scope.defines(name)) {
         std::string list;
         for (const auto& [e, v] : scope.evaluated()) list += (list.empty() ? "" : ", ") + e.name;
-        throw InputError("--set " + (path.empty() ? "" : path + "/") + name + ": " + scope.label() + " in " + file +
-                         " has no parameter '" + name + "' (parameters: " + (list.empty() ? "none" : list) + ")");
+        throw InputError({file, 0}, "--set " + (path.empty() ? "" : path + "/") + name + ": " + scope.label() +
+                                        " has no parameter '" + name + "' (parameters: " + (list.empty() ? "none" : list) + ")");
       }
       scope.override_value(name, value);
     }
@@ -524,9 +529,20 @@ class Loader {
     if (!fs::exists(file)) throw InputError(where, "cannot open '" + file + "': no such file");
     if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) throw_parse_error(doc, file);
   }
+  // tinyxml2 says "Error=XML_ERROR_MISMATCHED_ELEMENT ErrorID=14 (0xe) Line number=2:
+  // XMLElement name=block"; the location already has the line, so keep
+  // "mismatched element (XMLElement name=block)".
   static void throw_parse_error(const XMLDocument& doc, const std::string& file) {
-    std::string msg = doc.ErrorStr() ? doc.ErrorStr() : "malformed XML";
-    throw InputError({file, doc.ErrorLineNum()}, "malformed XML: " + msg);
+    std::string what = doc.ErrorName() ? doc.ErrorName() : "XML_ERROR";
+    if (what.rfind("XML_ERROR_", 0) == 0) what = what.substr(10);
+    else if (what.rfind("XML_", 0) == 0) what = what.substr(4);
+    for (char& c : what) c = c == '_' ? ' ' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    std::string full = doc.ErrorStr() ? doc.ErrorStr() : "";
+    if (auto at = full.find("Line number="); at != std::string::npos) {
+      if (auto colon = full.find(": ", at); colon != std::string::npos && colon + 2 < full.size())
+        what += " (" + full.substr(colon + 2) + ")";
+    }
+    throw InputError({file, doc.ErrorLineNum()}, "malformed XML: " + what);
   }
 
  private:
