@@ -4,6 +4,10 @@
 // and a friction bristle deflection in m are both controlled to the same relative
 // precision. Output values come from CVODE's interpolant (CV_NORMAL), steps are
 // never shortened to hit output times; stop times end each smooth segment.
+// CVODE's last step before a stop time lands on it to within rounding (often
+// exactly on it, sometimes an ulp past), so the right-hand side is handed at most
+// the largest time below the stop: a segment sees its sources' left limits, never
+// the value after the edge it ends on (the next segment starts from the right one).
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
 #include <sundials/sundials_nonlinearsolver.h>
@@ -11,7 +15,9 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "framework/error.h"
@@ -54,6 +60,7 @@ class CvodeSolver : public Solver {
 
   void advance(double t_out, double t_stop, double* x) override {
     check(CVodeSetStopTime(mem_.get(), t_stop), "CVodeSetStopTime", t_);
+    t_left_ = std::nextafter(t_stop, -std::numeric_limits<double>::infinity());
     double t_reached = t_;
     int flag = CVode(mem_.get(), t_out, y_.get(), &t_reached, CV_NORMAL);
     if (flag < 0) fail(flag, t_reached);
@@ -72,7 +79,8 @@ class CvodeSolver : public Solver {
  private:
   static int rhs(double t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<CvodeSolver*>(user);
-    return self->problem_.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    return self->problem_.rhs(std::min(t, self->t_left_), N_VGetArrayPointer(y),
+                              N_VGetArrayPointer(ydot));
   }
 
   // SUNDIALS would print to stderr; keep the text for the exception instead.
@@ -163,6 +171,7 @@ class CvodeSolver : public Solver {
   int n_;
   bool bdf_ = true;
   double t_ = 0;
+  double t_left_ = std::numeric_limits<double>::infinity();  // see the file comment
   sundials::Context ctx_;
   ss::Vector y_, atol_, scratch_;
   ss::Matrix matrix_;

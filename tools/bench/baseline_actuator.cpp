@@ -345,8 +345,12 @@ BaselineResult run_baseline(const BaselineConfig& config) {
     yv[kI] = 0.0;
     yv[kF] = config.gains.Kd * (config.x_ref(0.0) - s0.x);
   }
-  // Per-state absolute tolerance = rtol * nominal magnitude.
-  const std::array<double, 7> nominal{0.1, 0.1, 1e5, 1e5, 1e-5, 1.0, 1.0};
+  // Per-state absolute tolerance = rtol * nominal magnitude. The nominals are the
+  // ones the blocks declare (Piston, Chamber, LuGreFriction, PID), so that a diagram
+  // and this baseline solve the same problem to the same tolerances: the PID's
+  // filter state F follows Kd*e with errors of order 0.1 m, hence 0.1*Kd (floored).
+  const std::array<double, 7> nominal{
+      0.1, 0.1, 1e5, 1e5, 1e-5, 1.0, std::max(std::abs(config.gains.Kd) * 0.1, 1e-3)};
   double* av = N_VGetArrayPointer(atol.get());
   for (int i = 0; i < n; ++i) av[i] = config.rtol * nominal[static_cast<std::size_t>(i)];
 
