@@ -1,5 +1,6 @@
 // blocksim check DIAGRAM.xml: validate and show what the engine will execute.
 #include <iostream>
+#include <sstream>
 
 #include "framework/compiled_model.h"
 #include "framework/error.h"
@@ -32,9 +33,13 @@ int check(const CheckArgs& a) {
   }
   auto model = compile(std::move(loaded.diagram));  // throws for loops and other errors
   std::cout << "parameters:\n";
-  for (const auto& p : loaded.parameters)
-    std::cout << "  " << p.name << " = " << p.value << (p.unit.empty() ? "" : " [" + p.unit + "]")
-              << (p.text != std::to_string(p.value) ? "   (" + p.text + ")" : "") << "\n";
+  for (const auto& p : loaded.parameters) {
+    std::ostringstream value;
+    value << p.value;
+    // The expression only when it says more than the value ("pi*d^2/4", not "2").
+    std::cout << "  " << p.name << " = " << value.str() << (p.unit.empty() ? "" : " [" + p.unit + "]")
+              << (p.text != value.str() ? "   (" + p.text + ")" : "") << "\n";
+  }
   std::cout << "execution order:\n";
   int i = 0;
   for (const auto& name : model->execution_order()) std::cout << "  " << ++i << ". " << name << "\n";
