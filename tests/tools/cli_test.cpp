@@ -200,6 +200,27 @@ TEST_F(Cli, JsonSummaryHasParametersSolverStatsAndWallTimes) {
   EXPECT_EQ(files(), (std::vector<std::string>{"lag.csv", "lag.json"}));
 }
 
+TEST_F(Cli, StepMetricsInTheJsonMatchTheLagByHand) {
+  // K = 1: y = 1 - e^-(t - 0.5)/tau after the step at 0.5, tau = 0.5. Rise 10 -> 90 %:
+  // tau ln 9; 2 % settling, from t = 0: 0.5 + tau ln 50; no overshoot.
+  Result r = run({"run", kLag, "--set", "K=1", "--metrics", "step", "--signal", "y", "--ref", "u", "--out",
+                  path("m.csv").string(), "--json", path("m.json").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("metrics (step, y vs u):"));
+  nlohmann::json m = nlohmann::json::parse(read_file(path("m.json")))["metrics"];
+  EXPECT_EQ(m["kind"], "step");
+  EXPECT_NEAR(m["rise_time_s"].get<double>(), 0.5 * std::log(9.0), 2e-3);  // 10 ms grid, linear interpolation
+  EXPECT_NEAR(m["settling_time_s"].get<double>(), 0.5 + 0.5 * std::log(50.0), 2e-3);
+  EXPECT_NEAR(m["overshoot_percent"].get<double>(), 0.0, 1e-6);
+}
+
+TEST_F(Cli, MetricsOfAnAbsentColumnExit2AndWriteNothing) {
+  Result r = run({"run", kLag, "--metrics", "step", "--out", path("m.csv").string(), "--json", path("m.json").string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "error: --metrics step needs a logged column 'x' (columns: time, u, y)\n");
+  EXPECT_TRUE(files().empty());
+}
+
 TEST_F(Cli, UnknownSetNameExits2AndWritesNothing) {
   Result r = run({"run", kLag, "--set", "Kp=1", "--out", path("x.csv").string(), "--json", path("x.json").string()});
   EXPECT_EQ(r.code, 2);

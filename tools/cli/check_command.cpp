@@ -60,7 +60,7 @@ Action add_check_command(CLI::App& app) {
   auto args = std::make_shared<CheckArgs>();
   CLI::App* sub = app.add_subcommand("check", "validate a diagram; print execution order, states and loops");
   sub->add_option("diagram", args->diagram, "diagram XML file")->required()->check(CLI::ExistingFile);
-  sub->add_option("--set", args->sets, "override a parameter: NAME=VALUE (repeatable)");
+  sub->add_option("--set", args->sets, "override a parameter: NAME=VALUE or SUBSYSTEM/NAME=VALUE (repeatable)");
   return [args]() { return check(*args); };
 }
 

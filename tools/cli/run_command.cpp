@@ -42,11 +42,12 @@ int run(const RunArgs& a) {
   RunOutcome outcome = run_diagram(request);
   const SimulationResult& r = outcome.result;
   std::string csv = a.out.empty() ? default_output_path(a.diagram, ".csv") : a.out;
-  write_csv(csv, r);
-
+  // Metrics first: a --signal or --ref that names no column is bad input (exit 2),
+  // and bad input writes no file.
   nlohmann::json metrics_json;
   if (!a.metrics.empty() && !r.failure)
     metrics_json = compute_metrics(r, a.metrics, a.metric_signal, a.metric_ref);
+  write_csv(csv, r);
   if (!a.json.empty()) {
     nlohmann::json summary = summary_json(outcome);
     if (!metrics_json.is_null()) summary["metrics"] = metrics_json;
