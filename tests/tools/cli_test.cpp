@@ -221,6 +221,35 @@ TEST_F(Cli, MetricsOfAnAbsentColumnExit2AndWriteNothing) {
   EXPECT_TRUE(files().empty());
 }
 
+// The examples of diagrams/README.md run as the guide says.
+TEST_F(Cli, EveryExampleDiagramChecksAndRuns) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(BLOCKSIM_SOURCE_DIR "/diagrams/examples")) {
+    if (e.path().extension() != ".xml") continue;
+    ++n;
+    Result c = run({"check", e.path().string()});
+    EXPECT_EQ(c.code, 0) << e.path() << c.err;
+    Result r = run({"run", e.path().string(), "--out", path("ex.csv").string(), "-q"});
+    EXPECT_EQ(r.code, 0) << e.path() << r.err;
+  }
+  EXPECT_GE(n, 2);
+}
+
+TEST_F(Cli, PiLoopExampleIsTheFirstOrderLoopItSaysItIs) {
+  // Kp/Ki = tau cancels the plant pole: x = 1 - e^-(wc (t - 0.5)), wc = 4 rad/s.
+  Result r = run({"run", BLOCKSIM_SOURCE_DIR "/diagrams/examples/pi_loop.xml", "--metrics", "step", "--out",
+                  path("pi.csv").string(), "--json", path("pi.json").string(), "-q"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  Csv csv = read_csv(path("pi.csv"));
+  std::vector<double> t = csv.column("time"), x = csv.column("x");
+  for (size_t i = 0; i < t.size(); ++i)
+    EXPECT_NEAR(x[i], t[i] < 0.5 ? 0.0 : 1 - std::exp(-4 * (t[i] - 0.5)), 2e-5) << t[i];
+  nlohmann::json m = nlohmann::json::parse(read_file(path("pi.json")))["metrics"];
+  EXPECT_NEAR(m["rise_time_s"].get<double>(), std::log(9.0) / 4, 2e-3);
+  EXPECT_NEAR(m["settling_time_s"].get<double>(), 0.5 + std::log(50.0) / 4, 2e-3);
+  EXPECT_NEAR(m["overshoot_percent"].get<double>(), 0.0, 1e-6);
+}
+
 TEST_F(Cli, UnknownSetNameExits2AndWritesNothing) {
   Result r = run({"run", kLag, "--set", "Kp=1", "--out", path("x.csv").string(), "--json", path("x.json").string()});
   EXPECT_EQ(r.code, 2);
@@ -321,8 +350,7 @@ TEST_F(Cli, CheckPrintsOrderStatesAndParameters) {
   EXPECT_THAT(r.out, ::testing::EndsWith("ok\n"));
 }
 
-TEST_F(Cli, CheckReportsALoopAndExits2) {
-  fs::path f = write("loop.xml", R"xml(<diagram>
+const char* kLoopDiagram = R"xml(<diagram>
   <block type="Constant" name="c"/>
   <block type="Sum" name="s" signs="+-"/>
   <block type="Gain" name="g1"/>
@@ -331,13 +359,66 @@ TEST_F(Cli, CheckReportsALoopAndExits2) {
   <connect from="s" to="g1"/>
   <connect from="g1" to="g2"/>
   <connect from="g2" to="s.in2"/>
+  <log signal="s" as="s"/>
+  <simulation t_end="1" output_interval="0.5"/>
+</diagram>
+)xml";
+
+TEST_F(Cli, CheckReportsALoopItsTearingAndTheSolver) {
+  fs::path f = write("loop.xml", kLoopDiagram);
+  Result r = run({"check", f.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("algebraic loops: 1 (solved with IDA)\n"));
+  EXPECT_THAT(r.out, ContainsRegex("  loop 1: (s|g1|g2)\\.y, (s|g1|g2)\\.y, (s|g1|g2)\\.y\n"
+                                   "    tearing: (s|g1|g2)\\.y \\(1 unknown\\)\n"
+                                   "    solver: ida\n"));
+  EXPECT_THAT(r.out, HasSubstr("\nsolver: ida, rtol 1e-06"));
+  EXPECT_THAT(r.out, ::testing::EndsWith("ok\n"));
+}
+
+TEST_F(Cli, RunSolvesALoopWithIda) {
+  // s = 1 - s: 0.5 at every row.
+  fs::path f = write("loop.xml", kLoopDiagram);
+  Result r = run({"run", f.string(), "--out", path("loop.csv").string(), "--json", path("loop.json").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  Csv csv = read_csv(path("loop.csv"));
+  ASSERT_EQ(csv.rows.size(), 3u);
+  for (double v : csv.column("s")) EXPECT_NEAR(v, 0.5, 1e-12);
+  nlohmann::json j = nlohmann::json::parse(read_file(path("loop.json")));
+  EXPECT_EQ(j["solver"]["name"], "ida");
+}
+
+TEST_F(Cli, OdeSolverOnALoopExits2NamingIt) {
+  fs::path f = write("loop.xml", kLoopDiagram);
+  std::string rk4 = kLoopDiagram;
+  rk4.replace(rk4.find("<simulation"), 11, "<simulation solver=\"rk4\"");
+  fs::path g = write("loop_rk4.xml", rk4);
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"run", f.string(), "--solver", "cvode-bdf", "--out", path("loop.csv").string()},
+           {"check", g.string()}}) {
+    Result r = run(args);
+    EXPECT_EQ(r.code, 2) << args[0];
+    EXPECT_THAT(r.err, ContainsRegex("loop(_rk4)?\\.xml:[345]: error: algebraic loop through ")) << args[0];
+    EXPECT_THAT(r.err, HasSubstr("cannot solve algebraic loops; use ida")) << args[0];
+  }
+  EXPECT_FALSE(fs::exists(path("loop.csv")));
+}
+
+TEST_F(Cli, SingularLoopExits3NamingItsPortsAndTheTime) {
+  // s = 1 + s has no solution.
+  fs::path f = write("singular.xml", R"xml(<diagram>
+  <block type="Constant" name="c"/>
+  <block type="Sum" name="s" signs="++"/>
+  <connect from="c" to="s.in1"/>
+  <connect from="s" to="s.in2"/>
+  <log signal="s" as="s"/>
+  <simulation t_end="1" output_interval="0.1"/>
 </diagram>
 )xml");
-  Result r = run({"check", f.string()});
-  EXPECT_EQ(r.code, 2);
-  EXPECT_THAT(r.out, HasSubstr("algebraic loops: 1\n"));
-  EXPECT_THAT(r.out, ContainsRegex("  (s|g1|g2)\\.y (s|g1|g2)\\.y (s|g1|g2)\\.y\n"));
-  EXPECT_THAT(r.err, ContainsRegex("^" + f.string() + ":[345]: error: algebraic loop through "));
+  Result r = run({"run", f.string(), "--out", path("s.csv").string()});
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_THAT(r.err, ContainsRegex("error: solver failed at t = 0: IDACalcIC failed at t = 0: "));
+  EXPECT_THAT(r.err, HasSubstr("algebraic loop through s.y (tearing s.y)"));
 }
 
 TEST_F(Cli, BlocksListsEveryTypeWithPortsAndParameters) {
