@@ -10,6 +10,8 @@ foreach(area framework blocks models diagrams tools)
       BLOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BLOCKSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
     if(area STREQUAL "tools")
       target_link_libraries(${area}_tests PRIVATE blocksim::baseline blocksim::paper)
+      # cli_test runs the `blocksim` command itself.
+      add_dependencies(${area}_tests blocksim)
     endif()
     gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
   endif()

@@ -69,6 +69,7 @@ Csv read_csv(const fs::path& p) {
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
+    ASSERT_TRUE(fs::exists(kBinary)) << kBinary << " is missing: build the blocksim target";
     std::string pattern = (fs::temp_directory_path() / "blocksim_cli_XXXXXX").string();
     dir_ = ::mkdtemp(pattern.data());
   }
