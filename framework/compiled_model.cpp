@@ -1,7 +1,9 @@
 #include "framework/compiled_model.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace blocksim {
 
@@ -28,7 +30,25 @@ std::vector<double> CompiledModel::initial_states(double t0) {
   return x;
 }
 
+namespace {
+
+// True when every value is finite: a double is inf or NaN exactly when its exponent
+// bits are all ones, and then adding one unit of the exponent's lowest bit carries
+// into the sign bit. Integer operations only, no compare and no early exit, so the
+// compiler vectorises it: it runs on every right-hand side and almost never finds
+// anything (the slow loops below then say where).
+bool all_finite(const double* v, size_t n) {
+  constexpr std::uint64_t exponent = 0x7ff0000000000000ULL;
+  constexpr std::uint64_t exponent_lsb = 0x0010000000000000ULL;
+  std::uint64_t carry = 0;
+  for (size_t i = 0; i < n; ++i) carry |= (std::bit_cast<std::uint64_t>(v[i]) & exponent) + exponent_lsb;
+  return (carry >> 63) == 0;
+}
+
+}  // namespace
+
 bool CompiledModel::check_outputs(double t) {
+  if (all_finite(signals_.data(), signals_.size())) return true;
   for (size_t i = 0; i < signals_.size(); ++i)
     if (!std::isfinite(signals_[i])) {
       if (!non_finite_) non_finite_ = NonFinite{t, "output '" + signal_names_[i] + "'", signals_[i]};
@@ -38,22 +58,38 @@ bool CompiledModel::check_outputs(double t) {
 }
 
 bool CompiledModel::compute_outputs(double t, const double* x) {
-  for (int b : output_order_) {
-    const Slot& s = slots_[b];
-    s.block->outputs(context(s, t, x, nullptr));
+  // The tables are read once per evaluation, not once per block: the compiler must
+  // assume each (virtual) block call could have changed the vectors' members.
+  const Slot* slots = slots_.data();
+  const double* const* in = in_ptr_.data();
+  const int* in_w = in_width_.data();
+  double* const* out = out_ptr_.data();
+  const int* out_w = out_width_.data();
+  for (const int* b = output_order_.data(), *end = b + output_order_.size(); b != end; ++b) {
+    const Slot& s = slots[*b];
+    s.block->outputs(Context(t, in + s.in_first, in_w + s.in_first, out + s.out_first,
+                             out_w + s.out_first, x + s.x_offset, nullptr));
   }
   return check_outputs(t);
 }
 
 bool CompiledModel::compute_derivatives(double t, const double* x, double* dx) {
-  bool ok = compute_outputs(t, x);
-  std::fill(dx, dx + num_states(), 0.0);
-  for (int b : state_blocks_) {
-    const Slot& s = slots_[b];
-    s.block->derivatives(context(s, t, x, dx));
+  const bool ok = compute_outputs(t, x);
+  const int n = num_states();
+  std::fill(dx, dx + n, 0.0);
+  const Slot* slots = slots_.data();
+  const double* const* in = in_ptr_.data();
+  const int* in_w = in_width_.data();
+  double* const* out = out_ptr_.data();
+  const int* out_w = out_width_.data();
+  for (const int* b = state_blocks_.data(), *end = b + state_blocks_.size(); b != end; ++b) {
+    const Slot& s = slots[*b];
+    s.block->derivatives(Context(t, in + s.in_first, in_w + s.in_first, out + s.out_first,
+                                 out_w + s.out_first, x + s.x_offset, dx + s.x_offset));
   }
   if (!ok) return false;
-  for (int i = 0; i < num_states(); ++i)
+  if (all_finite(dx, static_cast<size_t>(n))) return true;
+  for (int i = 0; i < n; ++i)
     if (!std::isfinite(dx[i])) {
       if (!non_finite_)
         non_finite_ = NonFinite{t, "derivative of state '" + state_names_[i] + "'", dx[i]};
@@ -84,7 +120,9 @@ int CompiledModel::signal_width(PortRef output) const {
 }
 
 void CompiledModel::read_logs(double* row) const {
-  for (size_t i = 0; i < log_offsets_.size(); ++i) row[i] = signals_[log_offsets_[i]];
+  const double* signals = signals_.data();
+  const int* offsets = log_offsets_.data();
+  for (size_t i = 0, n = log_offsets_.size(); i < n; ++i) row[i] = signals[offsets[i]];
 }
 
 }  // namespace blocksim

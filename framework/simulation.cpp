@@ -96,12 +96,13 @@ SimulationResult simulate(CompiledModel& model, const SimulationOptions& o) {
 
   auto start = std::chrono::steady_clock::now();
   std::vector<double> x;
-  std::vector<double> row(width);
   auto record = [&](double t) {
     if (!model.compute_outputs(t, x.data())) throw SolverError(t, non_finite_message(*model.non_finite()));
-    row[0] = t;
-    model.read_logs(row.data() + 1);
-    r.values.insert(r.values.end(), row.begin(), row.end());
+    // Rows go straight into the result (its capacity was reserved above).
+    const size_t at = r.values.size();
+    r.values.resize(at + width);
+    r.values[at] = t;
+    model.read_logs(r.values.data() + at + 1);
   };
 
   // Segment ends: each discontinuity, then t_end.

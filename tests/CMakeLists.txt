@@ -16,3 +16,7 @@ foreach(area framework blocks models diagrams tools)
     gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+
+# The benchmarks are not tests; this only checks that bench_actuator still runs (one
+# short case, one repetition: a few milliseconds).
+add_test(NAME BenchActuatorSmoke COMMAND bench_actuator --reps 1 --case E1a)

@@ -21,14 +21,29 @@ Sum::Sum(const Params& p) {
   y_ = declare_output("y", Width::of(in_[0]), Depends::all_inputs());
 }
 
+namespace {
+
+// The general case, out of line so that the scalar path below stays short.
+[[gnu::noinline]] void sum_vectors(const Context& c, const std::vector<double>& sign,
+                                   const std::vector<InputPort>& in, std::span<double> y) {
+  std::fill(y.begin(), y.end(), 0.0);
+  for (size_t k = 0; k < in.size(); ++k) {
+    auto u = c.in_vec(in[k]);
+    assert(u.size() == y.size() && "Sum inputs must have equal widths");
+    for (size_t i = 0; i < y.size(); ++i) y[i] += sign[k] * u[i];
+  }
+}
+
+}  // namespace
+
 void Sum::outputs(const Context& c) const {
   auto y = c.out_vec(y_);
-  std::fill(y.begin(), y.end(), 0.0);
-  for (size_t k = 0; k < in_.size(); ++k) {
-    auto u = c.in_vec(in_[k]);
-    assert(u.size() == y.size() && "Sum inputs must have equal widths");
-    for (size_t i = 0; i < y.size(); ++i) y[i] += sign_[k] * u[i];
-  }
+  if (y.size() != 1) return sum_vectors(c, sign_, in_, y);
+  // Scalar signals (the usual case: an error, a net flow): the same additions in the
+  // same order as sum_vectors, so the results are identical.
+  double acc = 0.0;
+  for (size_t k = 0; k < in_.size(); ++k) acc += sign_[k] * c.in(in_[k]);
+  y[0] = acc;
 }
 
 std::string Sum::check_widths(std::span<const int> widths) const {

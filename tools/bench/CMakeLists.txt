@@ -7,3 +7,15 @@ target_link_libraries(blocksim_baseline
   PUBLIC SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
          SUNDIALS::sunlinsoldense_shared
   PRIVATE blocksim::warnings)
+
+# Benchmarks (not CTest tests): diagram against baseline solve times, and the
+# reproduce-paper study serial against two threads. Diagrams from the source tree.
+add_executable(bench_actuator bench_actuator.cpp)
+target_link_libraries(bench_actuator PRIVATE blocksim::all blocksim::baseline
+                      nlohmann_json::nlohmann_json blocksim::warnings)
+add_executable(bench_paper bench_paper.cpp)
+target_link_libraries(bench_paper PRIVATE blocksim::all blocksim::paper
+                      nlohmann_json::nlohmann_json blocksim::warnings Threads::Threads)
+foreach(bench bench_actuator bench_paper)
+  target_compile_definitions(${bench} PRIVATE BLOCKSIM_DIAGRAM_DIR="${PROJECT_SOURCE_DIR}/diagrams")
+endforeach()
