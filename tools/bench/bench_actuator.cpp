@@ -6,7 +6,9 @@
 // Both use CVODE BDF with the diagram's rtol, atol = rtol * nominal per state, and
 // the same 1 ms output grid. Reported: the median over --reps repetitions in this
 // process (after one untimed warm-up run of each; diagram and baseline runs
-// alternate), the minimum, their ratio of medians, and the solver work
+// alternate) of the wall time, their ratio, the same ratio of the thread's CPU time
+// (which a busy machine disturbs less: waiting for a core does not count), and the
+// solver work
 // (steps and right-hand-side evaluations, Jacobian difference quotients included),
 // so a ratio can be told apart into "more work" and "slower work".
 //
@@ -16,6 +18,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <fstream>
 #include <iostream>
@@ -42,7 +45,8 @@ struct Case {
 };
 
 struct Timing {
-  double median_ms = 0, min_ms = 0;
+  double median_ms = 0, min_ms = 0;  // wall
+  double cpu_median_ms = 0;          // this thread's CPU time
   long steps = 0, rhs_evals = 0;
 };
 
@@ -51,6 +55,7 @@ struct Row {
   double t_end = 0;
   Timing diagram, baseline;
   double ratio() const { return diagram.median_ms / baseline.median_ms; }
+  double cpu_ratio() const { return diagram.cpu_median_ms / baseline.cpu_median_ms; }
 };
 
 double median(std::vector<double> v) {
@@ -59,11 +64,30 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
+
+struct Sample {
+  double wall_ms, cpu_ms;
+};
+
 template <typename F>
-double time_ms(F&& run) {
+Sample time_ms(F&& run) {
+  const double cpu0 = thread_cpu_ms();
   const auto start = Clock::now();
   run();
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  const double wall = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  return {wall, thread_cpu_ms() - cpu0};
+}
+
+Timing summarise(const std::vector<Sample>& samples, const SolverStats& work) {
+  std::vector<double> wall, cpu;
+  for (const Sample& s : samples) wall.push_back(s.wall_ms), cpu.push_back(s.cpu_ms);
+  return {median(wall), *std::min_element(wall.begin(), wall.end()), median(cpu), work.steps,
+          work.rhs_evals};
 }
 
 Row run_case(const Case& c, const std::string& dir, int reps) {
@@ -92,15 +116,16 @@ Row run_case(const Case& c, const std::string& dir, int reps) {
   // alternate, so that a busy machine slows both alike.
   diagram();
   baseline();
-  std::vector<double> d_ms, b_ms;
+  std::vector<Sample> d, b;
   for (int i = 0; i < reps; ++i) {
-    d_ms.push_back(time_ms(diagram));
-    b_ms.push_back(time_ms(baseline));
+    d.push_back(time_ms(diagram));
+    b.push_back(time_ms(baseline));
   }
-  row.diagram = {median(d_ms), *std::min_element(d_ms.begin(), d_ms.end()), last.stats.steps,
-                 last.stats.rhs_evals};
-  row.baseline = {median(b_ms), *std::min_element(b_ms.begin(), b_ms.end()), base.steps,
-                  base.rhs_evals};
+  row.diagram = summarise(d, last.stats);
+  SolverStats base_work;
+  base_work.steps = base.steps;
+  base_work.rhs_evals = base.rhs_evals;
+  row.baseline = summarise(b, base_work);
   return row;
 }
 
@@ -108,14 +133,14 @@ void print(const std::vector<Row>& rows, int reps) {
   std::printf("bench_actuator: median of %d solves per case (CVODE BDF, rtol as in the diagram, 1 ms output)\n\n",
               reps);
   std::printf("%-12s %6s | %10s %8s %8s | %10s %8s %8s | %6s %10s\n", "case", "t_end", "diagram", "steps",
-              "rhs", "baseline", "steps", "rhs", "ratio", "min ratio");
+              "rhs", "baseline", "steps", "rhs", "ratio", "cpu ratio");
   std::printf("%-12s %6s | %10s %8s %8s | %10s %8s %8s | %6s %10s\n", "", "[s]", "[ms]", "", "", "[ms]", "",
               "", "", "");
   for (const Row& r : rows)
     std::printf("%-12s %6.1f | %10.2f %8ld %8ld | %10.2f %8ld %8ld | %5.2fx %9.2fx\n", r.name.c_str(),
                 r.t_end, r.diagram.median_ms, r.diagram.steps, r.diagram.rhs_evals, r.baseline.median_ms,
-                r.baseline.steps, r.baseline.rhs_evals, r.ratio(), r.diagram.min_ms / r.baseline.min_ms);
-  std::printf("\nratio = diagram / baseline median solve time (min ratio: of the fastest runs);\n"
+                r.baseline.steps, r.baseline.rhs_evals, r.ratio(), r.cpu_ratio());
+  std::printf("\nratio = diagram / baseline median wall solve time (cpu ratio: of their CPU times);\n"
               "target <= 1.25x, E2 cascade well under 50 ms.\n");
   std::printf("per rhs evaluation [us]:");
   for (const Row& r : rows)
@@ -127,13 +152,14 @@ void print(const std::vector<Row>& rows, int reps) {
 nlohmann::json to_json(const std::vector<Row>& rows, int reps) {
   nlohmann::json cases = nlohmann::json::array();
   const auto timing = [](const Timing& t) {
-    return nlohmann::json{{"median_ms", t.median_ms}, {"min_ms", t.min_ms}, {"steps", t.steps},
+    return nlohmann::json{{"median_ms", t.median_ms}, {"min_ms", t.min_ms},
+                          {"cpu_median_ms", t.cpu_median_ms}, {"steps", t.steps},
                           {"rhs_evals", t.rhs_evals}};
   };
   for (const Row& r : rows)
     cases.push_back({{"case", r.name}, {"t_end", r.t_end}, {"diagram", timing(r.diagram)},
                      {"baseline", timing(r.baseline)}, {"ratio", r.ratio()},
-                     {"min_ratio", r.diagram.min_ms / r.baseline.min_ms}});
+                     {"cpu_ratio", r.cpu_ratio()}});
   return {{"repetitions", reps}, {"cases", cases}};
 }
 
