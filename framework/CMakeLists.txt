@@ -8,6 +8,9 @@ target_link_libraries(blocksim_framework
           SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared nlohmann_json::nlohmann_json Threads::Threads)
 
+# IDA for diagrams with algebraic loops (ida_solver.cpp).
+target_link_libraries(blocksim_framework PRIVATE SUNDIALS::ida_shared)
+
 # Test support: runs one block alone (framework/testing/).
 add_library(blocksim_testing STATIC testing/block_harness.cpp)
 add_library(blocksim::testing ALIAS blocksim_testing)

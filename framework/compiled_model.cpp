@@ -26,6 +26,9 @@ std::vector<double> CompiledModel::initial_states(double t0) {
     }
     for (int b : state_blocks_)
       if (!evaluated[b]) slots_[b].block->initialize(context(slots_[b], t0, x.data(), nullptr, x.data()));
+    // Algebraic loops solved at these states, so that the next pass initialises from
+    // consistent values (IDA's initial condition then starts there).
+    if (num_algebraic() > 0) settle_loops(t0, x.data());
   }
   return x;
 }

@@ -21,7 +21,12 @@ struct NonFinite {
 
 // One strong component of the direct-feedthrough graph.
 struct AlgebraicLoop {
-  std::vector<std::string> ports;  // "block.port" of every output in the loop
+  std::vector<std::string> ports;    // "block.port" of every output in the loop
+  std::vector<std::string> tearing;  // the torn outputs (framework/tearing.h)
+  int unknowns = 0;                  // their total width: IDA's algebraic unknowns
+  SourceLocation where;              // a block of the loop, for messages
+  // "algebraic loop through s.y, g1.y, g2.y (tearing s.y)"
+  std::string describe() const;
 };
 
 class CompiledModel {
@@ -59,6 +64,25 @@ class CompiledModel {
   const std::vector<std::string>& log_columns() const { return log_columns_; }
   const std::vector<std::string>& log_units() const { return log_units_; }  // per column
   void read_logs(double* row) const;
+
+  // Algebraic loops (framework/compiled_model_loops.cpp). Each is torn: the
+  // consumers of a torn signal read a guess slot, one unknown z per element, and
+  // compute_outputs uses the unknowns as they are. IDA solves g(t, x, z) = z.
+  const std::vector<AlgebraicLoop>& algebraic_loops() const { return loops_.loops; }
+  int num_algebraic() const { return static_cast<int>(loops_.guess.size()); }
+  const std::vector<std::string>& algebraic_names() const { return loops_.names; }  // "s.y", "v.y[2]"
+  int loop_of_algebraic(int k) const { return loops_.loop_of[k]; }
+  void get_algebraic(double* z) const;
+  void set_algebraic(const double* z);
+  // The DAE residual, allocation-free: sets the unknowns to z, computes every output
+  // and dx = f(t, x, z), and rz = g(t, x, z) - z (computed torn signals minus z).
+  // Returns false on a non-finite value, as compute_derivatives.
+  bool compute_residual(double t, const double* x, const double* z, double* dx, double* rz);
+  // Solves the loops at (t, x) for the unknowns by damped Newton, starting from their
+  // current values, and leaves the outputs computed at the result. Returns false when
+  // it does not converge; the unknowns are then the best point found (never worse
+  // than the start).
+  bool settle_loops(double t, const double* x);
 
  private:
   friend std::unique_ptr<CompiledModel> compile(Diagram diagram);
@@ -99,13 +123,24 @@ class CompiledModel {
   std::vector<std::string> log_units_;
   std::vector<int> log_offsets_;      // per log column: offset into signals_
   std::optional<NonFinite> non_finite_;
+  struct Loops {
+    std::vector<AlgebraicLoop> loops;
+    std::vector<int> computed;  // per unknown: offset of the torn signal element in signals_
+    std::vector<int> guess;     // per unknown: offset of its guess slot in signals_
+    std::vector<std::string> names;
+    std::vector<int> loop_of;
+    std::vector<double> scratch;  // settle_loops: n * (n + 6), sized at compile time
+  };
+  Loops loops_;
 };
 
 // Checks and compiles a diagram; throws InputError naming the block and port for an
-// unconnected or doubly connected input, a width mismatch, or an algebraic loop.
+// unconnected or doubly connected input or a width mismatch. Algebraic loops are
+// torn (framework/tearing.h); simulate() then solves the model with IDA.
 std::unique_ptr<CompiledModel> compile(Diagram diagram);
 
-// The strong components of the feedthrough graph that form loops (for `check`).
+// The strong components of the feedthrough graph that form loops, with the tearing
+// compile() would choose.
 std::vector<AlgebraicLoop> find_algebraic_loops(const Diagram& diagram);
 
 }  // namespace blocksim

@@ -6,6 +6,7 @@
 
 #include "framework/compiled_model.h"
 #include "framework/feedthrough_graph.h"
+#include "framework/tearing.h"
 
 namespace blocksim {
 namespace {
@@ -111,10 +112,29 @@ void check_widths(const Diagram& d, const FeedthroughGraph& g, const Widths& w) 
   }
 }
 
-std::string loop_text(const Diagram& d, const FeedthroughGraph& g, const std::vector<int>& loop) {
-  std::string s;
-  for (int o : loop) s += (s.empty() ? "" : ", ") + d.output_name(g.output_port(o));
-  return s;
+// Each loop with its tearing (framework/tearing.h): the torn outputs, as global outputs.
+struct TornLoop {
+  std::vector<int> ports, torn;
+};
+
+std::vector<TornLoop> tear_loops(const FeedthroughGraph& g, const Widths& w) {
+  std::vector<TornLoop> loops;
+  for (auto& l : g.loops()) {
+    std::vector<int> torn = choose_tearing(g.successors(), l, w.out);
+    loops.push_back({std::move(l), std::move(torn)});
+  }
+  return loops;
+}
+
+AlgebraicLoop describe_loop(const Diagram& d, const FeedthroughGraph& g, const Widths& w, const TornLoop& l) {
+  AlgebraicLoop loop;
+  for (int o : l.ports) loop.ports.push_back(d.output_name(g.output_port(o)));
+  for (int o : l.torn) {
+    loop.tearing.push_back(d.output_name(g.output_port(o)));
+    loop.unknowns += w.out[o];
+  }
+  loop.where = d.blocks()[g.output_port(l.ports.front()).block].where;
+  return loop;
 }
 
 // Block evaluations for the outputs pass. A block whose outputs sit at different
@@ -186,12 +206,9 @@ std::vector<int> evaluation_order(const FeedthroughGraph& g) {
 
 std::vector<AlgebraicLoop> find_algebraic_loops(const Diagram& diagram) {
   FeedthroughGraph g(diagram);
+  Widths w = resolve_widths(diagram, g);
   std::vector<AlgebraicLoop> loops;
-  for (const auto& l : g.loops()) {
-    AlgebraicLoop loop;
-    for (int o : l) loop.ports.push_back(diagram.output_name(g.output_port(o)));
-    loops.push_back(std::move(loop));
-  }
+  for (const auto& l : tear_loops(g, w)) loops.push_back(describe_loop(diagram, g, w, l));
   return loops;
 }
 
@@ -200,15 +217,10 @@ std::unique_ptr<CompiledModel> compile(Diagram diagram) {
   check_connections(diagram, g);
   Widths w = resolve_widths(diagram, g);
   check_widths(diagram, g, w);
-  auto loops = g.loops();
-  if (!loops.empty()) {
-    const PortRef first = g.output_port(loops.front().front());
-    throw InputError(diagram.blocks()[first.block].where,
-                     "algebraic loop through " + loop_text(diagram, g, loops.front()) +
-                         " (every block in it feeds its input straight through; break it "
-                         "with a block that has state, e.g. an Integrator or a "
-                         "TransferFunction with more poles than zeros)");
-  }
+  // Algebraic loops: the consumers of each torn output read its guess slot, so the
+  // graph without the edges out of torn outputs is acyclic and gives the order.
+  const std::vector<TornLoop> loops = tear_loops(g, w);
+  for (const auto& l : loops) g.cut(l.torn);
 
   std::unique_ptr<CompiledModel> m(new CompiledModel(std::move(diagram)));
   const Diagram& d = m->diagram_;
@@ -221,7 +233,6 @@ std::unique_ptr<CompiledModel> compile(Diagram diagram) {
     m->out_offset_[o] = total;
     total += w.out[o];
   }
-  m->signals_.assign(total, 0.0);
   m->signal_names_.resize(total);
   for (int o = 0; o < g.num_outputs(); ++o) {
     std::string name = d.output_name(g.output_port(o));
@@ -229,13 +240,35 @@ std::unique_ptr<CompiledModel> compile(Diagram diagram) {
       m->signal_names_[m->out_offset_[o] + e] =
           w.out[o] == 1 ? name : name + "[" + std::to_string(e + 1) + "]";
   }
+  // Then one guess slot per element of each torn output: the algebraic unknowns.
+  std::vector<int> guess_offset(g.num_outputs(), -1);
+  auto& L = m->loops_;
+  for (size_t k = 0; k < loops.size(); ++k) {
+    L.loops.push_back(describe_loop(d, g, w, loops[k]));
+    for (int o : loops[k].torn) {
+      guess_offset[o] = total;
+      for (int e = 0; e < w.out[o]; ++e) {
+        const std::string element = m->signal_names_[m->out_offset_[o] + e];
+        L.names.push_back(element);
+        m->signal_names_.push_back(element + " (algebraic loop unknown)");
+        L.computed.push_back(m->out_offset_[o] + e);
+        L.guess.push_back(total++);
+        L.loop_of.push_back(static_cast<int>(k));
+      }
+    }
+  }
+  const int n_unknowns = static_cast<int>(L.guess.size());
+  L.scratch.assign(static_cast<size_t>(n_unknowns) * (n_unknowns + 6), 0.0);  // settle_loops
+  m->signals_.assign(total, 0.0);
   m->out_ptr_.resize(g.num_outputs());
   m->out_width_ = w.out;
   for (int o = 0; o < g.num_outputs(); ++o) m->out_ptr_[o] = m->signals_.data() + m->out_offset_[o];
   m->in_ptr_.resize(g.num_inputs());
   m->in_width_ = w.in;
-  for (int i = 0; i < g.num_inputs(); ++i)
-    m->in_ptr_[i] = m->signals_.data() + m->out_offset_[g.input_sources()[i]];
+  for (int i = 0; i < g.num_inputs(); ++i) {
+    const int src = g.input_sources()[i];
+    m->in_ptr_[i] = m->signals_.data() + (guess_offset[src] >= 0 ? guess_offset[src] : m->out_offset_[src]);
+  }
 
   // States: one vector, block by block.
   int x = 0;

@@ -33,6 +33,11 @@ class FeedthroughGraph {
   std::vector<int> topological_order() const;
   // Consumers: global outputs that depend directly on global output g.
   const std::vector<std::vector<int>>& successors() const { return succ_; }
+  // Removes the edges out of these outputs: they are torn (framework/tearing.h), their
+  // consumers read a guess instead.
+  void cut(const std::vector<int>& outputs) {
+    for (int o : outputs) succ_[o].clear();
+  }
 
  private:
   std::vector<PortRef> output_port_;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "framework/error.h"
+#include "framework/model_dae.h"
 #include "framework/progress.h"
 
 namespace blocksim {
@@ -90,8 +91,13 @@ SimulationResult simulate(CompiledModel& model, const SimulationOptions& o) {
   r.values.reserve(times.size() * width);
 
   ModelProblem problem(model);
-  std::unique_ptr<Solver> solver = model.num_states() > 0 ? make_solver(o.solver, problem)
-                                                          : std::make_unique<AlgebraicOnly>();
+  // A model with algebraic loops runs on IDA, as the DAE of its states and loop unknowns.
+  ModelDae dae(model);
+  SolverOptions solver_options = o.solver;
+  solver_options.method = solver_method_for(model, o.solver);
+  std::unique_ptr<Solver> solver = model.num_algebraic() > 0 ? make_ida_solver(solver_options, dae)
+                                   : model.num_states() > 0  ? make_solver(solver_options, problem)
+                                                             : std::make_unique<AlgebraicOnly>();
   r.solver = solver->name();
 
   auto start = std::chrono::steady_clock::now();

@@ -6,9 +6,10 @@ namespace blocksim {
 
 std::unique_ptr<Solver> make_cvode_solver(const SolverOptions& options, OdeProblem& problem);
 std::unique_ptr<Solver> make_rk4_solver(const SolverOptions& options, OdeProblem& problem);
+std::unique_ptr<Solver> make_ida_solver(const SolverOptions& options, OdeProblem& problem);  // ida_solver.h
 
 const std::vector<std::string>& solver_methods() {
-  static const std::vector<std::string> methods{"cvode-bdf", "cvode-adams", "rk4"};
+  static const std::vector<std::string> methods{"auto", "cvode-bdf", "cvode-adams", "ida", "rk4"};
   return methods;
 }
 
@@ -23,8 +24,14 @@ SolverStats& SolverStats::operator+=(const SolverStats& o) {
 }
 
 std::unique_ptr<Solver> make_solver(const SolverOptions& options, OdeProblem& problem) {
+  if (options.method == "auto") {  // an ODE: no algebraic loops
+    SolverOptions bdf = options;
+    bdf.method = "cvode-bdf";
+    return make_cvode_solver(bdf, problem);
+  }
   if (options.method == "cvode-bdf" || options.method == "cvode-adams")
     return make_cvode_solver(options, problem);
+  if (options.method == "ida") return make_ida_solver(options, problem);
   if (options.method == "rk4") return make_rk4_solver(options, problem);
   std::string list;
   for (const auto& m : solver_methods()) list += (list.empty() ? "" : ", ") + m;

@@ -21,7 +21,8 @@ class OdeProblem {
 };
 
 struct SolverOptions {
-  std::string method = "cvode-bdf";  // cvode-bdf | cvode-adams | rk4
+  // auto (cvode-bdf; ida for a diagram with algebraic loops) | cvode-bdf | cvode-adams | ida | rk4
+  std::string method = "auto";
   double rtol = 1e-6;
   double atol = 0;         // absolute tolerance per unit of nominal; 0: same as rtol
   double max_step = 0;     // 0: unlimited

@@ -10,6 +10,7 @@
 #include "framework/diagram.h"
 #include "framework/error.h"
 #include "framework/feedthrough_graph.h"
+#include "framework/simulation.h"
 #include "framework/xml_loader.h"
 
 namespace blocksim {
@@ -149,16 +150,46 @@ TEST(AlgebraicLoop, ThreeBlockLoopIsReportedWithAllThreePorts) {
   EXPECT_THAT(loops[0].ports, UnorderedElementsAre("s.y", "g1.y", "g2.y"));
 }
 
-TEST(AlgebraicLoop, CompileRefusesItNamingAllThreePorts) {
+TEST(AlgebraicLoop, CompileTearsItAtOnePortOfTheThree) {
+  auto model = compile(three_block_loop());
+  ASSERT_EQ(model->algebraic_loops().size(), 1u);
+  const AlgebraicLoop& loop = model->algebraic_loops()[0];
+  EXPECT_THAT(loop.ports, UnorderedElementsAre("s.y", "g1.y", "g2.y"));
+  ASSERT_EQ(loop.tearing.size(), 1u);
+  EXPECT_THAT(loop.tearing[0], ::testing::AnyOf("s.y", "g1.y", "g2.y"));
+  EXPECT_EQ(loop.unknowns, 1);
+  EXPECT_EQ(loop.where.file, "loop.xml");
+  EXPECT_EQ(model->num_algebraic(), 1);
+  // find_algebraic_loops (used before compiling) reports the same loop and tearing.
+  auto found = find_algebraic_loops(three_block_loop());
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].tearing, loop.tearing);
+  // Every block is evaluated once: cut at the torn port, the loop is a chain.
+  EXPECT_EQ(model->execution_order().size(), 4u);
+  // With the unknown at its solution (s = 1 - 2*0.5*s: s = 0.5, g1 = 1, g2 = 0.5), one
+  // pass computes every signal of the loop.
+  const std::map<std::string, double> solution{{"s.y", 0.5}, {"g1.y", 1.0}, {"g2.y", 0.5}};
+  double z = solution.at(loop.tearing[0]);
+  model->set_algebraic(&z);
+  ASSERT_TRUE(model->compute_outputs(0.0, nullptr));
+  for (const auto& [port, value] : solution) EXPECT_DOUBLE_EQ(*model->signal(model->diagram().output(port)), value);
+}
+
+TEST(AlgebraicLoop, CvodeOnALoopIsAnErrorNamingAllThreePorts) {
+  auto model = compile(three_block_loop());
+  SimulationOptions o;
+  o.t_end = 1;
+  o.solver.method = "cvode-bdf";
   try {
-    compile(three_block_loop());
-    FAIL() << "compile accepted an algebraic loop";
+    simulate(*model, o);
+    FAIL() << "cvode accepted an algebraic loop";
   } catch (const InputError& e) {
     std::string what = e.what();
     EXPECT_THAT(what, MatchesRegex("loop\\.xml:[345]: error: algebraic loop through .*"));
     EXPECT_THAT(what, HasSubstr("s.y"));
     EXPECT_THAT(what, HasSubstr("g1.y"));
     EXPECT_THAT(what, HasSubstr("g2.y"));
+    EXPECT_THAT(what, HasSubstr("use ida"));
     EXPECT_THAT(what, HasSubstr("Integrator"));  // says how to break it
     EXPECT_THAT(what, ::testing::Not(HasSubstr("c.y")));
   }
@@ -192,7 +223,8 @@ TEST(AlgebraicLoop, SelfLoopIsALoop) {
   auto loops = find_algebraic_loops(d);
   ASSERT_EQ(loops.size(), 1u);
   EXPECT_THAT(loops[0].ports, ElementsAre("s.y"));
-  EXPECT_THROW(compile(std::move(d)), InputError);
+  EXPECT_THAT(loops[0].tearing, ElementsAre("s.y"));
+  EXPECT_EQ(compile(std::move(d))->num_algebraic(), 1);
 }
 
 TEST(AlgebraicLoop, TwoSeparateLoopsAreTwoComponents) {
@@ -215,7 +247,7 @@ TEST(AlgebraicLoop, TwoSeparateLoopsAreTwoComponents) {
   EXPECT_THAT(ports[1], ElementsAre("bg.y", "bs.y"));
 }
 
-TEST(AlgebraicLoop, XmlLoopErrorPointsAtALineOfTheLoop) {
+TEST(AlgebraicLoop, XmlLoopErrorOfAnExplicitOdeSolverPointsAtALineOfTheLoop) {
   const std::string xml = R"(<diagram name="loop">
   <block type="Constant" name="c"/>
   <block type="Sum" name="s" signs="+-"/>
@@ -227,8 +259,11 @@ TEST(AlgebraicLoop, XmlLoopErrorPointsAtALineOfTheLoop) {
   <connect from="g2" to="s.in2"/>
 </diagram>)";
   LoadedDiagram loaded = load_diagram_text(xml, "loop.xml");
+  auto model = compile(std::move(loaded.diagram));
+  SimulationOptions o;
+  o.solver.method = "rk4";
   try {
-    compile(std::move(loaded.diagram));
+    simulate(*model, o);
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), MatchesRegex("loop\\.xml:[345]: error: algebraic loop through "

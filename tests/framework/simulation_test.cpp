@@ -229,7 +229,7 @@ TEST(Simulation, UnknownSolverIsAnInputError) {
   SimulationOptions o;
   o.solver.method = "euler";
   EXPECT_THAT([&] { simulate(*model, o); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("unknown solver 'euler' (solvers: cvode-bdf, cvode-adams, rk4)")));
+              ::testing::ThrowsMessage<InputError>(HasSubstr("unknown solver 'euler' (solvers: auto, cvode-bdf, cvode-adams, ida, rk4)")));
 }
 
 TEST(Simulation, ColumnOfAnAbsentNameNamesIt) {

@@ -626,7 +626,7 @@ TEST(XmlSimulation, DefaultsWithoutSimulationElement) {
   EXPECT_DOUBLE_EQ(loaded.simulation.t0, 0.0);
   EXPECT_DOUBLE_EQ(loaded.simulation.t_end, 10.0);
   EXPECT_DOUBLE_EQ(loaded.simulation.output_interval, 1e-3);
-  EXPECT_EQ(loaded.simulation.solver.method, "cvode-bdf");
+  EXPECT_EQ(loaded.simulation.solver.method, "auto");  // cvode-bdf, or ida for a diagram with loops
   EXPECT_DOUBLE_EQ(loaded.simulation.solver.rtol, 1e-6);
   EXPECT_EQ(loaded.diagram.name(), "t");  // the file's stem when <diagram> has no name
 }

@@ -351,8 +351,7 @@ TEST_F(Cli, CheckPrintsOrderStatesAndParameters) {
   EXPECT_THAT(r.out, ::testing::EndsWith("ok\n"));
 }
 
-TEST_F(Cli, CheckReportsALoopAndExits2) {
-  fs::path f = write("loop.xml", R"xml(<diagram>
+const char* kLoopDiagram = R"xml(<diagram>
   <block type="Constant" name="c"/>
   <block type="Sum" name="s" signs="+-"/>
   <block type="Gain" name="g1"/>
@@ -361,13 +360,66 @@ TEST_F(Cli, CheckReportsALoopAndExits2) {
   <connect from="s" to="g1"/>
   <connect from="g1" to="g2"/>
   <connect from="g2" to="s.in2"/>
+  <log signal="s" as="s"/>
+  <simulation t_end="1" output_interval="0.5"/>
+</diagram>
+)xml";
+
+TEST_F(Cli, CheckReportsALoopItsTearingAndTheSolver) {
+  fs::path f = write("loop.xml", kLoopDiagram);
+  Result r = run({"check", f.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("algebraic loops: 1 (solved with IDA)\n"));
+  EXPECT_THAT(r.out, ContainsRegex("  loop 1: (s|g1|g2)\\.y, (s|g1|g2)\\.y, (s|g1|g2)\\.y\n"
+                                   "    tearing: (s|g1|g2)\\.y \\(1 unknown\\)\n"
+                                   "    solver: ida\n"));
+  EXPECT_THAT(r.out, HasSubstr("\nsolver: ida, rtol 1e-06"));
+  EXPECT_THAT(r.out, ::testing::EndsWith("ok\n"));
+}
+
+TEST_F(Cli, RunSolvesALoopWithIda) {
+  // s = 1 - s: 0.5 at every row.
+  fs::path f = write("loop.xml", kLoopDiagram);
+  Result r = run({"run", f.string(), "--out", path("loop.csv").string(), "--json", path("loop.json").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  Csv csv = read_csv(path("loop.csv"));
+  ASSERT_EQ(csv.rows.size(), 3u);
+  for (double v : csv.column("s")) EXPECT_NEAR(v, 0.5, 1e-12);
+  nlohmann::json j = nlohmann::json::parse(read_file(path("loop.json")));
+  EXPECT_EQ(j["solver"]["name"], "ida");
+}
+
+TEST_F(Cli, OdeSolverOnALoopExits2NamingIt) {
+  fs::path f = write("loop.xml", kLoopDiagram);
+  std::string rk4 = kLoopDiagram;
+  rk4.replace(rk4.find("<simulation"), 11, "<simulation solver=\"rk4\"");
+  fs::path g = write("loop_rk4.xml", rk4);
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"run", f.string(), "--solver", "cvode-bdf", "--out", path("loop.csv").string()},
+           {"check", g.string()}}) {
+    Result r = run(args);
+    EXPECT_EQ(r.code, 2) << args[0];
+    EXPECT_THAT(r.err, ContainsRegex("loop(_rk4)?\\.xml:[345]: error: algebraic loop through ")) << args[0];
+    EXPECT_THAT(r.err, HasSubstr("cannot solve algebraic loops; use ida")) << args[0];
+  }
+  EXPECT_FALSE(fs::exists(path("loop.csv")));
+}
+
+TEST_F(Cli, SingularLoopExits3NamingItsPortsAndTheTime) {
+  // s = 1 + s has no solution.
+  fs::path f = write("singular.xml", R"xml(<diagram>
+  <block type="Constant" name="c"/>
+  <block type="Sum" name="s" signs="++"/>
+  <connect from="c" to="s.in1"/>
+  <connect from="s" to="s.in2"/>
+  <log signal="s" as="s"/>
+  <simulation t_end="1" output_interval="0.1"/>
 </diagram>
 )xml");
-  Result r = run({"check", f.string()});
-  EXPECT_EQ(r.code, 2);
-  EXPECT_THAT(r.out, HasSubstr("algebraic loops: 1\n"));
-  EXPECT_THAT(r.out, ContainsRegex("  (s|g1|g2)\\.y (s|g1|g2)\\.y (s|g1|g2)\\.y\n"));
-  EXPECT_THAT(r.err, ContainsRegex("^" + f.string() + ":[345]: error: algebraic loop through "));
+  Result r = run({"run", f.string(), "--out", path("s.csv").string()});
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_THAT(r.err, ContainsRegex("error: solver failed at t = 0: IDACalcIC failed at t = 0: "));
+  EXPECT_THAT(r.err, HasSubstr("algebraic loop through s.y (tearing s.y)"));
 }
 
 TEST_F(Cli, BlocksListsEveryTypeWithPortsAndParameters) {

@@ -4,6 +4,7 @@
 
 #include "framework/compiled_model.h"
 #include "framework/error.h"
+#include "framework/model_dae.h"
 #include "framework/xml_loader.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/run_support.h"
@@ -22,16 +23,9 @@ int check(const CheckArgs& a) {
   LoadedDiagram loaded = load_diagram(a.diagram, options);
   std::cout << loaded.file << ": diagram '" << loaded.diagram.name() << "', " << loaded.diagram.blocks().size()
             << " blocks, " << loaded.diagram.connections().size() << " connections\n";
-  auto loops = find_algebraic_loops(loaded.diagram);
-  if (!loops.empty()) {
-    std::cout << "algebraic loops: " << loops.size() << "\n";
-    for (const auto& l : loops) {
-      std::cout << " ";
-      for (const auto& p : l.ports) std::cout << " " << p;
-      std::cout << "\n";
-    }
-  }
-  auto model = compile(std::move(loaded.diagram));  // throws for loops and other errors
+  auto model = compile(std::move(loaded.diagram));  // throws for bad connections and widths
+  // Throws for a solver that cannot run this model (cvode or rk4 with loops).
+  const std::string method = solver_method_for(*model, loaded.simulation.solver);
   std::cout << "parameters:\n";
   for (const auto& p : loaded.parameters) {
     std::ostringstream value;
@@ -48,9 +42,21 @@ int check(const CheckArgs& a) {
   for (int s = 0; s < model->num_states(); ++s)
     std::cout << "  " << model->state_names()[s] << "  x0 = " << x0[s] << "  nominal " << model->state_nominals()[s]
               << "\n";
-  std::cout << "algebraic loops: none\nlogged: ";
+  const auto& loops = model->algebraic_loops();
+  if (loops.empty()) std::cout << "algebraic loops: none\n";
+  else std::cout << "algebraic loops: " << loops.size() << " (solved with IDA)\n";
+  for (size_t k = 0; k < loops.size(); ++k) {
+    const AlgebraicLoop& l = loops[k];
+    std::cout << "  loop " << k + 1 << ": ";
+    for (size_t p = 0; p < l.ports.size(); ++p) std::cout << (p ? ", " : "") << l.ports[p];
+    std::cout << "\n    tearing: ";
+    for (size_t p = 0; p < l.tearing.size(); ++p) std::cout << (p ? ", " : "") << l.tearing[p];
+    std::cout << " (" << l.unknowns << (l.unknowns == 1 ? " unknown" : " unknowns") << ")\n    solver: " << method
+              << "\n";
+  }
+  std::cout << "logged: ";
   for (size_t c = 0; c < model->log_columns().size(); ++c) std::cout << (c ? ", " : "") << model->log_columns()[c];
-  std::cout << "\nsolver: " << loaded.simulation.solver.method << ", rtol " << loaded.simulation.solver.rtol
+  std::cout << "\nsolver: " << method << ", rtol " << loaded.simulation.solver.rtol
             << ", t_end " << loaded.simulation.t_end << " s\nok\n";
   return 0;
 }

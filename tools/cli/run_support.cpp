@@ -9,6 +9,7 @@
 #include "framework/error.h"
 #include "framework/expression.h"
 #include "framework/metrics.h"
+#include "framework/solver.h"
 
 namespace blocksim::cli {
 
@@ -37,8 +38,10 @@ std::string default_output_path(const std::string& diagram, const std::string& e
 
 void add_simulation_options(CLI::App& app, SimulationOverrides& sim, std::string& output_times) {
   app.add_option("--t-end", sim.t_end, "end time [s]");
-  app.add_option("--solver", sim.solver, "cvode-bdf (default, stiff) | cvode-adams | rk4")
-      ->check(CLI::IsMember({"cvode-bdf", "cvode-adams", "rk4"}));
+  app.add_option("--solver", sim.solver,
+                 "auto (default: cvode-bdf, or ida when the diagram has algebraic loops) | cvode-bdf | cvode-adams | "
+                 "ida | rk4")
+      ->check(CLI::IsMember(solver_methods()));
   app.add_option("--rtol", sim.rtol, "relative tolerance")->check(CLI::PositiveNumber);
   app.add_option("--atol", sim.atol, "absolute tolerance per unit of each state's nominal magnitude (default rtol)")
       ->check(CLI::PositiveNumber);
