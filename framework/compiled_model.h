@@ -149,7 +149,6 @@ class CompiledModel {
   int diagram_block_of_output(int global_output) const;
   PortRef output_port_of(int global_output) const;
 
-
   Diagram diagram_;
   std::vector<Slot> slots_;           // one per block, diagram order
   std::vector<int> output_order_;     // block evaluations for outputs, may repeat a block

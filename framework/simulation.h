@@ -47,8 +47,6 @@ struct ZeroCrossingEvent {
   int direction = 0;    // +1 rising, -1 falling
 };
 
-
-
 struct SimulationResult {
   std::vector<std::string> columns;  // "time", then the logged columns
   std::vector<double> values;        // row-major, columns.size() per row
