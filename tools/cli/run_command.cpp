@@ -24,7 +24,7 @@ struct RunArgs {
   std::vector<std::string> sets;
   SimulationOverrides sim;
   std::string output_times;
-  std::string out, json, plot, metrics, events;
+  std::string out, json, plot, metrics;
   std::string metric_signal = "x", metric_ref = "x_ref";
   bool quiet = false;
 };
@@ -48,7 +48,6 @@ int run(const RunArgs& a) {
   if (!a.metrics.empty() && !r.failure)
     metrics_json = compute_metrics(r, a.metrics, a.metric_signal, a.metric_ref);
   write_csv(csv, r);
-  if (!a.events.empty()) write_events_csv(a.events, r);
   if (!a.json.empty()) {
     nlohmann::json summary = summary_json(outcome);
     if (!metrics_json.is_null()) summary["metrics"] = metrics_json;
@@ -61,7 +60,6 @@ int run(const RunArgs& a) {
     plot_csv(default_plot(csv, a.plot, outcome.diagram_name, columns, outcome.units));
   }
   if (!a.quiet) print_summary(std::cout, outcome, csv, metrics_json);
-  for (const auto& w : r.warnings) std::cerr << outcome.file << ": warning: " << w << "\n";
   if (r.failure) {
     std::cerr << outcome.file << ": error: solver failed at t = " << r.failure_time << ": " << *r.failure
               << "\n  the CSV keeps the " << r.rows() << " rows computed before the failure: " << csv << "\n";
@@ -80,7 +78,6 @@ Action add_run_command(CLI::App& app) {
   add_simulation_options(*run_app, args->sim, args->output_times);
   run_app->add_option("--out", args->out, "CSV file (default out/<diagram>.csv)");
   run_app->add_option("--json", args->json, "JSON summary: parameters, solver statistics, wall times, metrics");
-  run_app->add_option("--events", args->events, "event log CSV: time, block, surface, direction of every zero crossing");
   run_app->add_option("--plot", args->plot, "PNG plot of the logged signals (gnuplot)");
   run_app->add_option("--metrics", args->metrics, "step | tracking: performance metrics of --signal against --ref");
   run_app->add_option("--signal", args->metric_signal, "logged column the metrics judge (default x)");
