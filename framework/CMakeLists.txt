@@ -6,7 +6,7 @@ target_link_libraries(blocksim_framework
   PUBLIC Eigen3::Eigen
   PRIVATE blocksim::warnings Boost::graph tinyxml2::tinyxml2 PkgConfig::MUPARSER
           SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
-          SUNDIALS::sunlinsoldense_shared nlohmann_json::nlohmann_json Threads::Threads)
+          SUNDIALS::sunlinsoldense_shared nlohmann_json::nlohmann_json Threads::Threads NLopt::nlopt)
 
 # IDA for diagrams with algebraic loops (ida_solver.cpp).
 target_link_libraries(blocksim_framework PRIVATE SUNDIALS::ida_shared)

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "framework/diagram_template.h"
 #include "framework/param_binding.h"
 #include "framework/parameter_scope.h"
 #include "framework/registry.h"
@@ -94,7 +95,7 @@ class Loader {
     if (const char* v = root->Attribute("version"); v && std::string(v) != "1")
       throw InputError({file, root->GetLineNum()}, "unsupported diagram version '" + std::string(v) + "' (this blocksim reads version 1)");
 
-    LoadedDiagram out{Diagram(name), {}, {}, file};
+    LoadedDiagram out{Diagram(name), {}, {}, file, {}};
     diagram_ = &out.diagram;
     loaded_files_.insert(fs::weakly_canonical(file).string());
     // On the stack too, so a library that includes the diagram back is a cycle.
@@ -102,7 +103,7 @@ class Loader {
     collect_definitions(root, file);
     include_stack_.pop_back();
 
-    auto& scope = new_scope("diagram '" + name + "'", nullptr);
+    auto& scope = new_scope("", "diagram '" + name + "'", nullptr);
     define_parameters(root, file, scope, nullptr, nullptr, "");
     apply_overrides("", scope, file);
 
@@ -118,6 +119,7 @@ class Loader {
     for (const auto& [entry, value] : scope.evaluated())
       out.parameters.push_back({entry.name, entry.text, entry.unit, value});
     read_simulation(root, file, scope, out.simulation);
+    out.recipe = std::make_shared<const DiagramRecipe>(std::move(recipe_));
     return out;
   }
 
@@ -189,9 +191,19 @@ class Loader {
     definitions_.emplace(name, std::move(d));
   }
 
-  ParameterScope& new_scope(std::string label, const ParameterScope* parent) {
+  ParameterScope& new_scope(const std::string& path, std::string label, const ParameterScope* parent) {
+    recipe_.scopes.push_back({path, label, parent ? scope_index_.at(parent) : -1, {}});
     scopes_.push_back(std::make_unique<ParameterScope>(std::move(label), parent));
+    scope_index_[scopes_.back().get()] = static_cast<int>(recipe_.scopes.size()) - 1;
     return *scopes_.back();
+  }
+
+  // Defines a parameter and records it for DiagramTemplate.
+  void define(ParameterScope& scope, const std::string& name, const std::string& text, const std::string& unit,
+              const SourceLocation& where, const ParameterScope* eval_scope = nullptr) {
+    scope.define(name, text, unit, where, eval_scope);
+    recipe_.scopes[scope_index_.at(&scope)].entries.push_back(
+        {name, text, unit, where, eval_scope ? scope_index_.at(eval_scope) : -1});
   }
 
   // <parameters><param name value unit doc/></parameters>. For a subsystem instance,
@@ -214,9 +226,9 @@ class Loader {
         std::string unit = p->Attribute("unit") ? p->Attribute("unit") : "";
         declared.insert(name);
         if (instance && instance->Attribute(name.c_str()))
-          scope.define(name, instance->Attribute(name.c_str()), unit, {instance_file, instance->GetLineNum()}, enclosing);
+          define(scope, name, instance->Attribute(name.c_str()), unit, {instance_file, instance->GetLineNum()}, enclosing);
         else
-          scope.define(name, value, unit, {file, p->GetLineNum()});
+          define(scope, name, value, unit, {file, p->GetLineNum()});
       }
     }
     if (instance) {
@@ -244,6 +256,11 @@ class Loader {
                                         " has no parameter '" + name + "' (parameters: " + (list.empty() ? "none" : list) + ")");
       }
       scope.override_value(name, value);
+      for (auto& entry : recipe_.scopes[scope_index_.at(&scope)].entries)
+        if (entry.name == name) {
+          entry.text = value;
+          entry.eval_scope = -1;
+        }
     }
   }
 
@@ -313,6 +330,7 @@ class Loader {
     }
     try {
       diagram_->add_block(path, type, t->create(bind_params(t->schema, given, level.scope->lookup_function())), where);
+      recipe_.blocks.push_back({std::move(given), scope_index_.at(level.scope)});
     } catch (const ParamError& e) {
       throw InputError(where, "block '" + path + "' (" + type + "): " + e.what());
     } catch (const InputError& e) {
@@ -339,7 +357,7 @@ class Loader {
     if (std::find(instantiating_.begin(), instantiating_.end(), type) != instantiating_.end())
       throw InputError(where, "subsystem type '" + type + "' contains itself");
     std::string path = level.prefix() + name;
-    auto& scope = new_scope("subsystem '" + path + "' (" + type + ")", level.scope);
+    auto& scope = new_scope(path, "subsystem '" + path + "' (" + type + ")", level.scope);
     define_parameters(def.element, def.file, scope, el, level.scope, file);
     apply_overrides(path, scope, file);
     instance_where_[path] = where;
@@ -477,34 +495,9 @@ class Loader {
       throw InputError({file, s->NextSiblingElement("simulation")->GetLineNum()}, "more than one <simulation>");
     check_attributes(s, file, {"t_start", "t_end", "solver", "rtol", "atol", "output_interval", "output_times",
                                "max_step", "fixed_step", "max_steps"});
-    SourceLocation where{file, s->GetLineNum()};
-    auto number = [&](const char* attr, double& target) {
-      const char* v = s->Attribute(attr);
-      if (!v) return;
-      try {
-        target = scope.evaluate(v);
-      } catch (const ParamError& e) {
-        throw InputError(where, std::string("<simulation> ") + attr + ": " + e.what());
-      }
-    };
-    number("t_start", sim.t0);
-    number("t_end", sim.t_end);
-    number("rtol", sim.solver.rtol);
-    number("atol", sim.solver.atol);
-    number("output_interval", sim.output_interval);
-    number("max_step", sim.solver.max_step);
-    number("fixed_step", sim.solver.fixed_step);
-    double max_steps = static_cast<double>(sim.solver.max_steps);
-    number("max_steps", max_steps);
-    sim.solver.max_steps = static_cast<long>(max_steps);
-    if (const char* v = s->Attribute("solver")) sim.solver.method = v;
-    if (const char* v = s->Attribute("output_times")) {
-      try {
-        sim.output_times = evaluate_expressions(v, scope.lookup_function());
-      } catch (const ParamError& e) {
-        throw InputError(where, std::string("<simulation> output_times: ") + e.what());
-      }
-    }
+    recipe_.simulation_where = {file, s->GetLineNum()};
+    for (const auto* a = s->FirstAttribute(); a; a = a->Next()) recipe_.simulation.emplace_back(a->Name(), a->Value());
+    apply_simulation_attributes(recipe_, scope, sim);
   }
 
   static void check_attributes(const XMLElement* el, const std::string& file, const std::vector<std::string>& allowed) {
@@ -567,6 +560,8 @@ class Loader {
   std::set<std::string> loaded_files_;
   std::vector<std::string> instantiating_;
   std::list<std::unique_ptr<ParameterScope>> scopes_;
+  std::map<const ParameterScope*, int> scope_index_;  // into recipe_.scopes
+  DiagramRecipe recipe_;
   std::map<std::string, std::pair<End, SourceLocation>> drivers_;
   std::map<std::string, SourceLocation> instance_where_;
   std::map<std::string, std::string> port_units_;  // subsystem outport key -> declared unit

@@ -6,6 +6,7 @@
 // "FILE:LINE: error: ..." naming the block path, port or parameter.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,6 +15,8 @@
 #include "framework/simulation.h"
 
 namespace blocksim {
+
+struct DiagramRecipe;  // framework/diagram_template.h
 
 struct LoadOptions {
   // --set NAME=VALUE (a top-level parameter) or PATH/NAME=VALUE (a parameter of the
@@ -33,6 +36,8 @@ struct LoadedDiagram {
   SimulationOptions simulation;  // <simulation> settings over the defaults
   std::vector<ParameterRecord> parameters;  // top-level, in definition order
   std::string file;
+  // What DiagramTemplate needs to rebuild the blocks with other parameter values.
+  std::shared_ptr<const DiagramRecipe> recipe;
 };
 
 LoadedDiagram load_diagram(const std::string& path, const LoadOptions& options = {});

@@ -19,3 +19,9 @@ target_link_libraries(bench_paper PRIVATE blocksim::all blocksim::paper
 foreach(bench bench_actuator bench_paper)
   target_compile_definitions(${bench} PRIVATE BLOCKSIM_DIAGRAM_DIR="${PROJECT_SOURCE_DIR}/diagrams")
 endforeach()
+
+# Sweep throughput with one and two threads, and the cost of a run's setup (reload
+# against a DiagramTemplate's reuse).
+add_executable(bench_sweep bench_sweep.cpp)
+target_link_libraries(bench_sweep PRIVATE blocksim::all blocksim::warnings Threads::Threads)
+target_compile_definitions(bench_sweep PRIVATE BLOCKSIM_DIAGRAM_DIR="${PROJECT_SOURCE_DIR}/diagrams")

@@ -8,18 +8,19 @@
 #include "framework/xml_loader.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/run_support.h"
+#include "tools/cli/tuning_options.h"
 
 namespace blocksim::cli {
 
 namespace {
 struct CheckArgs {
   std::string diagram;
-  std::vector<std::string> sets;
+  std::vector<std::string> sets, params;
 };
 
 int check(const CheckArgs& a) {
   LoadOptions options;
-  options.overrides = parse_sets(a.sets);
+  options.overrides = collect_overrides(a.params, a.sets);
   LoadedDiagram loaded = load_diagram(a.diagram, options);
   std::cout << loaded.file << ": diagram '" << loaded.diagram.name() << "', " << loaded.diagram.blocks().size()
             << " blocks, " << loaded.diagram.connections().size() << " connections\n";
@@ -66,6 +67,8 @@ Action add_check_command(CLI::App& app) {
   auto args = std::make_shared<CheckArgs>();
   CLI::App* sub = app.add_subcommand("check", "validate a diagram; print execution order, states and loops");
   sub->add_option("diagram", args->diagram, "diagram XML file")->required()->check(CLI::ExistingFile);
+  sub->add_option("--params", args->params, "parameter file applied before --set (repeatable)")
+      ->check(CLI::ExistingFile);
   sub->add_option("--set", args->sets, "override a parameter: NAME=VALUE or SUBSYSTEM/NAME=VALUE (repeatable)");
   return [args]() { return check(*args); };
 }

@@ -14,5 +14,7 @@ Action add_run_command(CLI::App& app);
 Action add_check_command(CLI::App& app);
 Action add_blocks_command(CLI::App& app);
 Action add_reproduce_paper_command(CLI::App& app);
+Action add_tune_command(CLI::App& app);
+Action add_sweep_command(CLI::App& app);
 
 }  // namespace blocksim::cli

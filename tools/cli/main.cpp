@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   add(blocksim::cli::add_check_command);
   add(blocksim::cli::add_blocks_command);
   add(blocksim::cli::add_reproduce_paper_command);
+  add(blocksim::cli::add_tune_command);
+  add(blocksim::cli::add_sweep_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

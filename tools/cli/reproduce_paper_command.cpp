@@ -1,5 +1,7 @@
 // blocksim reproduce-paper: the paper's Table 2 (E2) and Table 3 (E3) from the
 // shipped diagrams, in parallel; with --out-dir also every CSV and Figs. 4-12.
+// --gains paper|tuned|both: the Table 1 gains, the tuned ones of
+// diagrams/tuned_gains_{cascade,pid}.xml, or both side by side.
 #include <iostream>
 
 #include "framework/output_files.h"
@@ -10,27 +12,55 @@ namespace blocksim::cli {
 
 namespace {
 struct PaperArgs {
-  std::string out_dir, json, diagrams = BLOCKSIM_DIAGRAM_DIR;
+  std::string out_dir, json, diagrams = BLOCKSIM_DIAGRAM_DIR, gains = "paper";
   int jobs = 0;
 };
 
+// --gains both: the two studies side by side; the CSVs and figures of the tuned
+// gains go to OUT_DIR/tuned/.
 int reproduce(const PaperArgs& a) {
   paper::Options o;
   o.diagram_dir = a.diagrams;
   o.jobs = a.jobs;
   o.with_figure_runs = !a.out_dir.empty();
-  paper::Study study = paper::run_study(o);
-  paper::print_tables(std::cout, study);
-  std::cout << "\n" << study.runs.size() << " runs in " << study.wall_seconds << " s wall\n";
+  std::vector<std::pair<std::string, paper::Study>> studies;
+  if (a.gains == "paper" || a.gains == "both") studies.emplace_back("paper", paper::run_study(o));
+  if (a.gains == "tuned" || a.gains == "both") {
+    paper::use_tuned_gains(o);
+    studies.emplace_back("tuned", paper::run_study(o));
+  }
+  if (studies.size() == 2) {
+    paper::print_comparison(std::cout, studies[0].second, studies[1].second);
+  } else {
+    if (a.gains == "tuned") std::cout << "Gains: tuned (" << a.diagrams << "/tuned_gains_{cascade,pid}.xml)\n\n";
+    paper::print_tables(std::cout, studies[0].second);
+  }
+  size_t runs = 0;
+  double wall = 0;
+  for (const auto& [name, s] : studies) {
+    runs += s.runs.size();
+    wall += s.wall_seconds;
+  }
+  std::cout << "\n" << runs << " runs in " << wall << " s wall\n";
   if (!a.json.empty()) {
+    nlohmann::json j;
+    if (studies.size() == 2) {
+      for (const auto& [name, s] : studies) j[name] = paper::tables_json(s);
+    } else {
+      j = paper::tables_json(studies[0].second);
+      j["gains"] = studies[0].first;
+    }
     AtomicFile file(a.json);
-    file.stream() << paper::tables_json(study).dump(2) << "\n";
+    file.stream() << j.dump(2) << "\n";
     file.commit();
   }
   if (!a.out_dir.empty()) {
-    auto figures = paper::write_outputs(study, a.out_dir);
-    std::cout << "CSVs in " << a.out_dir << "/csv/, " << figures.size() << " figures:\n";
-    for (const auto& f : figures) std::cout << "  " << f << "\n";
+    for (const auto& [name, s] : studies) {
+      std::string dir = studies.size() == 2 && name == "tuned" ? a.out_dir + "/tuned" : a.out_dir;
+      auto figures = paper::write_outputs(s, dir);
+      std::cout << "CSVs in " << dir << "/csv/, " << figures.size() << " figures (" << name << " gains):\n";
+      for (const auto& f : figures) std::cout << "  " << f << "\n";
+    }
   }
   return 0;
 }
@@ -42,6 +72,9 @@ Action add_reproduce_paper_command(CLI::App& app) {
   sub->add_option("--out-dir", args->out_dir, "also write every run's CSV and the figures (Figs. 4-12) here");
   sub->add_option("--json", args->json, "write the tables as JSON");
   sub->add_option("--jobs,-j", args->jobs, "parallel runs (default: one per core)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--gains", args->gains,
+                  "paper (Table 1, default) | tuned (diagrams/tuned_gains_*.xml) | both, side by side")
+      ->check(CLI::IsMember({"paper", "tuned", "both"}));
   sub->add_option("--diagrams", args->diagrams, "directory of the shipped diagrams")->check(CLI::ExistingDirectory);
   return [args]() { return reproduce(*args); };
 }

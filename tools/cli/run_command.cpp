@@ -14,6 +14,7 @@
 #include "framework/runner.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/run_support.h"
+#include "tools/cli/tuning_options.h"
 
 namespace blocksim::cli {
 
@@ -21,10 +22,10 @@ namespace {
 
 struct RunArgs {
   std::string diagram;
-  std::vector<std::string> sets;
+  std::vector<std::string> sets, params;
   SimulationOverrides sim;
   std::string output_times;
-  std::string out, json, plot, metrics;
+  std::string out, json, plot, metrics, events;
   std::string metric_signal = "x", metric_ref = "x_ref";
   bool quiet = false;
 };
@@ -32,7 +33,7 @@ struct RunArgs {
 int run(const RunArgs& a) {
   RunRequest request;
   request.diagram = a.diagram;
-  request.load.overrides = parse_sets(a.sets);
+  request.load.overrides = collect_overrides(a.params, a.sets);
   request.simulation = a.sim;
   if (!a.output_times.empty()) request.simulation.output_times = parse_number_list(a.output_times, "--output-times");
   request.simulation.progress = ::isatty(STDERR_FILENO) != 0;
@@ -48,6 +49,7 @@ int run(const RunArgs& a) {
   if (!a.metrics.empty() && !r.failure)
     metrics_json = compute_metrics(r, a.metrics, a.metric_signal, a.metric_ref);
   write_csv(csv, r);
+  if (!a.events.empty()) write_events_csv(a.events, r);
   if (!a.json.empty()) {
     nlohmann::json summary = summary_json(outcome);
     if (!metrics_json.is_null()) summary["metrics"] = metrics_json;
@@ -60,6 +62,7 @@ int run(const RunArgs& a) {
     plot_csv(default_plot(csv, a.plot, outcome.diagram_name, columns, outcome.units));
   }
   if (!a.quiet) print_summary(std::cout, outcome, csv, metrics_json);
+  for (const auto& w : r.warnings) std::cerr << outcome.file << ": warning: " << w << "\n";
   if (r.failure) {
     std::cerr << outcome.file << ": error: solver failed at t = " << r.failure_time << ": " << *r.failure
               << "\n  the CSV keeps the " << r.rows() << " rows computed before the failure: " << csv << "\n";
@@ -74,10 +77,13 @@ Action add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* run_app = app.add_subcommand("run", "simulate a diagram and write its logged signals as CSV");
   run_app->add_option("diagram", args->diagram, "diagram XML file")->required()->check(CLI::ExistingFile);
+  run_app->add_option("--params", args->params, "parameter file (as `tune --out` writes), applied before --set (repeatable)")
+      ->check(CLI::ExistingFile);
   run_app->add_option("--set", args->sets, "override a parameter: NAME=VALUE or SUBSYSTEM/NAME=VALUE (repeatable)");
   add_simulation_options(*run_app, args->sim, args->output_times);
   run_app->add_option("--out", args->out, "CSV file (default out/<diagram>.csv)");
   run_app->add_option("--json", args->json, "JSON summary: parameters, solver statistics, wall times, metrics");
+  run_app->add_option("--events", args->events, "event log CSV: time, block, surface, direction of every zero crossing");
   run_app->add_option("--plot", args->plot, "PNG plot of the logged signals (gnuplot)");
   run_app->add_option("--metrics", args->metrics, "step | tracking: performance metrics of --signal against --ref");
   run_app->add_option("--signal", args->metric_signal, "logged column the metrics judge (default x)");

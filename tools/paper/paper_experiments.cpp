@@ -8,6 +8,7 @@
 
 #include "framework/batch.h"
 #include "framework/error.h"
+#include "framework/parameter_file.h"
 
 namespace blocksim::paper {
 
@@ -37,9 +38,12 @@ Planned plan(const Options& o, std::string name, std::string experiment, std::st
   p.run.f = f;
   p.request.diagram = (fs::path(o.diagram_dir) / diagram).string();
   sets.emplace_back("ML", key(ML));
-  if (controller != "open")
+  if (controller != "open") {
     for (const auto& g : o.gain_overrides)
       if (controller == "cascade" || g.first != "Kv") sets.push_back(g);
+    const auto& own = controller == "cascade" ? o.cascade_gain_overrides : o.pid_gain_overrides;
+    sets.insert(sets.end(), own.begin(), own.end());
+  }
   p.request.load.overrides = std::move(sets);
   return p;
 }
@@ -134,6 +138,35 @@ void print_tables(std::ostream& out, const Study& s) {
     char line[120];
     std::snprintf(line, sizeof line, "  %-7s  %-6s  %7.3f  %7.3f\n", key(row.ML).c_str(), key(row.f).c_str(),
                   row.rmse_cascade_mm, row.rmse_pid_mm);
+    out << line;
+  }
+}
+
+void use_tuned_gains(Options& o) {
+  o.cascade_gain_overrides = read_parameter_file((fs::path(o.diagram_dir) / "tuned_gains_cascade.xml").string()).overrides();
+  o.pid_gain_overrides = read_parameter_file((fs::path(o.diagram_dir) / "tuned_gains_pid.xml").string()).overrides();
+}
+
+void print_comparison(std::ostream& out, const Study& p, const Study& t) {
+  out << "Table 2: step response, x_ref = 0.35 m from x(0) = 0.25 m (E2; cascade 10 s, PID 15 s)\n";
+  out << "  ML [kg]  controller  gains  rise time [s]  settling time [s]  overshoot [%]  ess [mm]\n";
+  for (size_t i = 0; i < p.table2.size() && i < t.table2.size(); ++i)
+    for (const auto* row : {&p.table2[i], &t.table2[i]}) {
+      char line[160];
+      std::snprintf(line, sizeof line, "  %-7s  %-10s  %-5s  %13s  %17s  %13.2f  %8.3f\n", key(row->ML).c_str(),
+                    row->controller.c_str(), row == &p.table2[i] ? "paper" : "tuned",
+                    fixed(row->m.rise_time, 3, "n/a").c_str(), fixed(row->m.settling_time, 3).c_str(),
+                    row->m.overshoot_percent, 1e3 * row->m.steady_state_error);
+      out << line;
+    }
+  out << "\nTable 3: tracking RMSE [mm], x_ref = 0.25 + 0.1 sin(2 pi f t) m over 10 s (E3)\n";
+  out << "                   cascade gains      PID gains\n";
+  out << "  ML [kg]  f [Hz]  paper    tuned     paper    tuned\n";
+  for (size_t i = 0; i < p.table3.size() && i < t.table3.size(); ++i) {
+    char line[120];
+    std::snprintf(line, sizeof line, "  %-7s  %-6s  %7.3f  %7.3f   %7.3f  %7.3f\n", key(p.table3[i].ML).c_str(),
+                  key(p.table3[i].f).c_str(), p.table3[i].rmse_cascade_mm, t.table3[i].rmse_cascade_mm,
+                  p.table3[i].rmse_pid_mm, t.table3[i].rmse_pid_mm);
     out << line;
   }
 }

@@ -27,7 +27,14 @@ struct Options {
   // Gains for both controllers' position PID (and Kv for the cascade), as
   // --set overrides; empty: the diagrams' defaults (the paper's Table 1).
   std::vector<std::pair<std::string, std::string>> gain_overrides;
+  // Then each controller's own (tuned gains differ between them), after gain_overrides.
+  std::vector<std::pair<std::string, std::string>> cascade_gain_overrides, pid_gain_overrides;
 };
+
+// The tuned gains shipped with the diagrams (DIR/tuned_gains_cascade.xml and
+// DIR/tuned_gains_pid.xml, written by `blocksim tune --out`) as Options overrides.
+// Throws InputError when a file is missing or malformed.
+void use_tuned_gains(Options& options);
 
 // One run of the study, named for its CSV ("e2_cascade_ML2.5").
 struct Run {
@@ -66,6 +73,8 @@ Study run_study(const Options& options);
 std::string key(double v);
 
 void print_tables(std::ostream& out, const Study& study);
+// Tables 2 and 3 with the paper's gains and the tuned gains side by side.
+void print_comparison(std::ostream& out, const Study& paper_gains, const Study& tuned_gains);
 nlohmann::json tables_json(const Study& study);
 
 // Writes every run's CSV to DIR/csv/ and the nine figures (paper Figs. 4-12) to DIR.

@@ -1,0 +1,226 @@
+#include "framework/diagram_template.h"
+
+#include <chrono>
+
+#include "framework/param_binding.h"
+#include "framework/parameter_scope.h"
+#include "framework/registry.h"
+
+namespace blocksim {
+
+void apply_simulation_attributes(const DiagramRecipe& recipe, const ParameterScope& scope, SimulationOptions& sim) {
+  const SourceLocation& where = recipe.simulation_where;
+  auto text = [&](const char* attr) -> const std::string* {
+    for (const auto& [name, value] : recipe.simulation)
+      if (name == attr) return &value;
+    return nullptr;
+  };
+  auto number = [&](const char* attr, double& target) {
+    const std::string* v = text(attr);
+    if (!v) return;
+    try {
+      target = scope.evaluate(*v);
+    } catch (const ParamError& e) {
+      throw InputError(where, std::string("<simulation> ") + attr + ": " + e.what());
+    }
+  };
+  number("t_start", sim.t0);
+  number("t_end", sim.t_end);
+  number("rtol", sim.solver.rtol);
+  number("atol", sim.solver.atol);
+  number("output_interval", sim.output_interval);
+  number("max_step", sim.solver.max_step);
+  number("fixed_step", sim.solver.fixed_step);
+  double max_steps = static_cast<double>(sim.solver.max_steps);
+  number("max_steps", max_steps);
+  sim.solver.max_steps = static_cast<long>(max_steps);
+  if (const std::string* v = text("solver")) sim.solver.method = *v;
+  if (const std::string* v = text("output_times")) {
+    try {
+      sim.output_times = evaluate_expressions(*v, scope.lookup_function());
+    } catch (const ParamError& e) {
+      throw InputError(where, std::string("<simulation> output_times: ") + e.what());
+    }
+  }
+}
+
+namespace {
+
+bool same_width(const Width& a, const Width& b) {
+  return a.fixed == b.fixed && a.same_as_input == b.same_as_input && a.inherit == b.inherit &&
+         a.sum_of_inputs == b.sum_of_inputs;
+}
+
+// Everything compile() derives the layout from.
+bool same_interface(const Block& a, const Block& b) {
+  if (a.inputs().size() != b.inputs().size() || a.outputs_decl().size() != b.outputs_decl().size() ||
+      a.states().size() != b.states().size() || a.num_states() != b.num_states())
+    return false;
+  for (size_t i = 0; i < a.inputs().size(); ++i) {
+    const InputDecl &x = a.inputs()[i], &y = b.inputs()[i];
+    if (x.name != y.name || !same_width(x.width, y.width) || x.unit != y.unit) return false;
+  }
+  for (size_t o = 0; o < a.outputs_decl().size(); ++o) {
+    const OutputDecl &x = a.outputs_decl()[o], &y = b.outputs_decl()[o];
+    if (x.name != y.name || !same_width(x.width, y.width) || x.unit != y.unit || x.depends.all != y.depends.all ||
+        x.depends.inputs != y.depends.inputs)
+      return false;
+  }
+  for (size_t s = 0; s < a.states().size(); ++s) {
+    const StateDecl &x = a.states()[s], &y = b.states()[s];
+    if (x.name != y.name || x.offset != y.offset || x.width != y.width) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+struct DiagramTemplate::Scopes {
+  std::vector<std::unique_ptr<ParameterScope>> scopes;  // as recipe_->scopes
+};
+
+std::shared_ptr<const DiagramTemplate> DiagramTemplate::load(const std::string& path, const LoadOptions& base) {
+  std::shared_ptr<DiagramTemplate> t(new DiagramTemplate);
+  LoadedDiagram loaded = load_diagram(path, base);
+  t->path_ = path;
+  t->file_ = loaded.file;
+  t->name_ = loaded.diagram.name();
+  t->base_ = base.overrides;
+  t->recipe_ = loaded.recipe;  // already holds the base overrides
+  t->layout_ = compile(std::move(loaded.diagram));
+  return t;
+}
+
+namespace {
+std::pair<std::string, std::string> split_name(const std::string& name) {
+  auto slash = name.rfind('/');
+  if (slash == std::string::npos) return {"", name};
+  return {name.substr(0, slash), name.substr(slash + 1)};
+}
+
+const DiagramRecipe::Scope* find_scope(const DiagramRecipe& r, const std::string& path) {
+  for (const auto& s : r.scopes)
+    if (s.path == path) return &s;
+  return nullptr;
+}
+
+bool defines(const DiagramRecipe::Scope& s, const std::string& name) {
+  for (const auto& e : s.entries)
+    if (e.name == name) return true;
+  return false;
+}
+}  // namespace
+
+std::unique_ptr<DiagramTemplate::Scopes> DiagramTemplate::evaluate_scopes(const Overrides& overrides) const {
+  const DiagramRecipe& r = *recipe_;
+  std::vector<std::map<std::string, std::string>> by_scope(r.scopes.size());
+  for (const auto& [full, value] : overrides) {
+    auto [path, name] = split_name(full);
+    const DiagramRecipe::Scope* s = find_scope(r, path);
+    if (!s) throw InputError({file_, 0}, "--set " + full + ": no subsystem instance '" + path + "'");
+    if (!defines(*s, name)) {
+      std::string list;
+      for (const auto& e : s->entries) list += (list.empty() ? "" : ", ") + e.name;
+      throw InputError({file_, 0}, "--set " + full + ": " + s->label + " has no parameter '" + name +
+                                       "' (parameters: " + (list.empty() ? "none" : list) + ")");
+    }
+    by_scope[static_cast<size_t>(s - r.scopes.data())][name] = value;
+  }
+  auto out = std::make_unique<Scopes>();
+  for (size_t i = 0; i < r.scopes.size(); ++i) {
+    const DiagramRecipe::Scope& s = r.scopes[i];
+    auto scope = std::make_unique<ParameterScope>(s.label, s.parent >= 0 ? out->scopes[s.parent].get() : nullptr);
+    for (const auto& e : s.entries) {
+      scope->define(e.name, e.text, e.unit, e.where, e.eval_scope >= 0 ? out->scopes[e.eval_scope].get() : nullptr);
+      if (auto o = by_scope[i].find(e.name); o != by_scope[i].end()) scope->override_value(e.name, o->second);
+    }
+    out->scopes.push_back(std::move(scope));
+  }
+  return out;
+}
+
+DiagramInstance DiagramTemplate::instantiate(const Overrides& overrides) const {
+  std::unique_ptr<Scopes> scopes = evaluate_scopes(overrides);
+  DiagramInstance inst;
+  const ParameterScope& top = *scopes->scopes.front();
+  const Diagram& layout = layout_->diagram();
+  Diagram d(layout.name());
+  for (size_t b = 0; b < layout.blocks().size(); ++b) {
+    const BlockInstance& bi = layout.blocks()[b];
+    const DiagramRecipe::Block& rb = recipe_->blocks[b];
+    const BlockType& t = Registry::instance().get(bi.type);
+    try {
+      d.add_block(bi.path, bi.type, t.create(bind_params(t.schema, rb.given, scopes->scopes[rb.scope]->lookup_function())),
+                  bi.where);
+    } catch (const ParamError& e) {
+      throw InputError(bi.where, "block '" + bi.path + "' (" + bi.type + "): " + e.what());
+    } catch (const InputError& e) {
+      if (!e.where().file.empty()) throw;
+      throw InputError(bi.where, "block '" + bi.path + "' (" + bi.type + "): " + e.message());
+    }
+  }
+  for (const auto& [entry, value] : top.evaluated()) inst.parameters.push_back({entry.name, entry.text, entry.unit, value});
+  apply_simulation_attributes(*recipe_, top, inst.simulation);
+  bool same = true;
+  for (size_t b = 0; b < layout.blocks().size() && same; ++b)
+    same = same_interface(*layout.blocks()[b].block, *d.blocks()[b].block);
+  if (same) {
+    // The connections and logs name ports by index: valid for blocks with the same ports.
+    for (const auto& c : layout.connections()) d.connect(c.from, c.to, c.where);
+    for (const auto& l : layout.logs()) d.log(l.signal, l.column, l.where, l.unit);
+    inst.model = compile(std::move(d));
+    inst.reused = true;
+  } else {
+    // A parameter changed some block's ports or states: load and compile this run
+    // from the file, as run_diagram would.
+    LoadOptions options;
+    options.overrides = base_;
+    options.overrides.insert(options.overrides.end(), overrides.begin(), overrides.end());
+    LoadedDiagram loaded = load_diagram(path_, options);
+    inst.simulation = loaded.simulation;
+    inst.parameters = std::move(loaded.parameters);
+    inst.model = compile(std::move(loaded.diagram));
+  }
+  return inst;
+}
+
+RunOutcome DiagramTemplate::run(const Overrides& overrides, const SimulationOverrides& simulation) const {
+  using Clock = std::chrono::steady_clock;
+  auto start = Clock::now();
+  DiagramInstance inst = instantiate(overrides);
+  RunOutcome out;
+  out.diagram_name = name_;
+  out.file = file_;
+  out.parameters = std::move(inst.parameters);
+  out.options = inst.simulation;
+  simulation.apply(out.options);
+  out.load_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  out.num_blocks = inst.model->num_blocks();
+  out.num_states = inst.model->num_states();
+  out.units.push_back("s");
+  for (const auto& u : inst.model->log_units()) out.units.push_back(u);
+  out.result = simulate(*inst.model, out.options);
+  return out;
+}
+
+bool DiagramTemplate::has_parameter(const std::string& name) const {
+  auto [path, param] = split_name(name);
+  const DiagramRecipe::Scope* s = find_scope(*recipe_, path);
+  return s && defines(*s, param);
+}
+
+double DiagramTemplate::parameter_value(const std::string& name, const Overrides& overrides) const {
+  if (!has_parameter(name)) throw InputError({file_, 0}, "no parameter '" + name + "'");
+  auto [path, param] = split_name(name);
+  std::unique_ptr<Scopes> scopes = evaluate_scopes(overrides);
+  const DiagramRecipe::Scope* s = find_scope(*recipe_, path);
+  return *scopes->scopes[static_cast<size_t>(s - recipe_->scopes.data())]->lookup(param);
+}
+
+std::vector<std::string> DiagramTemplate::top_level_parameters() const {
+  std::vector<std::string> names;
+  for (const auto& e : recipe_->scopes.front().entries) names.push_back(e.name);
+  return names;
+}
+
+}  // namespace blocksim

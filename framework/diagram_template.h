@@ -1,0 +1,113 @@
+// A diagram read, flattened and compiled once, then instantiated for many runs with
+// other parameter values: what sweeps and the tuner run.
+//
+// Parameters are baked into blocks when they are constructed, so a run with new
+// values needs new blocks. The rest is done once: the XML loader keeps, for every
+// block of the flat diagram, its type, its parameter texts and the scope they are
+// evaluated in, and for every scope (the diagram's and each subsystem instance's)
+// its parameter definitions. An instance re-evaluates those scopes with the run's
+// overrides, constructs the blocks again and wires them as the first load did
+// (connections and logs by port index), then compiles: the file is neither read nor
+// flattened again. (Compiling, the feedthrough sort and buffer layout, costs a few
+// percent of the load; bench_sweep measures both.) When a parameter changes a
+// block's ports or states (an `inputs` count given as an expression, say), the
+// instance is loaded from the file afresh, exactly as run_diagram does.
+//
+// A template is immutable once loaded: instantiate() and run() are const and may be
+// called from many threads at once. Every instance owns its blocks, its compiled
+// model and (through simulate) its solver and SUNDIALS context, so runs never share
+// state and give the same numbers whatever the number of threads.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "framework/compiled_model.h"
+#include "framework/error.h"
+#include "framework/runner.h"
+#include "framework/simulation.h"
+#include "framework/xml_loader.h"
+
+namespace blocksim {
+
+class ParameterScope;
+
+// What flattening keeps so that a run can rebuild the blocks with other parameter
+// values. Filled by the XML loader for every diagram it loads.
+struct DiagramRecipe {
+  struct Entry {
+    std::string name, text, unit;
+    SourceLocation where;
+    int eval_scope = -1;  // scope the text is evaluated in; -1: its own
+  };
+  struct Scope {
+    std::string path;   // "" for the diagram, "plant", "ctrl/position" for instances
+    std::string label;  // "diagram 'x'", "subsystem 'plant' (PneumaticActuator)"
+    int parent = -1;
+    std::vector<Entry> entries;  // definition order, after the load's overrides
+  };
+  struct Block {
+    std::map<std::string, std::string> given;  // parameter texts as written
+    int scope = 0;
+  };
+  std::vector<Scope> scopes;  // [0] is the diagram's; a parent comes before its children
+  std::vector<Block> blocks;  // in the flat diagram's block order
+  std::vector<std::pair<std::string, std::string>> simulation;  // <simulation> attributes
+  SourceLocation simulation_where;
+};
+
+// Evaluates the recorded <simulation> attributes over the diagram's scope (the loader
+// and the templates share it). Throws InputError naming the attribute.
+void apply_simulation_attributes(const DiagramRecipe& recipe, const ParameterScope& scope,
+                                 SimulationOptions& options);
+
+using Overrides = std::vector<std::pair<std::string, std::string>>;  // NAME or PATH/NAME, text
+
+struct DiagramInstance {
+  std::unique_ptr<CompiledModel> model;
+  SimulationOptions simulation;             // <simulation> evaluated with the overrides
+  std::vector<ParameterRecord> parameters;  // top level, definition order
+  bool reused = false;  // built from the template (false: read from the file again)
+};
+
+class DiagramTemplate {
+ public:
+  // Reads, flattens and compiles `path` once. `base` overrides (--set, --params)
+  // apply to every instance, below the per-run ones. Throws InputError.
+  static std::shared_ptr<const DiagramTemplate> load(const std::string& path, const LoadOptions& base = {});
+
+  const std::string& file() const { return file_; }
+  const std::string& name() const { return name_; }
+
+  // A runnable instance with `overrides` applied over the base ones (later wins).
+  // Throws InputError for an unknown name or a value a block rejects.
+  DiagramInstance instantiate(const Overrides& overrides = {}) const;
+  // instantiate(), the simulation overrides on top of <simulation>, simulate(): the
+  // same outcome run_diagram gives for the file with the same overrides.
+  RunOutcome run(const Overrides& overrides, const SimulationOverrides& simulation = {}) const;
+
+  // NAME (diagram parameter) or PATH/NAME (parameter of a subsystem instance).
+  bool has_parameter(const std::string& name) const;
+  // Its value with the base overrides and `overrides`; InputError when unknown.
+  double parameter_value(const std::string& name, const Overrides& overrides = {}) const;
+  // The logged columns every instance has (without "time").
+  const std::vector<std::string>& log_columns() const { return layout_->log_columns(); }
+  // The diagram's own parameter names, for messages.
+  std::vector<std::string> top_level_parameters() const;
+
+ private:
+  DiagramTemplate() = default;
+  struct Scopes;
+  std::unique_ptr<Scopes> evaluate_scopes(const Overrides& overrides) const;
+
+  std::string path_, file_, name_;
+  Overrides base_;
+  std::shared_ptr<const DiagramRecipe> recipe_;
+  std::unique_ptr<CompiledModel> layout_;  // never simulated: the blocks of the first load
+};
+
+}  // namespace blocksim

@@ -1,0 +1,185 @@
+#include "tools/cli/tuning_options.h"
+
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+#include <cmath>
+
+#include "framework/error.h"
+#include "framework/expression.h"
+#include "framework/parameter_file.h"
+#include "tools/cli/run_support.h"
+
+namespace blocksim::cli {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  auto l = s.find_first_not_of(" \t\r\n");
+  if (l == std::string::npos) return "";
+  return s.substr(l, s.find_last_not_of(" \t\r\n") - l + 1);
+}
+
+InputError bad(const std::string& option, const std::string& text, const std::string& why) {
+  return InputError(option + " '" + text + "': " + why);
+}
+
+// NAME=REST with a non-empty NAME and REST.
+std::pair<std::string, std::string> name_and_value(const std::string& text, const std::string& option,
+                                                   const std::string& form) {
+  auto eq = text.find('=');
+  if (eq == std::string::npos) throw bad(option, text, "expected " + form);
+  std::string name = trim(text.substr(0, eq)), value = trim(text.substr(eq + 1));
+  if (name.empty() || value.empty()) throw bad(option, text, "expected " + form);
+  return {name, value};
+}
+
+}  // namespace
+
+Overrides collect_overrides(const std::vector<std::string>& params_files, const std::vector<std::string>& sets) {
+  Overrides out;
+  for (const auto& f : params_files) {
+    auto o = read_parameter_file(f).overrides();
+    out.insert(out.end(), o.begin(), o.end());
+  }
+  auto s = parse_sets(sets);
+  out.insert(out.end(), s.begin(), s.end());
+  return out;
+}
+
+std::vector<std::string> split_top_level(const std::string& text, const std::string& separators) {
+  std::vector<std::string> out;
+  std::string piece;
+  int depth = 0;
+  for (char c : text) {
+    if (c == '(') ++depth;
+    if (c == ')') --depth;
+    if (depth == 0 && separators.find(c) != std::string::npos) {
+      if (!trim(piece).empty()) out.push_back(trim(piece));
+      piece.clear();
+    } else {
+      piece += c;
+    }
+  }
+  if (!trim(piece).empty()) out.push_back(trim(piece));
+  return out;
+}
+
+double parse_constant(const std::string& text, const std::string& option, const std::string& whole) {
+  try {
+    double v = evaluate_expression(text, NameLookup{});
+    if (!std::isfinite(v)) throw bad(option, whole, "'" + text + "' is not a finite number");
+    return v;
+  } catch (const ParamError& e) {
+    throw bad(option, whole, e.what());
+  }
+}
+
+VarySpec parse_vary(const std::string& text) {
+  const std::string option = "--vary", form = "NAME=LO:HI[:START]";
+  auto [name, range] = name_and_value(text, option, form);
+  std::vector<std::string> parts;
+  size_t from = 0;
+  for (size_t colon; (colon = range.find(':', from)) != std::string::npos; from = colon + 1)
+    parts.push_back(trim(range.substr(from, colon - from)));
+  parts.push_back(trim(range.substr(from)));
+  if (parts.size() < 2 || parts.size() > 3) throw bad(option, text, "expected " + form);
+  for (const auto& p : parts)
+    if (p.empty()) throw bad(option, text, "expected " + form);
+  VarySpec v;
+  v.name = name;
+  v.lower = parse_constant(parts[0], option, text);
+  v.upper = parse_constant(parts[1], option, text);
+  if (!(v.lower < v.upper)) throw bad(option, text, "LO must be less than HI");
+  if (parts.size() == 3) {
+    v.start = parse_constant(parts[2], option, text);
+    if (*v.start < v.lower || *v.start > v.upper) throw bad(option, text, "START must lie in [LO, HI]");
+  }
+  return v;
+}
+
+GridAxis parse_grid(const std::string& text) {
+  const std::string option = "--grid";
+  auto [name, list] = name_and_value(text, option, "NAME=V1,V2,...");
+  GridAxis axis{name, split_top_level(list, ",")};
+  if (axis.values.empty()) throw bad(option, text, "expected NAME=V1,V2,...");
+  for (const auto& v : axis.values) {
+    try {
+      expression_names(v);  // syntax only: values may name other parameters
+    } catch (const ParamError& e) {
+      throw bad(option, text, e.what());
+    }
+  }
+  return axis;
+}
+
+Distribution parse_distribution(const std::string& text) {
+  const std::string option = "--dist", form = "NAME=normal(MU,SIGMA) or NAME=uniform(LO,HI)";
+  auto [name, spec] = name_and_value(text, option, form);
+  auto open = spec.find('(');
+  if (open == std::string::npos || spec.back() != ')') throw bad(option, text, "expected " + form);
+  std::string kind = trim(spec.substr(0, open));
+  std::vector<std::string> args = split_top_level(spec.substr(open + 1, spec.size() - open - 2), ",");
+  Distribution d;
+  d.name = name;
+  if (kind == "normal") d.kind = Distribution::Kind::Normal;
+  else if (kind == "uniform") d.kind = Distribution::Kind::Uniform;
+  else throw bad(option, text, "unknown distribution '" + kind + "' (normal, uniform)");
+  if (args.size() != 2) throw bad(option, text, kind + " takes two numbers: " + form);
+  d.a = parse_constant(args[0], option, text);
+  d.b = parse_constant(args[1], option, text);
+  if (d.kind == Distribution::Kind::Normal && d.b < 0) throw bad(option, text, "SIGMA must be >= 0");
+  if (d.kind == Distribution::Kind::Uniform && !(d.a < d.b)) throw bad(option, text, "LO must be less than HI");
+  return d;
+}
+
+ExperimentSpec parse_experiment(const std::string& text) {
+  const std::string option = "--experiment";
+  ExperimentSpec e;
+  e.text = trim(text);
+  std::vector<std::string> items = split_top_level(text, ";,");
+  if (items.empty()) throw bad(option, text, "empty experiment (give NAME=VALUE items separated by ';')");
+  for (const auto& item : items) {
+    auto eq = item.find('='), colon = item.find(':');
+    if (eq != std::string::npos && (colon == std::string::npos || eq < colon)) {
+      auto [name, value] = name_and_value(item, option, "NAME=VALUE");
+      e.overrides.emplace_back(name, value);
+      continue;
+    }
+    if (colon == std::string::npos)
+      throw bad(option, text, "'" + item + "' is neither NAME=VALUE nor KEY:VALUE (diagram, objective, weight, t-end, error)");
+    std::string key = trim(item.substr(0, colon)), value = trim(item.substr(colon + 1));
+    if (value.empty()) throw bad(option, text, "'" + key + ":' needs a value");
+    if (key == "diagram") e.diagram = value;
+    else if (key == "objective") e.objective = value;
+    else if (key == "error") e.error = value;
+    else if (key == "weight") {
+      e.weight = parse_constant(value, option, text);
+      if (*e.weight < 0) throw bad(option, text, "weight must be >= 0");
+    } else if (key == "t-end") {
+      e.t_end = parse_constant(value, option, text);
+    } else {
+      throw bad(option, text, "unknown key '" + key + "' (diagram, objective, weight, t-end, error)");
+    }
+  }
+  return e;
+}
+
+void require_parameter(const DiagramTemplate& diagram, const std::string& name, const std::string& option,
+                       const std::string& text) {
+  if (diagram.has_parameter(name)) return;
+  std::string list;
+  for (const auto& n : diagram.top_level_parameters()) list += (list.empty() ? "" : ", ") + n;
+  throw bad(option, text, diagram.file() + " has no parameter '" + name + "' (parameters: " +
+                              (list.empty() ? "none" : list) + "; PATH/NAME for a subsystem's)");
+}
+
+bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) != 0; }
+
+int terminal_columns() {
+  winsize w{};
+  if (::ioctl(STDERR_FILENO, TIOCGWINSZ, &w) == 0 && w.ws_col > 20) return w.ws_col;
+  return 80;
+}
+
+}  // namespace blocksim::cli
