@@ -19,8 +19,25 @@
 //     double k_; InputPort u_; OutputPort y_;
 //   };
 //   BLOCKSIM_REGISTER_BLOCK(Gain, "Gain", "math", "y = K*u, elementwise");
+//
+// Hybrid behaviour is opt-in; a block that declares none of it is evaluated exactly
+// as before (its Context's hybrid accessors are simply never used):
+// - Zero crossings and modes (Simulink's semantics): a block whose output switches
+//   formula on a signal (Saturation entering a limit, a contact closing) declares
+//   surfaces g(t, x, u) with `declare_zero_crossing` and integer modes with
+//   `declare_mode`. Its outputs and derivatives use the *mode*, which stays fixed
+//   while the solver integrates, so every step sees a smooth right-hand side; the
+//   solver locates the root of g (CVODE's root-finding), and there the engine
+//   calls `update_modes`, then restarts the solver. A crossing may also reset the
+//   block's continuous states (`on_crossing`: an integrator's reset, a restitution).
+// - Discrete time: a block with `declare_sample_time(SampleTime::discrete(Ts))` is
+//   evaluated only at its sample hits t = offset + k*Ts, where the solver stops;
+//   between hits its outputs hold. Its `outputs` reads its discrete states (declared
+//   with `declare_discrete_state`) and inputs; `update` then writes the states of the
+//   next hit. Discrete blocks have no continuous states.
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <span>
 #include <string>
@@ -70,6 +87,45 @@ struct Depends {
   }
 };
 
+// A block-local zero-crossing surface, mode or discrete state: the declaration's
+// index; its elements are read through the Context (`c.mode(m, i)`).
+struct ZeroCrossing {
+  int index = -1;
+};
+struct Mode {
+  int index = -1;
+};
+struct DiscreteState {
+  int index = -1;
+};
+
+// Which sign changes of a surface are events. A reset triggered by a falling signal
+// declares Falling so that the signal leaving the surface again is not an event.
+enum class Crossing : int { Either = 0, Rising = 1, Falling = -1 };
+
+// When a block runs. Continuous blocks run at every evaluation (all blocks with
+// continuous states, and all sources but Constant); discrete ones at their sample hits
+// offset + k*period only, holding their outputs in between; constant ones never change;
+// inherited (the default for blocks without states that have inputs) take the rate of
+// their inputs, which only matters to the compile-time rate check.
+struct SampleTime {
+  double period = -1;  // < 0 inherited, 0 continuous, inf constant, > 0 discrete
+  double offset = 0;
+  static SampleTime inherited() { return {-1, 0}; }
+  static SampleTime continuous() { return {0, 0}; }
+  static SampleTime constant() { return {std::numeric_limits<double>::infinity(), 0}; }
+  static SampleTime discrete(double period, double offset = 0) { return {period, offset}; }
+  bool is_inherited() const { return period < 0; }
+  bool is_continuous() const { return period == 0; }
+  bool is_constant() const { return std::isinf(period); }
+  bool is_discrete() const { return period > 0 && !std::isinf(period); }
+};
+
+// Which input rates a discrete block accepts. Rate transitions are explicit: a
+// discrete block takes inputs of its own rate (or constants); only a block declared
+// `Any` (ZeroOrderHold, RateTransition) samples a continuous signal or another rate.
+enum class InputRates { Same, Any };
+
 struct InputDecl {
   std::string name;
   Width width;
@@ -90,14 +146,59 @@ struct StateDecl {
   std::string unit;
 };
 
+struct ZeroCrossingDecl {
+  std::string name;
+  Width width;
+  Crossing direction;
+};
+struct ModeDecl {
+  std::string name;
+  Width width;
+  int initial = 0;
+};
+struct DiscreteStateDecl {
+  std::string name;
+  Width width;
+  double initial = 0.0;
+};
+
+// Where the engine keeps one block's modes, zero-crossing values and discrete states
+// (global buffers, and per declaration of the block the offset of its first element
+// and its width). Built once at compile time; a block never sees it directly.
+struct HybridView {
+  int* modes = nullptr;
+  const int* mode_at = nullptr;
+  const int* mode_width = nullptr;
+  double* zc = nullptr;
+  const int* zc_at = nullptr;
+  const int* zc_width = nullptr;
+  const signed char* crossed = nullptr;  // per zc element: +1, -1 at this instant, else 0
+  double* xd = nullptr;
+  double* xd_next = nullptr;
+  const int* xd_at = nullptr;
+  const int* xd_width = nullptr;
+};
+
+// What a hook may write besides its outputs and derivatives: the engine grants it per
+// call, so a block cannot, say, change its mode while the solver is integrating.
+enum class Access : unsigned char {
+  None,
+  Initialize,     // set_x, set_mode, set_xd
+  Modes,          // set_mode (update_modes)
+  ZeroCrossings,  // zc (zero_crossings)
+  Crossing,       // set_x, set_mode (on_crossing)
+  Update,         // xd_next (update)
+};
+
 // What a hook sees: time, its inputs, outputs, states and derivatives. Built by the
 // engine per call from precomputed pointers; costs nothing to construct.
 class Context {
  public:
   Context(double t, const double* const* in, const int* in_width, double* const* out,
-          const int* out_width, const double* x, double* dx, double* x_mut = nullptr)
+          const int* out_width, const double* x, double* dx, double* x_mut = nullptr,
+          const HybridView* hybrid = nullptr, Access access = Access::None)
       : t_(t), in_(in), in_width_(in_width), out_(out), out_width_(out_width), x_(x),
-        dx_(dx), x_mut_(x_mut) {}
+        dx_(dx), x_mut_(x_mut), h_(hybrid), access_(access) {}
 
   double time() const { return t_; }
 
@@ -117,8 +218,32 @@ class Context {
   double& dx(State s, int i = 0) const { return dx_[s.offset + i]; }
   std::span<double> dx_vec(State s) const { return {dx_ + s.offset, static_cast<size_t>(s.width)}; }
 
-  // Only during `initialize`: set a state from the inputs at the start time.
+  // Only during `initialize` (a state from the inputs at the start time) and
+  // `on_crossing` (a reset at an event).
   void set_x(State s, double value, int i = 0) const;
+
+  // Modes: integers the engine keeps; fixed while the solver integrates.
+  int mode(Mode m, int i = 0) const { return h_->modes[h_->mode_at[m.index] + i]; }
+  int mode_width(Mode m) const { return h_->mode_width[m.index]; }
+  // Only in `initialize`, `update_modes` and `on_crossing`.
+  void set_mode(Mode m, int value, int i = 0) const;
+  // The surfaces' values, written by `zero_crossings` only.
+  std::span<double> zc_vec(ZeroCrossing z) const;
+  double& zc(ZeroCrossing z, int i = 0) const { return zc_vec(z)[static_cast<size_t>(i)]; }
+  // At an event instant: +1 when element i of surface z has just crossed rising, -1
+  // falling, 0 otherwise (always 0 while integrating).
+  int crossed(ZeroCrossing z, int i = 0) const {
+    return h_->crossed[h_->zc_at[z.index] + i];
+  }
+  // Discrete states: the values of the current sample hit.
+  double xd(DiscreteState s, int i = 0) const { return h_->xd[h_->xd_at[s.index] + i]; }
+  std::span<const double> xd_vec(DiscreteState s) const {
+    return {h_->xd + h_->xd_at[s.index], static_cast<size_t>(h_->xd_width[s.index])};
+  }
+  // Only in `update`: the values for the next hit (they start as the current ones).
+  std::span<double> xd_next(DiscreteState s) const;
+  // Only in `initialize`: a discrete state from the inputs at the start time.
+  void set_xd(DiscreteState s, double value, int i = 0) const;
 
  private:
   double t_;
@@ -129,6 +254,8 @@ class Context {
   const double* x_;
   double* dx_;
   double* x_mut_;
+  const HybridView* h_;
+  Access access_;
 };
 
 class Block {
@@ -154,6 +281,26 @@ class Block {
   // unacceptable (e.g. Sum's inputs differ), or "" when fine.
   virtual std::string check_widths(std::span<const int> input_widths) const;
 
+  // --- Zero crossings and modes (only blocks that declare them) ---
+  // Writes every declared surface g (c.zc) from t, x, inputs and modes. An event is a
+  // sign change of g; the solver locates it. Called after the outputs at (t, x).
+  virtual void zero_crossings(const Context& c) const;
+  // Chooses the modes (c.set_mode) from the inputs and states, and from c.crossed()
+  // at a located crossing (where g is zero up to rounding, so the value alone cannot
+  // tell which side the signal is going to). Called at the start, at every event
+  // instant (repeatedly, until no mode changes), and, when detection is off or
+  // suspended for the block, before every evaluation of its outputs: the modes then
+  // follow the signals directly, as a block without modes would.
+  virtual void update_modes(const Context& c) const;
+  // Once per located crossing of one of this block's surfaces, before the modes are
+  // updated: may reset the block's continuous states (c.set_x) or count (c.set_mode).
+  virtual void on_crossing(const Context& c) const;
+
+  // --- Discrete time (blocks with a discrete sample time) ---
+  // At each sample hit, after `outputs` computed this hit's outputs from the current
+  // discrete states and inputs: writes the next hit's states (c.xd_next).
+  virtual void update(const Context& c) const;
+
   const std::vector<InputDecl>& inputs() const { return inputs_; }
   const std::vector<OutputDecl>& outputs_decl() const { return outputs_; }
   const std::vector<StateDecl>& states() const { return states_; }
@@ -162,6 +309,17 @@ class Block {
   int find_output(const std::string& name) const;
   // True if output `out` depends directly on input `in`.
   bool feeds_through(int out, int in) const;
+  const std::vector<ZeroCrossingDecl>& zero_crossings_decl() const { return zero_crossings_; }
+  const std::vector<ModeDecl>& modes_decl() const { return modes_; }
+  const std::vector<DiscreteStateDecl>& discrete_states() const { return discrete_states_; }
+  bool is_hybrid() const {
+    return !zero_crossings_.empty() || !modes_.empty() || !discrete_states_.empty() ||
+           sample_time().is_discrete();
+  }
+  // The declared sample time, else continuous for blocks with states or without
+  // inputs (sources vary with time), else inherited.
+  SampleTime sample_time() const;
+  InputRates input_rates() const { return input_rates_; }
 
  protected:
   Block() = default;
@@ -170,12 +328,26 @@ class Block {
                             Depends depends = Depends::all_inputs(), std::string unit = "");
   State declare_state(std::string name, double initial, double nominal, std::string unit = "",
                       int width = 1);
+  // A surface of `width` elements (fixed, or Width::of(input)); see zero_crossings().
+  ZeroCrossing declare_zero_crossing(std::string name, Width width = 1,
+                                     Crossing direction = Crossing::Either);
+  // An integer mode of `width` elements starting at `initial`; see update_modes().
+  Mode declare_mode(std::string name, int initial = 0, Width width = 1);
+  // A discrete state of `width` elements starting at `initial`; see update().
+  DiscreteState declare_discrete_state(std::string name, double initial = 0.0, Width width = 1);
+  void declare_sample_time(SampleTime st, InputRates inputs = InputRates::Same);
 
  private:
   std::vector<InputDecl> inputs_;
   std::vector<OutputDecl> outputs_;
   std::vector<StateDecl> states_;
   int num_states_ = 0;
+  std::vector<ZeroCrossingDecl> zero_crossings_;
+  std::vector<ModeDecl> modes_;
+  std::vector<DiscreteStateDecl> discrete_states_;
+  bool sample_time_declared_ = false;
+  SampleTime sample_time_;
+  InputRates input_rates_ = InputRates::Same;
 };
 
 }  // namespace blocksim

@@ -9,6 +9,14 @@ namespace blocksim {
 
 std::vector<double> CompiledModel::initial_states(double t0) {
   std::vector<double> x = state_initial_;
+  HybridLayout& h = hybrid_;
+  h.modes = h.mode_initial;
+  h.xd = h.xd_initial;
+  std::fill(h.crossed.begin(), h.crossed.end(), 0);
+  std::fill(h.suspended.begin(), h.suspended.end(), 0);
+  set_zero_crossing_detection(h.detection);
+  // Every discrete block is evaluated here: its outputs before its first hit.
+  for (int b : h.discrete_blocks) h.skip[b] = 0;
   std::vector<bool> evaluated(slots_.size(), false);
   // Two passes: a block initialised from an input that itself comes from a block
   // initialised later in the same pass sees the settled value on the second pass.
@@ -19,17 +27,19 @@ std::vector<double> CompiledModel::initial_states(double t0) {
       if (!evaluated[b]) {
         // Inputs of this block that come before it in the order are computed; the
         // initialise hook runs before its last-needed outputs.
-        s.block->initialize(context(s, t0, x.data(), nullptr, x.data()));
+        s.block->initialize(context(s, t0, x.data(), nullptr, x.data(), Access::Initialize));
       }
       s.block->outputs(context(s, t0, x.data(), nullptr));
       evaluated[b] = true;
     }
     for (int b : state_blocks_)
-      if (!evaluated[b]) slots_[b].block->initialize(context(slots_[b], t0, x.data(), nullptr, x.data()));
+      if (!evaluated[b])
+        slots_[b].block->initialize(context(slots_[b], t0, x.data(), nullptr, x.data(), Access::Initialize));
     // Algebraic loops solved at these states, so that the next pass initialises from
     // consistent values (IDA's initial condition then starts there).
     if (num_algebraic() > 0) settle_loops(t0, x.data());
   }
+  clear_hits();
   return x;
 }
 
@@ -61,6 +71,11 @@ bool CompiledModel::check_outputs(double t) {
 }
 
 bool CompiledModel::compute_outputs(double t, const double* x) {
+  evaluate_outputs(t, x, hybrid_.continuous_order);
+  return check_outputs(t);
+}
+
+void CompiledModel::evaluate_outputs(double t, const double* x, const std::vector<int>& order) {
   // The tables are read once per evaluation, not once per block: the compiler must
   // assume each (virtual) block call could have changed the vectors' members.
   const Slot* slots = slots_.data();
@@ -68,12 +83,19 @@ bool CompiledModel::compute_outputs(double t, const double* x) {
   const int* in_w = in_width_.data();
   double* const* out = out_ptr_.data();
   const int* out_w = out_width_.data();
-  for (const int* b = output_order_.data(), *end = b + output_order_.size(); b != end; ++b) {
+  const HybridView* const* views = hybrid_.view_of.data();
+  const char* follow = hybrid_.follow.data();
+  const char* skip = hybrid_.skip.data();
+  for (const int* b = order.data(), *end = b + order.size(); b != end; ++b) {
+    if (skip[*b]) continue;
     const Slot& s = slots[*b];
+    if (follow[*b])
+      s.block->update_modes(Context(t, in + s.in_first, in_w + s.in_first, out + s.out_first,
+                                    out_w + s.out_first, x + s.x_offset, nullptr, nullptr,
+                                    views[*b], Access::Modes));
     s.block->outputs(Context(t, in + s.in_first, in_w + s.in_first, out + s.out_first,
-                             out_w + s.out_first, x + s.x_offset, nullptr));
+                             out_w + s.out_first, x + s.x_offset, nullptr, nullptr, views[*b]));
   }
-  return check_outputs(t);
 }
 
 bool CompiledModel::compute_derivatives(double t, const double* x, double* dx) {
@@ -85,10 +107,12 @@ bool CompiledModel::compute_derivatives(double t, const double* x, double* dx) {
   const int* in_w = in_width_.data();
   double* const* out = out_ptr_.data();
   const int* out_w = out_width_.data();
+  const HybridView* const* views = hybrid_.view_of.data();
   for (const int* b = state_blocks_.data(), *end = b + state_blocks_.size(); b != end; ++b) {
     const Slot& s = slots[*b];
     s.block->derivatives(Context(t, in + s.in_first, in_w + s.in_first, out + s.out_first,
-                                 out_w + s.out_first, x + s.x_offset, dx + s.x_offset));
+                                 out_w + s.out_first, x + s.x_offset, dx + s.x_offset, nullptr,
+                                 views[*b]));
   }
   if (!ok) return false;
   if (all_finite(dx, static_cast<size_t>(n))) return true;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "framework/diagram.h"
+#include "framework/hybrid_layout.h"
 
 namespace blocksim {
 
@@ -42,7 +43,9 @@ class CompiledModel {
   int num_blocks() const { return static_cast<int>(diagram_.blocks().size()); }
 
   // Initial states at t0: declared values, then each block's `initialize` hook with
-  // its inputs computed (twice over, so chains of initialising blocks settle).
+  // its inputs computed (twice over, so chains of initialising blocks settle). Also
+  // resets the modes and discrete states to their declared values first, and
+  // evaluates every discrete block once (its outputs before its first hit).
   std::vector<double> initial_states(double t0);
 
   // Computes every output at (t, x). Returns false when a value is not finite and
@@ -59,6 +62,43 @@ class CompiledModel {
   // Signal value of an output port after compute_outputs.
   const double* signal(PortRef output) const;
   int signal_width(PortRef output) const;
+
+  // --- Events and discrete time (framework/compiled_model_hybrid.cpp) ---
+  // Surface elements: owner block (diagram index), "name" or "name[i]", and the
+  // declared direction (+1 rising only, -1 falling only, 0 either).
+  int num_zero_crossings() const { return static_cast<int>(hybrid_.zc.size()); }
+  int zero_crossing_block(int i) const { return hybrid_.zc_block[i]; }
+  const std::string& zero_crossing_name(int i) const { return hybrid_.zc_name[i]; }
+  const std::vector<int>& zero_crossing_directions() const { return hybrid_.zc_direction; }
+  const std::string& block_path(int block) const { return diagram_.blocks()[block].path; }
+  const std::vector<SampleRate>& sample_rates() const { return hybrid_.rates; }
+  // Outputs at (t, x), then every surface into g (num_zero_crossings() values); the
+  // surfaces of a block whose detection is suspended read 1, so they never cross.
+  bool compute_zero_crossings(double t, const double* x, double* g);
+  // Detection on (simulate() sets it): modes change only at event instants. Off (the
+  // default, and what simulate() leaves), and for a suspended block, modes follow the
+  // signals at every evaluation.
+  void set_zero_crossing_detection(bool on);
+  void suspend_zero_crossings(int block);
+  // The discrete blocks that run at the next instant: those of the rates flagged in
+  // `hit` (one flag per sample_rates() entry).
+  void set_hits(const std::vector<char>& hit);
+  void clear_hits();
+  // Directions of the crossings at this instant, one per surface element (c.crossed()).
+  void set_crossings(const std::vector<int>& directions);
+  void clear_crossings();
+  // At an event instant: outputs (the discrete blocks at a hit included) and modes,
+  // again until no mode changes, at most `max_sweeps` times; false if they never settle.
+  bool settle_instant(double t, const double* x, int max_sweeps);
+  // Each block with a crossing now runs on_crossing, which may reset its states in x.
+  // True if x changed.
+  bool apply_crossings(double t, double* x);
+  // `update` of the discrete blocks at a hit; their next states become current.
+  void update_discrete(double t, const double* x);
+  // True when some block, asked now (outputs computed at (t, x)), would choose other
+  // modes than it has: a crossing the solver did not report (a surface that was
+  // exactly zero at a restart and then turned back). The modes are left as they were.
+  bool modes_stale(double t, const double* x);
 
   // Logged columns (expanded: a width-3 signal gives name[1..3]) and their values.
   const std::vector<std::string>& log_columns() const { return log_columns_; }
@@ -95,13 +135,23 @@ class CompiledModel {
     int x_offset = 0;
   };
   Context context(const Slot& s, double t, const double* x, double* dx,
-                  double* x_mut = nullptr) const {
+                  double* x_mut = nullptr, Access access = Access::None) const {
     return Context(t, in_ptr_.data() + s.in_first, in_width_.data() + s.in_first,
                    out_ptr_.data() + s.out_first, out_width_.data() + s.out_first,
                    x + s.x_offset, dx ? dx + s.x_offset : nullptr,
-                   x_mut ? x_mut + s.x_offset : nullptr);
+                   x_mut ? x_mut + s.x_offset : nullptr,
+                   hybrid_.view_of[static_cast<size_t>(&s - slots_.data())], access);
   }
   bool check_outputs(double t);
+  // Evaluates the blocks of `order` (skipping discrete blocks not at a hit).
+  void evaluate_outputs(double t, const double* x, const std::vector<int>& order);
+  // One update_modes over every block with modes; true if some mode changed.
+  bool update_modes(double t, const double* x);
+  // Lays out modes, surfaces, discrete states and rates (after slots, widths and the
+  // outputs order); checks the rate transitions. InputError naming the block otherwise.
+  void link_hybrid(std::vector<int> input_source);
+  int diagram_block_of_output(int global_output) const;
+  PortRef output_port_of(int global_output) const;
 
   Diagram diagram_;
   std::vector<Slot> slots_;           // one per block, diagram order
@@ -132,6 +182,7 @@ class CompiledModel {
     std::vector<double> scratch;  // settle_loops: n * (n + 6), sized at compile time
   };
   Loops loops_;
+  HybridLayout hybrid_;  // modes, surfaces, discrete states (framework/compiled_model_hybrid.cpp)
 };
 
 // Checks and compiles a diagram; throws InputError naming the block and port for an

@@ -299,6 +299,7 @@ std::unique_ptr<CompiledModel> compile(Diagram diagram) {
       m->log_units_.push_back(!l.unit.empty() ? l.unit : blocks[l.signal.block].block->outputs_decl()[l.signal.port].unit);
     }
   }
+  m->link_hybrid(g.input_sources());
   return m;
 }
 

@@ -8,6 +8,9 @@
 // exactly on it, sometimes an ulp past), so the right-hand side is handed at most
 // the largest time below the stop: a segment sees its sources' left limits, never
 // the value after the edge it ends on (the next segment starts from the right one).
+// Events: when the problem has zero-crossing functions, CVodeRootInit (after CVodeInit;
+// CVodeReInit keeps it) with each function's direction (CVodeSetRootDirection), and a
+// CV_ROOT_RETURN ends the advance early at the root, CVodeGetRootInfo saying which.
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
 #include <sundials/sundials_nonlinearsolver.h>
@@ -65,8 +68,16 @@ class CvodeSolver : public Solver {
     int flag = CVode(mem_.get(), t_out, y_.get(), &t_reached, CV_NORMAL);
     if (flag < 0) fail(flag, t_reached);
     t_ = t_reached;
+    at_root_ = flag == CV_ROOT_RETURN;
+    if (at_root_) check(CVodeGetRootInfo(mem_.get(), roots_found_.data()), "CVodeGetRootInfo", t_);
     std::copy(N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(y_.get()) + n_, x);
   }
+
+  bool locates_roots() const override { return true; }
+  bool at_root() const override { return at_root_; }
+  double root_time() const override { return t_; }
+  const std::vector<int>& roots_found() const override { return roots_found_; }
+
 
   SolverStats stats() const override {
     SolverStats s = carried_;
@@ -81,6 +92,11 @@ class CvodeSolver : public Solver {
     auto* self = static_cast<CvodeSolver*>(user);
     return self->problem_.rhs(std::min(t, self->t_left_), N_VGetArrayPointer(y),
                               N_VGetArrayPointer(ydot));
+  }
+
+  static int root_functions(double t, N_Vector y, double* g, void* user) {
+    auto* self = static_cast<CvodeSolver*>(user);
+    return self->problem_.roots(std::min(t, self->t_left_), N_VGetArrayPointer(y), g);
   }
 
   // SUNDIALS would print to stderr; keep the text for the exception instead.
@@ -107,6 +123,15 @@ class CvodeSolver : public Solver {
     check(CVodeSetMaxNumSteps(mem_.get(), options_.max_steps), "CVodeSetMaxNumSteps", t);
     if (options_.max_step > 0)
       check(CVodeSetMaxStep(mem_.get(), options_.max_step), "CVodeSetMaxStep", t);
+    if (const int nr = problem_.num_roots(); nr > 0) {
+      check(CVodeRootInit(mem_.get(), nr, root_functions), "CVodeRootInit", t);
+      std::vector<int> directions = problem_.root_directions();
+      directions.resize(static_cast<size_t>(nr), 0);
+      check(CVodeSetRootDirection(mem_.get(), directions.data()), "CVodeSetRootDirection", t);
+      // A function that is zero at a restart (the event just handled) is normal.
+      check(CVodeSetNoInactiveRootWarn(mem_.get()), "CVodeSetNoInactiveRootWarn", t);
+      roots_found_.assign(static_cast<size_t>(nr), 0);
+    }
     if (bdf_) {
       matrix_.reset(SUNDenseMatrix(n_, n_, ctx_));
       ss::check_created(matrix_.get(), "SUNDenseMatrix");
@@ -129,6 +154,7 @@ class CvodeSolver : public Solver {
     CVodeGetNumRhsEvals(mem_.get(), &v), s.rhs_evals = v;
     CVodeGetNumErrTestFails(mem_.get(), &v), s.error_test_failures = v;
     CVodeGetNumNonlinSolvConvFails(mem_.get(), &v), s.nonlinear_failures = v;
+    if (!roots_found_.empty()) CVodeGetNumGEvals(mem_.get(), &v), s.root_evals = v;
     if (bdf_) {
       CVodeGetNumJacEvals(mem_.get(), &v), s.jac_evals = v;
       long fe_ls = 0;  // difference-quotient Jacobian rhs calls count as rhs work
@@ -180,6 +206,8 @@ class CvodeSolver : public Solver {
   std::unique_ptr<void, CvodeDeleter> mem_;  // declared last: freed first
   SolverStats carried_;
   std::string last_message_;
+  bool at_root_ = false;
+  std::vector<int> roots_found_;  // CVodeGetRootInfo of the last root
 };
 
 }  // namespace

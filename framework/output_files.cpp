@@ -59,4 +59,27 @@ void write_csv(const std::string& path, const SimulationResult& result) {
   file.commit();
 }
 
+namespace {
+// A CSV field: quoted when it holds a comma or a quote (block names come from XML).
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+}  // namespace
+
+void write_events_csv(const std::string& path, const SimulationResult& result) {
+  AtomicFile file(path);
+  std::ostream& out = file.stream();
+  out << "time,block,surface,direction\n";
+  char buffer[32];
+  for (const auto& e : result.events) {
+    std::snprintf(buffer, sizeof buffer, "%.17g", e.time);
+    out << buffer << ',' << csv_field(e.block) << ',' << csv_field(e.surface) << ','
+        << (e.direction > 0 ? "rising" : "falling") << '\n';
+  }
+  file.commit();
+}
+
 }  // namespace blocksim

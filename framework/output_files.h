@@ -29,4 +29,8 @@ class AtomicFile {
 // CSV: header "time,col,...", one row per sample, full double precision.
 void write_csv(const std::string& path, const SimulationResult& result);
 
+// The event log as CSV: header "time,block,surface,direction", one row per located
+// zero crossing, direction "rising" or "falling", time to 17 significant digits.
+void write_events_csv(const std::string& path, const SimulationResult& result);
+
 }  // namespace blocksim

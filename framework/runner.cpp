@@ -14,6 +14,8 @@ void SimulationOverrides::apply(SimulationOptions& o) const {
   if (solver) o.solver.method = *solver;
   if (output_times) o.output_times = *output_times;
   o.progress = progress;
+  if (no_zero_crossing) o.zero_crossing = false;
+  if (max_consecutive_crossings) o.max_consecutive_crossings = *max_consecutive_crossings;
 }
 
 RunOutcome run_diagram(const RunRequest& request) {

@@ -20,6 +20,8 @@ struct SimulationOverrides {
   std::optional<std::string> solver;
   std::optional<std::vector<double>> output_times;
   bool progress = false;
+  bool no_zero_crossing = false;  // --no-zero-crossing
+  std::optional<int> max_consecutive_crossings;
 
   void apply(SimulationOptions& options) const;
 };

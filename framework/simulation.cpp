@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -25,9 +26,46 @@ class ModelProblem : public OdeProblem {
   }
   const std::vector<double>& nominals() const override { return model_.state_nominals(); }
   const std::vector<std::string>& state_names() const override { return model_.state_names(); }
+  // The surfaces, when zero-crossing detection is on.
+  void enable_roots(bool on) { roots_ = on && model_.num_zero_crossings() > 0; }
+  int num_roots() const override { return roots_ ? model_.num_zero_crossings() : 0; }
+  int roots(double t, const double* x, double* g) override {
+    return model_.compute_zero_crossings(t, x, g) ? 0 : -1;
+  }
+  const std::vector<int>& root_directions() const override { return model_.zero_crossing_directions(); }
 
  private:
   CompiledModel& model_;
+  bool roots_ = false;
+};
+
+// The sample hits of every discrete rate, in time order: hit k of a rate is at
+// offset + k*period, computed by multiplication so that hits of rates that coincide
+// (1 ms and 2 ms) land on the same double, or within eps of it.
+class SampleClock {
+ public:
+  SampleClock(const std::vector<SampleRate>& rates, double t0, double eps) : rates_(rates), k_(rates.size()) {
+    for (size_t r = 0; r < rates.size(); ++r)
+      k_[r] = static_cast<long>(std::ceil((t0 - eps - rates[r].offset) / rates[r].period));
+  }
+  double next() const {
+    double t = std::numeric_limits<double>::infinity();
+    for (size_t r = 0; r < rates_.size(); ++r) t = std::min(t, at(r));
+    return t;
+  }
+  // Flags the rates with a hit at t and moves them to their next hit; true if any.
+  bool take(double t, double eps, std::vector<char>& hit) {
+    hit.assign(rates_.size(), 0);
+    bool any = false;
+    for (size_t r = 0; r < rates_.size(); ++r)
+      if (std::abs(at(r) - t) <= eps) hit[r] = 1, ++k_[r], any = true;
+    return any;
+  }
+
+ private:
+  double at(size_t r) const { return rates_[r].offset + static_cast<double>(k_[r]) * rates_[r].period; }
+  const std::vector<SampleRate>& rates_;
+  std::vector<long> k_;
 };
 
 // A diagram without states needs no integration.
@@ -91,6 +129,7 @@ SimulationResult simulate(CompiledModel& model, const SimulationOptions& o) {
   r.values.reserve(times.size() * width);
 
   ModelProblem problem(model);
+  problem.enable_roots(o.zero_crossing);
   // A model with algebraic loops runs on IDA, as the DAE of its states and loop unknowns.
   ModelDae dae(model);
   SolverOptions solver_options = o.solver;
@@ -111,10 +150,134 @@ SimulationResult simulate(CompiledModel& model, const SimulationOptions& o) {
     model.read_logs(r.values.data() + at + 1);
   };
 
-  // Segment ends: each discontinuity, then t_end.
-  std::vector<double> stops = model.discontinuities(o.t0, o.t_end);
-  stops.push_back(o.t_end);
+  // Segment ends: each discontinuity, each sample hit, each located crossing, t_end.
+  const std::vector<double> discontinuities = model.discontinuities(o.t0, o.t_end);
   const double eps = 1e-12 * std::max(1.0, std::abs(o.t_end));
+  SampleClock clock(model.sample_rates(), o.t0, eps);
+  size_t next_discontinuity = 0;
+  auto next_stop = [&]() {
+    double s = std::min(o.t_end, clock.next());
+    if (next_discontinuity < discontinuities.size()) s = std::min(s, discontinuities[next_discontinuity]);
+    return s;
+  };
+
+  // Events: the solver locates crossings only when detection is on and it can.
+  const int nz = model.num_zero_crossings();
+  bool detect = o.zero_crossing && nz > 0;
+  if (detect && !solver->locates_roots()) {
+    detect = false;
+    // Without states there is nothing to integrate, so nothing to locate: no warning.
+    if (model.num_states() > 0)
+      r.warnings.push_back("solver " + r.solver +
+                           " does not locate zero crossings: modes follow their signals and no event is detected");
+  }
+  model.set_zero_crossing_detection(detect);
+  std::vector<double> g_before(static_cast<size_t>(nz)), g_after(static_cast<size_t>(nz));
+  std::vector<int> directions(static_cast<size_t>(nz));
+  std::vector<char> hits;
+  struct Chatter {
+    double last = -std::numeric_limits<double>::infinity();
+    int count = 0;
+  };
+  std::vector<Chatter> chatter(static_cast<size_t>(model.num_blocks()));
+  bool warned_unsettled = false;
+  const int max_sweeps = 50;
+
+  auto settle = [&](double t_now) {
+    if (!model.settle_instant(t_now, x.data(), max_sweeps) && !warned_unsettled) {
+      std::ostringstream w;
+      w << "modes did not settle within " << max_sweeps << " sweeps at t = " << t_now;
+      r.warnings.push_back(w.str());
+      warned_unsettled = true;
+    }
+  };
+  // The crossings in `directions`: logged, counted for the chattering guard.
+  auto log_crossings = [&](double t_now) {
+    bool any = false;
+    int last_block = -1;
+    for (int i = 0; i < nz; ++i) {
+      if (directions[static_cast<size_t>(i)] == 0) continue;
+      any = true;
+      const int b = model.zero_crossing_block(i);
+      r.events.push_back({t_now, model.block_path(b), model.zero_crossing_name(i), directions[static_cast<size_t>(i)]});
+      if (b == last_block) continue;  // one count per block and instant
+      last_block = b;
+      Chatter& c = chatter[static_cast<size_t>(b)];
+      c.count = t_now - c.last <= o.chatter_interval ? c.count + 1 : 1;
+      c.last = t_now;
+      if (c.count >= o.max_consecutive_crossings) {
+        model.suspend_zero_crossings(b);
+        std::ostringstream w;
+        w << "zero-crossing detection of '" << model.block_path(b) << "' suspended at t = " << t_now << " after "
+          << c.count << " consecutive crossings, each within " << o.chatter_interval
+          << " s of the previous one (chattering); its modes now follow its signals";
+        r.warnings.push_back(w.str());
+        c.count = 0;
+      }
+    }
+    return any;
+  };
+  // A surface that is exactly zero at a restart: the solver takes the side it moves to
+  // as its sign and never reports it leaving zero (CVODE probes a tiny step ahead), so
+  // the mode must already be that side's (a valve starting closed at u = 0 with u about
+  // to rise). The side: the surface a short step ahead along the derivatives, modes held.
+  std::vector<double> g_probe(static_cast<size_t>(nz)), x_probe, dx_probe;
+  auto resolve_zero_surfaces = [&](double t_now) {
+    model.compute_zero_crossings(t_now, x.data(), g_after.data());
+    if (std::none_of(g_after.begin(), g_after.end(), [](double g) { return g == 0; })) return;
+    const double delta = std::min(1e-9 * std::max(1.0, std::abs(t_now)), 0.5 * (next_stop() - t_now));
+    if (!(delta > 0) || model.num_states() == 0) return;
+    const size_t n = static_cast<size_t>(model.num_states());
+    dx_probe.resize(n);
+    x_probe.resize(n);
+    model.compute_derivatives(t_now, x.data(), dx_probe.data());
+    for (size_t i = 0; i < n; ++i) x_probe[i] = x[i] + delta * dx_probe[i];
+    model.compute_zero_crossings(t_now + delta, x_probe.data(), g_probe.data());
+    model.clear_non_finite();
+    for (size_t i = 0; i < g_after.size(); ++i)
+      directions[i] = g_after[i] == 0 && g_probe[i] != 0 ? (g_probe[i] > 0 ? 1 : -1) : 0;
+    model.set_crossings(directions);
+    settle(t_now);  // also brings the signals back to (t_now, x)
+  };
+
+  // One event instant: see simulation.h. `root` when the solver stopped at a root.
+  auto process_instant = [&](double t_now, bool root, bool first) {
+    if (detect && !root && !first)
+      model.compute_zero_crossings(std::nextafter(t_now, -std::numeric_limits<double>::infinity()), x.data(),
+                                   g_before.data());
+    const bool hit = clock.take(t_now, eps, hits);
+    if (hit) {
+      model.set_hits(hits);
+      ++r.sample_hits;
+    }
+    if (root) {
+      const std::vector<int>& found = solver->roots_found();
+      for (int i = 0; i < nz; ++i) directions[static_cast<size_t>(i)] = found[static_cast<size_t>(i)];
+      model.set_crossings(directions);
+    }
+    settle(t_now);
+    if (detect && !root && !first) {
+      model.compute_zero_crossings(t_now, x.data(), g_after.data());
+      for (size_t i = 0; i < g_after.size(); ++i) {
+        const double a = g_before[i], b = g_after[i];
+        int d = a < 0 && b >= 0 ? 1 : a > 0 && b <= 0 ? -1 : 0;
+        const int want = model.zero_crossing_directions()[i];
+        if (want != 0 && d != want) d = 0;
+        directions[i] = d;
+      }
+      model.set_crossings(directions);
+    }
+    if ((root || (detect && !first)) && log_crossings(t_now)) {
+      model.apply_crossings(t_now, x.data());
+      settle(t_now);
+    }
+    if (detect) resolve_zero_surfaces(t_now);
+    model.update_discrete(t_now, x.data());
+    model.clear_crossings();
+    model.clear_hits();
+    model.clear_non_finite();
+    if (!model.compute_outputs(t_now, x.data())) throw SolverError(t_now, non_finite_message(*model.non_finite()));
+  };
 
   Progress progress(o.t0, o.t_end, o.progress);
   double t = o.t0;
@@ -122,25 +285,46 @@ SimulationResult simulate(CompiledModel& model, const SimulationOptions& o) {
     x = model.initial_states(o.t0);
     if (!model.compute_outputs(o.t0, x.data()))
       throw SolverError(o.t0, non_finite_message(*model.non_finite()));
+    process_instant(o.t0, false, true);
     solver->reset(o.t0, x.data());
-    size_t stop = 0;
+    double stop = next_stop();
     for (double t_out : times) {
       if (t_out <= o.t0 + eps) {
         record(o.t0);
         continue;
       }
-      // Finish every segment that ends before this output time, restarting after it.
-      while (t_out > stops[stop] + eps) {
-        if (std::abs(t - stops[stop]) > eps) solver->advance(stops[stop], stops[stop], x.data());
-        t = stops[stop];
-        model.clear_non_finite();
-        solver->reset(t, x.data());
-        ++stop;
+      for (;;) {
+        // Integrate to this output time, or to the end of the segment before it.
+        const bool inside = t_out < stop - eps;
+        const double target = inside ? t_out : stop;
+        if (target > t) {
+          solver->advance(target, stop, x.data());
+          model.clear_non_finite();
+          if (solver->at_root()) {
+            t = solver->root_time();
+            process_instant(t, true, false);
+            solver->reset(t, x.data());
+            continue;
+          }
+        }
+        t = target;
+        if (inside) break;
+        // The segment ends here: a discontinuity, a sample hit or t_end.
+        while (next_discontinuity < discontinuities.size() && discontinuities[next_discontinuity] <= t + eps)
+          ++next_discontinuity;
+        process_instant(t, false, false);
+        if (t < o.t_end - eps) solver->reset(t, x.data());
+        stop = next_stop();
+        if (t_out <= t + eps) break;
       }
-      solver->advance(t_out, stops[stop], x.data());
-      t = t_out;
-      model.clear_non_finite();
       record(t_out);
+      // A crossing the solver could not see (its surface was exactly zero when it
+      // restarted, and turned back) leaves a mode behind its signal: switch it now.
+      if (detect && model.modes_stale(t_out, x.data()) && t_out < o.t_end - eps) {
+        ++r.mode_repairs;
+        process_instant(t_out, false, false);
+        solver->reset(t_out, x.data());
+      }
       progress.update(t_out);
     }
   } catch (const SolverError& e) {
@@ -154,6 +338,9 @@ SimulationResult simulate(CompiledModel& model, const SimulationOptions& o) {
     r.failure = why;
     r.failure_time = e.time();
   }
+  model.set_zero_crossing_detection(false);
+  model.clear_hits();
+  model.clear_crossings();
   r.stats = solver->stats();
   r.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

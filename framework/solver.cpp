@@ -13,6 +13,16 @@ const std::vector<std::string>& solver_methods() {
   return methods;
 }
 
+const std::vector<int>& OdeProblem::root_directions() const {
+  static const std::vector<int> none;
+  return none;
+}
+
+const std::vector<int>& Solver::roots_found() const {
+  static const std::vector<int> none;
+  return none;
+}
+
 SolverStats& SolverStats::operator+=(const SolverStats& o) {
   steps += o.steps;
   rhs_evals += o.rhs_evals;
@@ -20,6 +30,7 @@ SolverStats& SolverStats::operator+=(const SolverStats& o) {
   error_test_failures += o.error_test_failures;
   nonlinear_failures += o.nonlinear_failures;
   restarts += o.restarts;
+  root_evals += o.root_evals;
   return *this;
 }
 

@@ -18,6 +18,12 @@ class OdeProblem {
   virtual int rhs(double t, const double* x, double* dx) = 0;
   virtual const std::vector<double>& nominals() const = 0;  // per-state magnitude
   virtual const std::vector<std::string>& state_names() const = 0;
+  // Zero-crossing functions whose roots the solver locates (events): how many, their
+  // values at (t, x) (returns 0, nonzero on failure), and per function which sign
+  // changes count (+1 rising only, -1 falling only, 0 both).
+  virtual int num_roots() const { return 0; }
+  virtual int roots(double /*t*/, const double* /*x*/, double* /*g*/) { return 0; }
+  virtual const std::vector<int>& root_directions() const;
 };
 
 struct SolverOptions {
@@ -39,7 +45,8 @@ struct SolverStats {
   long jac_evals = 0;
   long error_test_failures = 0;
   long nonlinear_failures = 0;
-  long restarts = 0;  // re-initialisations at discontinuities
+  long restarts = 0;  // re-initialisations at discontinuities, events and sample hits
+  long root_evals = 0;  // evaluations of the zero-crossing functions
   SolverStats& operator+=(const SolverStats& o);
 };
 
@@ -49,8 +56,20 @@ class Solver {
   // (Re)starts at t with state x: at the start and after every discontinuity.
   virtual void reset(double t, const double* x) = 0;
   // Integrates to t_out without stepping past t_stop (t_out <= t_stop) and writes the
-  // state at t_out into x. Throws SolverError on failure.
+  // state at t_out into x. Throws SolverError on failure. A backend that locates
+  // roots (locates_roots()) stops earlier at the first root of the problem's
+  // zero-crossing functions in (t, t_out]: then at_root() is true and x holds the
+  // state at root_time(), the first time at or just past the root (where each
+  // crossed function has its new sign, or is zero).
   virtual void advance(double t_out, double t_stop, double* x) = 0;
+  // CVODE: its root-finding (CVodeRootInit, CVodeGetRootInfo). RK4: a sign change over
+  // a step is located by bisection on the RK4 step length from the step's start.
+  // A backend without it (IDA) returns false and the loop detects no crossing.
+  virtual bool locates_roots() const { return false; }
+  virtual bool at_root() const { return false; }
+  virtual double root_time() const { return 0; }
+  // Per function at that root: +1 crossed rising, -1 falling, 0 not crossed.
+  virtual const std::vector<int>& roots_found() const;
   virtual SolverStats stats() const = 0;
   virtual std::string name() const = 0;
 };

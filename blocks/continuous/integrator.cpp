@@ -15,7 +15,9 @@ void Integrator::declare_params(ParamSchema& s) {
       .allow_infinite()
       .scalar("lower", "-", "-inf", "lower limit of the state (-inf: none)")
       .allow_infinite()
-      .integer("width", "1", "number of elements", checks::positive());
+      .integer("width", "1", "number of elements", checks::positive())
+      .text("reset", "none", "external reset: none, rising, falling or either (adds inputs reset and x0)",
+            checks::one_of({"none", "rising", "falling", "either"}));
 }
 
 Integrator::Integrator(const Params& p) : lower_(p.scalar("lower")), upper_(p.scalar("upper")) {
@@ -37,6 +39,23 @@ Integrator::Integrator(const Params& p) : lower_(p.scalar("lower")), upper_(p.sc
   y_ = declare_output("y", n, Depends::none());
   // Nominal magnitude for the absolute tolerance: the start value, at least 1.
   x_ = declare_state("x", x0, std::max(1.0, std::abs(x0)), "", n);
+  if (const std::string& reset = p.text("reset"); reset != "none") {
+    resettable_ = true;
+    reset_ = declare_input("reset", 1);
+    x0_ = declare_input("x0", n);
+    reset_zc_ = declare_zero_crossing("reset", 1,
+                                      reset == "rising"    ? Crossing::Rising
+                                      : reset == "falling" ? Crossing::Falling
+                                                           : Crossing::Either);
+  }
+}
+
+void Integrator::zero_crossings(const Context& c) const { c.zc(reset_zc_) = c.in(reset_); }
+
+void Integrator::on_crossing(const Context& c) const {
+  if (!resettable_ || c.crossed(reset_zc_) == 0) return;
+  auto x0 = c.in_vec(x0_);
+  for (size_t i = 0; i < x0.size(); ++i) c.set_x(x_, std::clamp(x0[i], lower_, upper_), static_cast<int>(i));
 }
 
 void Integrator::outputs(const Context& c) const {

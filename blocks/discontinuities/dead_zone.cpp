@@ -20,13 +20,37 @@ DeadZone::DeadZone(const Params& p) : start_(p.scalar("start")), end_(p.scalar("
   }
   u_ = declare_input("u", Width::inherited());
   y_ = declare_output("y", Width::of(u_), Depends::on({u_}));
+  start_zc_ = declare_zero_crossing("start", Width::of(u_));
+  end_zc_ = declare_zero_crossing("end", Width::of(u_));
+  region_ = declare_mode("region", 0, Width::of(u_));
 }
 
 void DeadZone::outputs(const Context& c) const {
   auto u = c.in_vec(u_);
   auto y = c.out_vec(y_);
-  for (size_t i = 0; i < u.size(); ++i)
-    y[i] = u[i] > end_ ? u[i] - end_ : u[i] < start_ ? u[i] - start_ : 0.0;
+  for (size_t i = 0; i < u.size(); ++i) {
+    const int m = c.mode(region_, static_cast<int>(i));
+    y[i] = m > 0 ? u[i] - end_ : m < 0 ? u[i] - start_ : 0.0;
+  }
+}
+
+void DeadZone::zero_crossings(const Context& c) const {
+  auto u = c.in_vec(u_);
+  auto gs = c.zc_vec(start_zc_);
+  auto ge = c.zc_vec(end_zc_);
+  for (size_t i = 0; i < u.size(); ++i) gs[i] = u[i] - start_, ge[i] = u[i] - end_;
+}
+
+void DeadZone::update_modes(const Context& c) const {
+  auto u = c.in_vec(u_);
+  for (size_t i = 0; i < u.size(); ++i) {
+    const int e = static_cast<int>(i);
+    int m = u[i] > end_ ? 1 : u[i] < start_ ? -1 : 0;
+    if (c.crossed(end_zc_, e) > 0) m = 1;
+    else if (c.crossed(start_zc_, e) < 0) m = -1;
+    else if (c.crossed(end_zc_, e) < 0 || c.crossed(start_zc_, e) > 0) m = 0;
+    c.set_mode(region_, m, e);
+  }
 }
 
 }  // namespace blocksim::blocks

@@ -1,6 +1,10 @@
 // DeadZone: zero output inside a band, the input shifted by the band edge outside it.
 //   y = 0 for start <= u <= end,  u - end for u > end,  u - start for u < start
-// Ports: in u (any width), out y (width of u). Parameters: start [-], end [-], start <= end.
+// With zero-crossing detection a mode per element (-1 below, 0 inside, +1 above the
+// band) chooses the formula, switched where u crosses an edge (surfaces "start" =
+// u - start, "end" = u - end).
+// Ports: in u (any width), out y (width of u). Modes: region (width of u).
+// Parameters: start [-], end [-], start <= end.
 #pragma once
 
 #include "framework/block.h"
@@ -12,12 +16,16 @@ class DeadZone : public Block {
   static void declare_params(ParamSchema& s);
   explicit DeadZone(const Params& p);
   void outputs(const Context& c) const override;
+  void zero_crossings(const Context& c) const override;
+  void update_modes(const Context& c) const override;
 
  private:
   double start_;
   double end_;
   InputPort u_;
   OutputPort y_;
+  ZeroCrossing start_zc_, end_zc_;
+  Mode region_;
 };
 
 }  // namespace blocksim::blocks

@@ -1,6 +1,10 @@
 // Saturation: limits its input to a range, elementwise.
 //   y = clamp(u, lower, upper)
-// Ports: in u (any width), out y (width of u).
+// With zero-crossing detection the formula is chosen by a mode per element (-1 at
+// the lower limit, 0 linear, +1 at the upper limit), fixed within a solver step and
+// switched where u crosses a limit (surfaces "lower" = u - lower, "upper" = u - upper):
+//   mode -1: y = lower,  0: y = u,  +1: y = upper.
+// Ports: in u (any width), out y (width of u). Modes: region (width of u).
 // Parameters: lower [-] (may be -inf), upper [-] (may be inf), lower <= upper.
 #pragma once
 
@@ -13,12 +17,16 @@ class Saturation : public Block {
   static void declare_params(ParamSchema& s);
   explicit Saturation(const Params& p);
   void outputs(const Context& c) const override;
+  void zero_crossings(const Context& c) const override;
+  void update_modes(const Context& c) const override;
 
  private:
   double lower_;
   double upper_;
   InputPort u_;
   OutputPort y_;
+  ZeroCrossing lower_zc_, upper_zc_;
+  Mode region_;
 };
 
 }  // namespace blocksim::blocks

@@ -24,6 +24,10 @@ Switch::Switch(const Params& p) : threshold_(p.scalar("threshold")) {
   in2_ = declare_input("in2", 1);
   in3_ = declare_input("in3", Width::inherited());
   y_ = declare_output("y", Width::of(in1_), Depends::all_inputs());
+  if (criterion_ != Criterion::NonZero) {
+    threshold_zc_ = declare_zero_crossing("threshold");
+    first_ = declare_mode("passes_in1", 1);
+  }
 }
 
 bool Switch::passes_first(double u2) const {
@@ -39,10 +43,19 @@ bool Switch::passes_first(double u2) const {
 }
 
 void Switch::outputs(const Context& c) const {
-  auto src = c.in_vec(passes_first(c.in(in2_)) ? in1_ : in3_);
+  const bool first = criterion_ == Criterion::NonZero ? passes_first(c.in(in2_)) : c.mode(first_) != 0;
+  auto src = c.in_vec(first ? in1_ : in3_);
   auto y = c.out_vec(y_);
   assert(src.size() == y.size() && "Switch in1 and in3 must have equal widths");
   std::copy(src.begin(), src.end(), y.begin());
+}
+
+void Switch::zero_crossings(const Context& c) const { c.zc(threshold_zc_) = c.in(in2_) - threshold_; }
+
+void Switch::update_modes(const Context& c) const {
+  const int crossed = c.crossed(threshold_zc_);
+  const bool first = crossed > 0 ? true : crossed < 0 ? false : passes_first(c.in(in2_));
+  c.set_mode(first_, first ? 1 : 0);
 }
 
 std::string Switch::check_widths(std::span<const int> widths) const {

@@ -3,7 +3,10 @@
 //   criterion: "u2>=threshold", "u2>threshold" or "u2~=0"
 // Ports: in in1 (any width), in in2 (scalar control), in in3 (width of in1),
 // out y (width of in1). Parameters: threshold [-], criterion [-] (text).
-// Its switching depends on a signal, so it reports no discontinuity times.
+// Its switching depends on a signal, so it reports no discontinuity times; for the
+// threshold criteria it declares the surface "threshold" = in2 - threshold and a mode
+// (1: in1 passes, 0: in3 passes) that switches where in2 crosses the threshold. The
+// criterion u2~=0 has no surface: it changes only at the instant in2 is exactly 0.
 #pragma once
 
 #include <span>
@@ -19,6 +22,8 @@ class Switch : public Block {
   explicit Switch(const Params& p);
   void outputs(const Context& c) const override;
   std::string check_widths(std::span<const int> widths) const override;
+  void zero_crossings(const Context& c) const override;
+  void update_modes(const Context& c) const override;
 
  private:
   enum class Criterion { AtLeast, Above, NonZero };
@@ -30,6 +35,8 @@ class Switch : public Block {
   InputPort in2_;
   InputPort in3_;
   OutputPort y_;
+  ZeroCrossing threshold_zc_;
+  Mode first_;
 };
 
 }  // namespace blocksim::blocks

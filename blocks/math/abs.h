@@ -1,6 +1,8 @@
 // Abs: absolute value, elementwise.
 //   y = |u|
-// Ports: in u (any width), out y (width of u). No parameters.
+// With zero-crossing detection the sign of u is a mode m = +-1 per element, switched
+// where u crosses 0 (surface "zero" = u): y = m*u.
+// Ports: in u (any width), out y (width of u). Modes: sign (width of u). No parameters.
 #pragma once
 
 #include "framework/block.h"
@@ -11,10 +13,14 @@ class Abs : public Block {
  public:
   explicit Abs(const Params& p);
   void outputs(const Context& c) const override;
+  void zero_crossings(const Context& c) const override;
+  void update_modes(const Context& c) const override;
 
  private:
   InputPort u_;
   OutputPort y_;
+  ZeroCrossing zero_;
+  Mode sign_;
 };
 
 }  // namespace blocksim::blocks

@@ -12,6 +12,8 @@ void Constant::declare_params(ParamSchema& s) {
 
 Constant::Constant(const Params& p) : value_(p.vector("value")) {
   y_ = declare_output("y", static_cast<int>(value_.size()), Depends::none());
+  // Never changes: a discrete block may read it without a rate transition.
+  declare_sample_time(SampleTime::constant());
 }
 
 void Constant::outputs(const Context& c) const {

@@ -16,8 +16,12 @@ PistonGeometry piston_geometry(double d, double drod) {
 }
 
 double end_stop_force(double x, double v, double L, double kstop, double cstop) {
-  if (x < 0) return std::max(0.0, kstop * (0.0 - x) - cstop * v);
-  if (x > L) return -std::max(0.0, kstop * (x - L) + cstop * v);
+  return end_stop_force(x < 0 ? -1 : x > L ? 1 : 0, x, v, L, kstop, cstop);
+}
+
+double end_stop_force(int contact, double x, double v, double L, double kstop, double cstop) {
+  if (contact < 0) return std::max(0.0, kstop * (0.0 - x) - cstop * v);
+  if (contact > 0) return -std::max(0.0, kstop * (x - L) + cstop * v);
   return 0.0;
 }
 
@@ -69,18 +73,35 @@ Piston::Piston(const Params& p)
   x_out_ = declare_output("x", 1, Depends::none(), "m");
   v_out_ = declare_output("v", 1, Depends::none(), "m/s");
   Fstop_out_ = declare_output("Fstop", 1, Depends::none(), "N");
+  retracted_ = declare_zero_crossing("retracted_stop");
+  extended_ = declare_zero_crossing("extended_stop");
+  contact_ = declare_mode("contact", x0 < 0 ? -1 : x0 > L_ ? 1 : 0);
 }
 
 void Piston::outputs(const Context& c) const {
   const double x = c.x(x_), v = c.x(v_);
   c.out(x_out_) = x;
   c.out(v_out_) = v;
-  c.out(Fstop_out_) = end_stop_force(x, v, L_, kstop_, cstop_);
+  c.out(Fstop_out_) = end_stop_force(c.mode(contact_), x, v, L_, kstop_, cstop_);
+}
+
+void Piston::zero_crossings(const Context& c) const {
+  c.zc(retracted_) = c.x(x_);
+  c.zc(extended_) = c.x(x_) - L_;
+}
+
+void Piston::update_modes(const Context& c) const {
+  const double x = c.x(x_);
+  int contact = x < 0 ? -1 : x > L_ ? 1 : 0;
+  // At a located impact or release x sits on the stop: the direction decides.
+  if (const int r = c.crossed(retracted_); r != 0) contact = r < 0 ? -1 : 0;
+  if (const int e = c.crossed(extended_); e != 0) contact = e > 0 ? 1 : 0;
+  c.set_mode(contact_, contact);
 }
 
 void Piston::derivatives(const Context& c) const {
   const double x = c.x(x_), v = c.x(v_);
-  const double Fstop = end_stop_force(x, v, L_, kstop_, cstop_);
+  const double Fstop = end_stop_force(c.mode(contact_), x, v, L_, kstop_, cstop_);
   c.dx(x_) = v;
   c.dx(v_) = piston_net_force(c.in(PA_), c.in(PB_), c.in(Ff_), c.in(FL_), Fstop, Pa_, g_) / mass_;
 }

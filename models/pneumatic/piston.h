@@ -4,6 +4,10 @@
 //   end stops, one-sided spring-dampers that push and never pull:
 //     x < 0:  Fstop =  max(0, kstop*(0 - x) - cstop*v)
 //     x > L:  Fstop = -max(0, kstop*(x - L) + cstop*v),   else Fstop = 0
+// Contact is a mode (-1 on the retracted stop, 0 free, +1 on the extended stop) with the
+// surfaces "retracted_stop" = x and "extended_stop" = x - L: with zero-crossing
+// detection the solver locates each impact and release, and Fstop's formula (above,
+// with the max(0, ...) that keeps a stop from pulling) switches exactly there.
 // Ports: in PA, PB [Pa abs] chamber pressures, Ff [N] friction (opposes positive v),
 //   FL [N] external load (opposes positive x); out x [m], v [m/s] (states, no
 //   feedthrough), Fstop [N] end-stop force (from the states only).
@@ -27,6 +31,9 @@ PistonGeometry piston_geometry(double d, double drod);
 
 // The end-stop force [N] at position x, velocity v for a stroke [0, L].
 double end_stop_force(double x, double v, double L, double kstop, double cstop);
+// The same in a given contact mode: -1 the retracted stop's formula, +1 the extended
+// stop's, 0 none (free).
+double end_stop_force(int contact, double x, double v, double L, double kstop, double cstop);
 
 // The net force [N] on piston and load, Fstop included.
 double piston_net_force(double PA, double PB, double Ff, double FL, double Fstop, double Pa,
@@ -38,6 +45,8 @@ class Piston : public Block {
   explicit Piston(const Params& p);
   void outputs(const Context& c) const override;
   void derivatives(const Context& c) const override;
+  void zero_crossings(const Context& c) const override;
+  void update_modes(const Context& c) const override;
 
  private:
   PistonGeometry g_;
@@ -45,6 +54,8 @@ class Piston : public Block {
   State x_, v_;
   InputPort PA_, PB_, Ff_, FL_;
   OutputPort x_out_, v_out_, Fstop_out_;
+  ZeroCrossing retracted_, extended_;
+  Mode contact_;
 };
 
 }  // namespace blocksim::pneumatic

@@ -9,11 +9,15 @@
 namespace blocksim::pneumatic {
 
 ValveOpening valve_4way_opening(double u, double Cv, double umax) {
+  return valve_4way_opening(u, Cv, umax, (u > 0) - (u < 0));
+}
+
+ValveOpening valve_4way_opening(double u, double Cv, double umax, int direction) {
   const double uc = std::clamp(u, -umax, umax);
   const double X = Cv * uc;
   const double Av = X * X * std::numbers::pi / 4.0;
-  const double fwd = uc > 0 ? Av : 0.0;
-  const double rev = uc < 0 ? Av : 0.0;
+  const double fwd = direction > 0 ? Av : 0.0;
+  const double rev = direction < 0 ? Av : 0.0;
   return {X, Av, fwd, rev, rev, fwd};
 }
 
@@ -32,10 +36,20 @@ Valve4Way::Valve4Way(const Params& p) : Cv_(p.scalar("Cv")), umax_(p.scalar("uma
   AE_ = declare_output("area_AE", 1, on_u, "m^2");
   PB_ = declare_output("area_PB", 1, on_u, "m^2");
   BE_ = declare_output("area_BE", 1, on_u, "m^2");
+  sign_change_ = declare_zero_crossing("u=0");
+  direction_ = declare_mode("direction", 0);
+}
+
+void Valve4Way::zero_crossings(const Context& c) const { c.zc(sign_change_) = c.in(u_); }
+
+void Valve4Way::update_modes(const Context& c) const {
+  const double u = c.in(u_);
+  const int crossed = c.crossed(sign_change_);
+  c.set_mode(direction_, crossed != 0 ? crossed : (u > 0) - (u < 0));
 }
 
 void Valve4Way::outputs(const Context& c) const {
-  const ValveOpening o = valve_4way_opening(c.in(u_), Cv_, umax_);
+  const ValveOpening o = valve_4way_opening(c.in(u_), Cv_, umax_, c.mode(direction_));
   c.out(X_) = o.X;
   c.out(Av_) = o.Av;
   c.out(PA_) = o.area_PA;

@@ -55,6 +55,25 @@ int check(const CheckArgs& a) {
     std::cout << " (" << l.unknowns << (l.unknowns == 1 ? " unknown" : " unknowns") << ")\n    solver: " << method
               << "\n";
   }
+  // Events and discrete time: the surfaces the solver locates, and the sample rates.
+  const int nz = model->num_zero_crossings();
+  std::cout << "zero crossings: " << nz << (nz == 1 ? " surface" : " surfaces") << "\n";
+  for (int z = 0; z < nz;) {
+    const int b = model->zero_crossing_block(z);
+    std::cout << "  " << model->block_path(b) << ":";
+    for (; z < nz && model->zero_crossing_block(z) == b; ++z)
+      std::cout << " " << model->zero_crossing_name(z);
+    std::cout << "\n";
+  }
+  const auto& rates = model->sample_rates();
+  std::cout << "sample rates: " << (rates.empty() ? "none (continuous)" : std::to_string(rates.size())) << "\n";
+  for (const auto& rate : rates) {
+    std::cout << "  Ts " << rate.period << " s";
+    if (rate.offset != 0) std::cout << ", offset " << rate.offset << " s";
+    std::cout << ":";
+    for (int b : rate.blocks) std::cout << " " << model->block_path(b);
+    std::cout << "\n";
+  }
   std::cout << "logged: ";
   for (size_t c = 0; c < model->log_columns().size(); ++c) std::cout << (c ? ", " : "") << model->log_columns()[c];
   std::cout << "\nsolver: " << method << ", rtol " << loaded.simulation.solver.rtol

@@ -49,6 +49,12 @@ void add_simulation_options(CLI::App& app, SimulationOverrides& sim, std::string
       ->check(CLI::PositiveNumber);
   app.add_option("--output-times", output_times, "comma-separated output times [s], instead of a grid");
   app.add_option("--max-step", sim.max_step, "largest solver step [s]")->check(CLI::PositiveNumber);
+  app.add_flag("--no-zero-crossing", sim.no_zero_crossing,
+               "no zero-crossing detection: modes follow their signals at every evaluation, no event is located");
+  app.add_option("--max-consecutive-crossings", sim.max_consecutive_crossings,
+                 "chattering guard: suspend a block's detection after this many crossings in a row, each within "
+                 "1e-9 s of the previous (default 1000)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--fixed-step", sim.fixed_step, "rk4 step [s]")->check(CLI::PositiveNumber);
 }
 
@@ -82,6 +88,12 @@ nlohmann::json summary_json(const RunOutcome& o) {
                  {"error_test_failures", r.stats.error_test_failures},
                  {"nonlinear_failures", r.stats.nonlinear_failures},
                  {"restarts", r.stats.restarts}};
+  j["events"] = {{"zero_crossing", o.options.zero_crossing},
+                 {"crossings", r.events.size()},
+                 {"sample_hits", r.sample_hits},
+                 {"mode_repairs", r.mode_repairs},
+                 {"root_evals", r.stats.root_evals}};
+  j["warnings"] = r.warnings;
   j["wall_s"] = {{"load", o.load_seconds}, {"solve", r.solve_seconds}};
   j["status"] = r.failure ? "failed" : "ok";
   if (r.failure) j["failure"] = {{"time", r.failure_time}, {"message", *r.failure}};
@@ -128,6 +140,8 @@ void print_summary(std::ostream& out, const RunOutcome& o, const std::string& cs
   out << "  solver " << r.solver << ": " << r.stats.steps << " steps, " << r.stats.rhs_evals << " rhs evals, "
       << r.stats.jac_evals << " Jacobians, " << r.stats.error_test_failures << " error-test fails, "
       << r.stats.nonlinear_failures << " nonlinear fails, " << r.stats.restarts << " restarts\n";
+  if (!r.events.empty() || r.sample_hits > 0)
+    out << "  events: " << r.events.size() << " zero crossings, " << r.sample_hits << " sample hits\n";
   out << std::fixed << std::setprecision(4) << "  wall: load " << o.load_seconds << " s, solve " << r.solve_seconds
       << " s\n" << std::defaultfloat;
   if (!metrics.is_null()) {
