@@ -35,6 +35,18 @@ std::vector<double> CompiledModel::initial_states(double t0) {
 
 namespace {
 
+// A large model's blocks do not fit in the cache, and each is a separate heap
+// object: the evaluation loops would wait on a miss for every block. Fetching the
+// object a few blocks ahead hides much of that (bench_scaling, 1000 actuators: a
+// third to a half less CPU time).
+constexpr size_t kPrefetchAhead = 4;
+inline void prefetch_block(const Block* b) {
+  const char* p = reinterpret_cast<const char*>(b);
+  __builtin_prefetch(p);
+  __builtin_prefetch(p + 64);
+  __builtin_prefetch(p + 128);
+}
+
 // True when every value is finite: a double is inf or NaN exactly when its exponent
 // bits are all ones, and then adding one unit of the exponent's lowest bit carries
 // into the sign bit. Integer operations only, no compare and no early exit, so the
@@ -69,6 +81,7 @@ bool CompiledModel::compute_outputs(double t, const double* x) {
   double* const* out = out_ptr_.data();
   const int* out_w = out_width_.data();
   for (const int* b = output_order_.data(), *end = b + output_order_.size(); b != end; ++b) {
+    if (static_cast<size_t>(end - b) > kPrefetchAhead) prefetch_block(slots[b[kPrefetchAhead]].block);
     const Slot& s = slots[*b];
     s.block->outputs(Context(t, in + s.in_first, in_w + s.in_first, out + s.out_first,
                              out_w + s.out_first, x + s.x_offset, nullptr));
@@ -86,6 +99,7 @@ bool CompiledModel::compute_derivatives(double t, const double* x, double* dx) {
   double* const* out = out_ptr_.data();
   const int* out_w = out_width_.data();
   for (const int* b = state_blocks_.data(), *end = b + state_blocks_.size(); b != end; ++b) {
+    if (static_cast<size_t>(end - b) > kPrefetchAhead) prefetch_block(slots[b[kPrefetchAhead]].block);
     const Slot& s = slots[*b];
     s.block->derivatives(Context(t, in + s.in_first, in_w + s.in_first, out + s.out_first,
                                  out_w + s.out_first, x + s.x_offset, dx + s.x_offset));

@@ -159,9 +159,21 @@ std::vector<int> evaluation_order(const FeedthroughGraph& g) {
   for (size_t j = 0; j < evals.size(); ++j)
     for (int o : evals[j].outputs) eval_of_output[o] = static_cast<int>(j);
   std::vector<bool> removed(evals.size(), false);
+  // The block's next evaluation after each, from one backward sweep (a scan per
+  // evaluation made compiling quadratic in the number of blocks). None after j is
+  // removed yet when j's turn comes.
+  int num_blocks = 0;
+  for (const Eval& e : evals) num_blocks = std::max(num_blocks, e.block + 1);
+  std::vector<size_t> next_of_block(evals.size());
+  {
+    std::vector<size_t> seen(num_blocks, evals.size());
+    for (size_t j = evals.size(); j-- > 0;) {
+      next_of_block[j] = seen[evals[j].block];
+      seen[evals[j].block] = j;
+    }
+  }
   for (size_t j = 0; j < evals.size(); ++j) {
-    size_t k = j + 1;
-    while (k < evals.size() && (removed[k] || evals[k].block != evals[j].block)) ++k;
+    const size_t k = next_of_block[j];
     if (k == evals.size()) continue;
     bool read_between = false;
     for (int o : evals[j].outputs)
@@ -182,14 +194,16 @@ std::vector<int> evaluation_order(const FeedthroughGraph& g) {
   std::vector<std::vector<int>> preds(g.num_outputs());
   for (int o = 0; o < g.num_outputs(); ++o)
     for (int s : g.successors()[o]) preds[s].push_back(o);
+  // The block's latest kept evaluation before k (those before k are final by then).
+  std::vector<int> last_kept(num_blocks, -1);
   for (size_t k = 0; k < evals.size(); ++k) {
     if (removed[k]) continue;
-    int j = static_cast<int>(k) - 1;
-    while (j >= 0 && (removed[j] || evals[j].block != evals[k].block)) --j;
-    if (j < 0) continue;
-    bool ready = true;
-    for (int o : evals[k].outputs)
-      for (int p : preds[o]) ready &= eval_of_output[p] < j;
+    const int j = last_kept[evals[k].block];
+    bool ready = j >= 0;
+    if (ready)
+      for (int o : evals[k].outputs)
+        for (int p : preds[o]) ready &= eval_of_output[p] < j;
+    if (!ready) last_kept[evals[k].block] = static_cast<int>(k);
     if (ready) {
       removed[k] = true;
       for (int o : evals[k].outputs) eval_of_output[o] = j;

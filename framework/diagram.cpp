@@ -42,25 +42,26 @@ PortRef Diagram::port(const std::string& spec, const SourceLocation& where, bool
   int b = find_block(path);
   if (b < 0) throw InputError(where, "no block named '" + path + "' (in '" + spec + "')");
   const Block& block = *blocks_[b].block;
-  std::vector<std::string> names;
-  if (is_output)
-    for (const auto& o : block.outputs_decl()) names.push_back(o.name);
-  else
-    for (const auto& i : block.inputs()) names.push_back(i.name);
-  std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  if (list.empty()) list = "none";
+  const size_t count = is_output ? block.outputs_decl().size() : block.inputs().size();
+  // The port list only for the messages: building it for every connection was a
+  // good part of loading a large diagram.
+  auto list = [&] {
+    std::string text;
+    for (size_t i = 0; i < count; ++i)
+      text += (text.empty() ? "" : ", ") + (is_output ? block.outputs_decl()[i].name : block.inputs()[i].name);
+    return text.empty() ? std::string("none") : text;
+  };
   if (dot == std::string::npos) {
-    if (names.size() == 1) return {b, 0};
-    throw InputError(where, "block '" + path + "' has " + std::to_string(names.size()) + " " +
+    if (count == 1) return {b, 0};
+    throw InputError(where, "block '" + path + "' has " + std::to_string(count) + " " +
                                 kind + " ports; name one as '" + path + ".PORT' (" + kind +
-                                "s: " + list + ")");
+                                "s: " + list() + ")");
   }
   std::string name = spec.substr(dot + 1);
   int p = is_output ? block.find_output(name) : block.find_input(name);
   if (p < 0)
     throw InputError(where, "block '" + path + "' (" + blocks_[b].type + ") has no " + kind +
-                                " port '" + name + "' (" + kind + "s: " + list + ")");
+                                " port '" + name + "' (" + kind + "s: " + list() + ")");
   return {b, p};
 }
 

@@ -2,9 +2,13 @@
 
 #include <muParser.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <map>
+#include <optional>
+#include <string_view>
 
 #include "framework/error.h"
 
@@ -32,6 +36,58 @@ std::string describe(const mu::Parser::exception_type& e) {
   return "cannot evaluate '" + expr + "': " + e.GetMsg();
 }
 
+// Most parameter texts are a number ("0.35"), a name ("Kp") or a negated one
+// ("-umax"); creating a muparser parser costs tens of microseconds, which dominated
+// loading a large diagram. Those forms are evaluated here, with muparser's meaning
+// (its constants pi, e, inf included); anything else, and any name the lookup does
+// not know (for muparser's error message), goes to muparser. Returns false when it
+// did not handle the text.
+bool evaluate_simple(std::string_view text, const NameLookup& lookup, double& value, bool negated = false) {
+  size_t first = text.find_first_not_of(" \t\n\r"), last = text.find_last_not_of(" \t\n\r");
+  if (first == std::string::npos) return false;
+  const std::string_view t = text.substr(first, last - first + 1);
+  if (t[0] == '-' && !negated) {
+    if (!evaluate_simple(t.substr(1), lookup, value, true)) return false;
+    value = -value;
+    return true;
+  }
+  auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+  if (digit(t[0]) || (t[0] == '.' && t.size() > 1 && digit(t[1]))) {
+    // A decimal literal: digits, one point, an exponent; nothing else.
+    size_t i = 0;
+    while (i < t.size() && digit(t[i])) ++i;
+    if (i < t.size() && t[i] == '.') {
+      ++i;
+      while (i < t.size() && digit(t[i])) ++i;
+    }
+    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+      ++i;
+      if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+      if (i == t.size() || !digit(t[i])) return false;
+      while (i < t.size() && digit(t[i])) ++i;
+    }
+    if (i != t.size()) return false;
+    const std::string literal(t);
+    errno = 0;
+    value = std::strtod(literal.c_str(), nullptr);
+    return errno == 0;
+  }
+  if (!letter(t[0])) return false;
+  for (char c : t)
+    if (!letter(c) && !digit(c) && c != '_') return false;
+  const std::string name(t);
+  if (name == "pi") value = M_PI;
+  else if (name == "e") value = M_E;
+  else if (name == "inf") value = std::numeric_limits<double>::infinity();
+  else {
+    std::optional<double> v = lookup ? lookup(name) : std::nullopt;
+    if (!v) return false;
+    value = *v;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<std::string> expression_names(const std::string& text) {
@@ -48,6 +104,7 @@ std::vector<std::string> expression_names(const std::string& text) {
 }
 
 std::vector<double> evaluate_expressions(const std::string& text, const NameLookup& lookup) {
+  if (double v = 0; evaluate_simple(text, lookup, v)) return {v};
   Storage storage;
   mu::Parser p;
   try {
@@ -66,6 +123,7 @@ std::vector<double> evaluate_expressions(const std::string& text, const NameLook
 }
 
 double evaluate_expression(const std::string& text, const NameLookup& lookup) {
+  if (double v = 0; evaluate_simple(text, lookup, v)) return v;
   auto v = evaluate_expressions(text, lookup);
   if (v.size() != 1)
     throw ParamError("", "expected one value, got " + std::to_string(v.size()) + " in '" +
