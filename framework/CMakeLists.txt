@@ -11,6 +11,11 @@ target_link_libraries(blocksim_framework
 # IDA for diagrams with algebraic loops (ida_solver.cpp).
 target_link_libraries(blocksim_framework PRIVATE SUNDIALS::ida_shared)
 
+# The band and sparse (KLU, from libsuitesparse-dev) linear solvers of cvode_solver.cpp.
+target_link_libraries(blocksim_framework
+  PRIVATE SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared
+          SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunlinsolklu_shared)
+
 # Test support: runs one block alone (framework/testing/).
 add_library(blocksim_testing STATIC testing/block_harness.cpp)
 add_library(blocksim::testing ALIAS blocksim_testing)

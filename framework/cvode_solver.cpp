@@ -1,8 +1,14 @@
-// CVODE backend: BDF with Newton iteration and a dense direct linear solver (stiff
-// default), or Adams with fixed-point iteration. Relative tolerance rtol; absolute
-// tolerance per state = atol * nominal magnitude of that state, so a pressure in Pa
-// and a friction bristle deflection in m are both controlled to the same relative
-// precision. Output values come from CVODE's interpolant (CV_NORMAL), steps are
+// CVODE backend: BDF with Newton iteration and a direct linear solver (stiff
+// default), or Adams with fixed-point iteration. BDF's linear solver is dense
+// (CVODE's own difference-quotient Jacobian, one right-hand side per state), band
+// (bandwidths from the model's Jacobian pattern, CVODE's banded difference
+// quotients), or KLU on a compressed-sparse-column matrix filled by the coloured
+// finite-difference Jacobian of framework/jacobian_sparsity.h (one right-hand side
+// per colour, with the increments CVODE's own difference quotients use); `auto`
+// takes KLU for a large sparse model and dense otherwise (solver.h).
+// Relative tolerance rtol; absolute tolerance per state = atol * nominal magnitude of
+// that state, so a pressure in Pa and a friction bristle deflection in m are both
+// controlled to the same relative precision. Output values come from CVODE's interpolant (CV_NORMAL), steps are
 // never shortened to hit output times; stop times end each smooth segment.
 // CVODE's last step before a stop time lands on it to within rounding (often
 // exactly on it, sometimes an ulp past), so the right-hand side is handed at most
@@ -11,16 +17,23 @@
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
 #include <sundials/sundials_nonlinearsolver.h>
+#include <sunlinsol/sunlinsol_band.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "framework/error.h"
+#include "framework/jacobian_sparsity.h"
 #include "framework/solver.h"
 #include "framework/sundials_support.h"
 
@@ -40,6 +53,15 @@ class CvodeSolver : public Solver {
  public:
   CvodeSolver(const SolverOptions& o, OdeProblem& p) : options_(o), problem_(p), n_(p.size()) {
     bdf_ = o.method == "cvode-bdf";
+    if (bdf_) {
+      linear_kind_ = o.linear_solver;
+      if (linear_kind_ == "auto") {
+        // A problem without a pattern counts as dense.
+        const SparsityPattern* pat = n_ >= kAutoSparseStates ? problem_.jacobian_pattern() : nullptr;
+        const bool sparse = pat && pat->nonzeros() <= kAutoSparseFill * static_cast<double>(n_) * n_;
+        linear_kind_ = sparse ? "klu" : "dense";
+      }
+    }
     y_.reset(N_VNew_Serial(n_, ctx_));
     ss::check_created(y_.get(), "N_VNew_Serial");
     scratch_.reset(N_VNew_Serial(n_, ctx_));
@@ -71,16 +93,49 @@ class CvodeSolver : public Solver {
   SolverStats stats() const override {
     SolverStats s = carried_;
     s += current();
+    s.rhs_evals += fd_rhs_evals_;  // the coloured Jacobian's, which CVODE does not count
     return s;
   }
 
   std::string name() const override { return options_.method; }
+  std::string linear_solver() const override { return linear_kind_; }
 
  private:
   static int rhs(double t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<CvodeSolver*>(user);
     return self->problem_.rhs(std::min(t, self->t_left_), N_VGetArrayPointer(y),
                               N_VGetArrayPointer(ydot));
+  }
+
+  static int sparse_jacobian(double t, N_Vector y, N_Vector fy, SUNMatrix J, void* user, N_Vector tmp1,
+                             N_Vector, N_Vector) {
+    return static_cast<CvodeSolver*>(user)->fill_sparse_jacobian(t, y, fy, J, tmp1);
+  }
+
+  // The coloured difference quotients into the CSC matrix. Increments as CVODE's
+  // own (cvLsDenseDQJac): max(sqrt(eps) |y_j|, min_inc / ewt_j) with min_inc =
+  // 1000 |h| eps n ||f||_wrms, so the dense and the KLU runs see the same Jacobian
+  // up to rounding. SUNMatZero has cleared the index arrays: they are written anew.
+  int fill_sparse_jacobian(double t, N_Vector y, N_Vector fy, SUNMatrix J, N_Vector ewt) {
+    if (CVodeGetErrWeights(mem_.get(), ewt) < 0) return -1;
+    double h = 0;
+    CVodeGetCurrentStep(mem_.get(), &h);
+    const double* yv = N_VGetArrayPointer(y);
+    const double* w = N_VGetArrayPointer(ewt);
+    const double srur = std::sqrt(DBL_EPSILON);
+    const double fnorm = N_VWrmsNorm(fy, ewt);
+    const double min_inc = fnorm != 0 ? 1000.0 * std::abs(h) * DBL_EPSILON * n_ * fnorm : 1.0;
+    for (int j = 0; j < n_; ++j) increments_[j] = std::max(srur * std::abs(yv[j]), min_inc / w[j]);
+    const double t_eval = std::min(t, t_left_);
+    int code = coloured_->evaluate(
+        [&](const double* x, double* dx) {
+          ++fd_rhs_evals_;
+          return problem_.rhs(t_eval, x, dx);
+        },
+        yv, N_VGetArrayPointer(fy), increments_.data(), SM_DATA_S(J));
+    std::copy(col_start_.begin(), col_start_.end(), SM_INDEXPTRS_S(J));
+    std::copy(row_index_.begin(), row_index_.end(), SM_INDEXVALS_S(J));
+    return code;
   }
 
   // SUNDIALS would print to stderr; keep the text for the exception instead.
@@ -108,17 +163,47 @@ class CvodeSolver : public Solver {
     if (options_.max_step > 0)
       check(CVodeSetMaxStep(mem_.get(), options_.max_step), "CVodeSetMaxStep", t);
     if (bdf_) {
-      matrix_.reset(SUNDenseMatrix(n_, n_, ctx_));
-      ss::check_created(matrix_.get(), "SUNDenseMatrix");
-      linear_.reset(SUNLinSol_Dense(y_.get(), matrix_.get(), ctx_));
-      ss::check_created(linear_.get(), "SUNLinSol_Dense");
-      check(CVodeSetLinearSolver(mem_.get(), linear_.get(), matrix_.get()), "CVodeSetLinearSolver", t);
+      set_linear_solver(t);
     } else {
       // Adams for non-stiff problems: fixed-point iteration needs no Jacobian.
       nonlinear_.reset(SUNNonlinSol_FixedPoint(y_.get(), 0, ctx_));
       ss::check_created(nonlinear_.get(), "SUNNonlinSol_FixedPoint");
       check(CVodeSetNonlinearSolver(mem_.get(), nonlinear_.get()), "CVodeSetNonlinearSolver", t);
     }
+  }
+
+  // The pattern the model declares, or all of it when it declares none.
+  const SparsityPattern& pattern() {
+    if (const SparsityPattern* p = problem_.jacobian_pattern()) return *p;
+    if (!dense_pattern_) dense_pattern_ = SparsityPattern::dense(n_);
+    return *dense_pattern_;
+  }
+
+  void set_linear_solver(double t) {
+    if (linear_kind_ == "dense") {
+      matrix_.reset(SUNDenseMatrix(n_, n_, ctx_));
+      ss::check_created(matrix_.get(), "SUNDenseMatrix");
+      linear_.reset(SUNLinSol_Dense(y_.get(), matrix_.get(), ctx_));
+      ss::check_created(linear_.get(), "SUNLinSol_Dense");
+    } else if (linear_kind_ == "band") {
+      const SparsityPattern& p = pattern();
+      matrix_.reset(SUNBandMatrix(n_, p.upper_bandwidth(), p.lower_bandwidth(), ctx_));
+      ss::check_created(matrix_.get(), "SUNBandMatrix");
+      linear_.reset(SUNLinSol_Band(y_.get(), matrix_.get(), ctx_));
+      ss::check_created(linear_.get(), "SUNLinSol_Band");
+    } else {
+      coloured_.emplace(pattern());
+      const SparsityPattern& p = coloured_->pattern();
+      col_start_.assign(p.col_start.begin(), p.col_start.end());
+      row_index_.assign(p.rows.begin(), p.rows.end());
+      increments_.assign(n_, 0.0);
+      matrix_.reset(SUNSparseMatrix(n_, n_, p.nonzeros(), CSC_MAT, ctx_));
+      ss::check_created(matrix_.get(), "SUNSparseMatrix");
+      linear_.reset(SUNLinSol_KLU(y_.get(), matrix_.get(), ctx_));
+      ss::check_created(linear_.get(), "SUNLinSol_KLU");
+    }
+    check(CVodeSetLinearSolver(mem_.get(), linear_.get(), matrix_.get()), "CVodeSetLinearSolver", t);
+    if (coloured_) check(CVodeSetJacFn(mem_.get(), sparse_jacobian), "CVodeSetJacFn", t);
   }
 
   SolverStats current() const {
@@ -176,6 +261,12 @@ class CvodeSolver : public Solver {
   ss::Vector y_, atol_, scratch_;
   ss::Matrix matrix_;
   ss::LinearSolver linear_;
+  std::string linear_kind_;
+  std::optional<SparsityPattern> dense_pattern_;
+  std::optional<ColouredJacobian> coloured_;  // klu only
+  std::vector<sunindextype> col_start_, row_index_;
+  std::vector<double> increments_;
+  long fd_rhs_evals_ = 0;
   std::unique_ptr<_generic_SUNNonlinearSolver, NonlinearSolverDeleter> nonlinear_;
   std::unique_ptr<void, CvodeDeleter> mem_;  // declared last: freed first
   SolverStats carried_;

@@ -12,6 +12,7 @@ void SimulationOverrides::apply(SimulationOptions& o) const {
   if (max_step) o.solver.max_step = *max_step;
   if (fixed_step) o.solver.fixed_step = *fixed_step;
   if (solver) o.solver.method = *solver;
+  if (linear_solver) o.solver.linear_solver = *linear_solver;
   if (output_times) o.output_times = *output_times;
   o.progress = progress;
 }

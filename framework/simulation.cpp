@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "framework/error.h"
+#include "framework/jacobian_sparsity.h"
 #include "framework/model_dae.h"
 #include "framework/progress.h"
 
@@ -25,9 +26,15 @@ class ModelProblem : public OdeProblem {
   }
   const std::vector<double>& nominals() const override { return model_.state_nominals(); }
   const std::vector<std::string>& state_names() const override { return model_.state_names(); }
+  // Built when a band or sparse linear solver first asks.
+  const SparsityPattern* jacobian_pattern() override {
+    if (!pattern_) pattern_ = jacobian_sparsity(model_);
+    return &*pattern_;
+  }
 
  private:
   CompiledModel& model_;
+  std::optional<SparsityPattern> pattern_;
 };
 
 // A diagram without states needs no integration.
@@ -99,6 +106,7 @@ SimulationResult simulate(CompiledModel& model, const SimulationOptions& o) {
                                    : model.num_states() > 0  ? make_solver(solver_options, problem)
                                                              : std::make_unique<AlgebraicOnly>();
   r.solver = solver->name();
+  r.linear_solver = solver->linear_solver();
 
   auto start = std::chrono::steady_clock::now();
   std::vector<double> x;

@@ -25,6 +25,7 @@ struct SimulationResult {
   std::vector<std::string> columns;  // "time", then the logged columns
   std::vector<double> values;        // row-major, columns.size() per row
   std::string solver;
+  std::string linear_solver;  // "dense", "band", "klu"; "" when the method has none
   SolverStats stats;
   double solve_seconds = 0;
   std::optional<std::string> failure;  // set when the solver failed; rows stop there

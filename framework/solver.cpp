@@ -1,5 +1,7 @@
 #include "framework/solver.h"
 
+#include <algorithm>
+
 #include "framework/error.h"
 
 namespace blocksim {
@@ -13,6 +15,11 @@ const std::vector<std::string>& solver_methods() {
   return methods;
 }
 
+const std::vector<std::string>& linear_solvers() {
+  static const std::vector<std::string> names{"auto", "dense", "band", "klu"};
+  return names;
+}
+
 SolverStats& SolverStats::operator+=(const SolverStats& o) {
   steps += o.steps;
   rhs_evals += o.rhs_evals;
@@ -24,6 +31,12 @@ SolverStats& SolverStats::operator+=(const SolverStats& o) {
 }
 
 std::unique_ptr<Solver> make_solver(const SolverOptions& options, OdeProblem& problem) {
+  const auto& ls = linear_solvers();
+  if (std::find(ls.begin(), ls.end(), options.linear_solver) == ls.end()) {
+    std::string list;
+    for (const auto& l : ls) list += (list.empty() ? "" : ", ") + l;
+    throw InputError("unknown linear solver '" + options.linear_solver + "' (linear solvers: " + list + ")");
+  }
   if (options.method == "auto") {  // an ODE: no algebraic loops
     SolverOptions bdf = options;
     bdf.method = "cvode-bdf";

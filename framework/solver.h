@@ -9,6 +9,8 @@
 
 namespace blocksim {
 
+struct SparsityPattern;
+
 // The ODE the solver integrates. rhs returns 0 on success, > 0 for a recoverable
 // failure (a non-finite value: the solver may retry with a smaller step), < 0 fatal.
 class OdeProblem {
@@ -18,6 +20,9 @@ class OdeProblem {
   virtual int rhs(double t, const double* x, double* dx) = 0;
   virtual const std::vector<double>& nominals() const = 0;  // per-state magnitude
   virtual const std::vector<std::string>& state_names() const = 0;
+  // Structural nonzeros of d(rhs)/dx, for the band and sparse linear solvers; null
+  // when unknown (then every entry counts as a nonzero).
+  virtual const SparsityPattern* jacobian_pattern() { return nullptr; }
 };
 
 struct SolverOptions {
@@ -28,7 +33,23 @@ struct SolverOptions {
   double max_step = 0;     // 0: unlimited
   double fixed_step = 1e-4;  // rk4
   long max_steps = 500000;   // per output interval
+  // cvode-bdf's Newton linear solver: dense | band | klu | auto (see
+  // kAutoSparseStates). Ignored by cvode-adams and rk4.
+  std::string linear_solver = "auto";
 };
+
+// `auto` takes KLU from this many states on, unless the Jacobian pattern is more
+// than kAutoSparseFill full; dense otherwise. Measured on copies of the cascade
+// actuator (bench_scaling): KLU with the coloured Jacobian is as fast as dense at 7
+// states, 1.7x faster at 28 and 2.8x at 56, because the dense solver needs one
+// right-hand side per state per Jacobian and an n^3 factorisation. The shipped
+// diagrams (6 and 7 states) stay on the dense solver, so their results are as
+// before; a nearly full pattern gains nothing from colouring or sparse LU.
+inline constexpr int kAutoSparseStates = 20;
+inline constexpr double kAutoSparseFill = 0.25;
+
+// Names accepted by --linear-solver.
+const std::vector<std::string>& linear_solvers();
 
 // Names accepted by --solver, for help texts and errors.
 const std::vector<std::string>& solver_methods();
@@ -53,6 +74,9 @@ class Solver {
   virtual void advance(double t_out, double t_stop, double* x) = 0;
   virtual SolverStats stats() const = 0;
   virtual std::string name() const = 0;
+  // The Newton iteration's linear solver as chosen ("dense", "band", "klu"), or ""
+  // for a method without one.
+  virtual std::string linear_solver() const { return ""; }
 };
 
 std::unique_ptr<Solver> make_solver(const SolverOptions& options, OdeProblem& problem);

@@ -476,7 +476,7 @@ class Loader {
     if (s->NextSiblingElement("simulation"))
       throw InputError({file, s->NextSiblingElement("simulation")->GetLineNum()}, "more than one <simulation>");
     check_attributes(s, file, {"t_start", "t_end", "solver", "rtol", "atol", "output_interval", "output_times",
-                               "max_step", "fixed_step", "max_steps"});
+                               "max_step", "fixed_step", "max_steps", "linear_solver"});
     SourceLocation where{file, s->GetLineNum()};
     auto number = [&](const char* attr, double& target) {
       const char* v = s->Attribute(attr);
@@ -498,6 +498,13 @@ class Loader {
     number("max_steps", max_steps);
     sim.solver.max_steps = static_cast<long>(max_steps);
     if (const char* v = s->Attribute("solver")) sim.solver.method = v;
+    if (const char* v = s->Attribute("linear_solver")) {
+      const auto& names = linear_solvers();
+      if (std::find(names.begin(), names.end(), v) == names.end())
+        throw InputError({file, s->GetLineNum()}, "<simulation> linear_solver: unknown '" + std::string(v) +
+                                                      "' (linear solvers: auto, dense, band, klu)");
+      sim.solver.linear_solver = v;
+    }
     if (const char* v = s->Attribute("output_times")) {
       try {
         sim.output_times = evaluate_expressions(v, scope.lookup_function());

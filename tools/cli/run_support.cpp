@@ -42,6 +42,10 @@ void add_simulation_options(CLI::App& app, SimulationOverrides& sim, std::string
                  "auto (default: cvode-bdf, or ida when the diagram has algebraic loops) | cvode-bdf | cvode-adams | "
                  "ida | rk4")
       ->check(CLI::IsMember(solver_methods()));
+  app.add_option("--linear-solver", sim.linear_solver,
+                 "cvode-bdf's linear solver: auto (default: klu from 20 states if the Jacobian is sparse, else dense) | dense | "
+                 "band | klu")
+      ->check(CLI::IsMember({"auto", "dense", "band", "klu"}));
   app.add_option("--rtol", sim.rtol, "relative tolerance")->check(CLI::PositiveNumber);
   app.add_option("--atol", sim.atol, "absolute tolerance per unit of each state's nominal magnitude (default rtol)")
       ->check(CLI::PositiveNumber);
@@ -74,6 +78,7 @@ nlohmann::json summary_json(const RunOutcome& o) {
                      {"blocks", o.num_blocks},
                      {"states", o.num_states}};
   j["solver"] = {{"name", r.solver},
+                 {"linear_solver", r.linear_solver.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.linear_solver)},
                  {"rtol", o.options.solver.rtol},
                  {"atol", o.options.solver.atol > 0 ? o.options.solver.atol : o.options.solver.rtol},
                  {"steps", r.stats.steps},
@@ -125,7 +130,7 @@ void print_summary(std::ostream& out, const RunOutcome& o, const std::string& cs
   const SimulationResult& r = o.result;
   out << o.diagram_name << ": " << o.num_blocks << " blocks, " << o.num_states << " states, t = " << o.options.t0
       << " .. " << o.options.t_end << " s, " << r.rows() << " rows -> " << csv << "\n";
-  out << "  solver " << r.solver << ": " << r.stats.steps << " steps, " << r.stats.rhs_evals << " rhs evals, "
+  out << "  solver " << r.solver << (r.linear_solver.empty() ? "" : " (" + r.linear_solver + ")") << ": " << r.stats.steps << " steps, " << r.stats.rhs_evals << " rhs evals, "
       << r.stats.jac_evals << " Jacobians, " << r.stats.error_test_failures << " error-test fails, "
       << r.stats.nonlinear_failures << " nonlinear fails, " << r.stats.restarts << " restarts\n";
   out << std::fixed << std::setprecision(4) << "  wall: load " << o.load_seconds << " s, solve " << r.solve_seconds
