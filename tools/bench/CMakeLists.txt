@@ -19,3 +19,8 @@ target_link_libraries(bench_paper PRIVATE blocksim::all blocksim::paper
 foreach(bench bench_actuator bench_paper)
   target_compile_definitions(${bench} PRIVATE BLOCKSIM_DIAGRAM_DIR="${PROJECT_SOURCE_DIR}/diagrams")
 endforeach()
+
+# Scaling with diagram size: N cascade-controlled actuators, and a 100,000-block compile.
+add_executable(bench_scaling bench_scaling.cpp)
+target_link_libraries(bench_scaling PRIVATE blocksim::all nlohmann_json::nlohmann_json blocksim::warnings)
+target_compile_definitions(bench_scaling PRIVATE BLOCKSIM_DIAGRAM_DIR="${PROJECT_SOURCE_DIR}/diagrams")

@@ -1,0 +1,243 @@
+// bench_scaling: how load, compile and solve times grow with the size of a diagram.
+//
+// For each N of --n (default 1,10,100,1000) it builds N copies of the cascade
+// closed loop (tools/bench/scaling_diagram.h), loads, compiles and simulates it for
+// --t-end seconds (default 1) with CVODE BDF and --linear-solver (default auto:
+// dense below 60 states, KLU above), logging two signals on a 1 ms grid. Every copy
+// follows the same trajectory, so the solver takes the same steps at every N and
+// solve time per actuator measures the cost of one right-hand side, one Jacobian
+// and one factorisation per actuator as N grows. Then it loads and compiles, without
+// solving, a diagram of about --compile-blocks blocks (default 100000).
+//
+// Memory is the process's peak resident set (getrusage) after each run; the runs
+// go in increasing size, so each figure is that run's peak. Times are wall and
+// process CPU seconds; runs with N <= 10 are repeated 5 times, N <= 100 twice, and
+// the fastest is kept.
+//
+//   bench_scaling [--n 1,10,100,1000] [--t-end T] [--linear-solver S]
+//                 [--compile-blocks B] [--json FILE] [--diagram-dir DIR]
+#include <sys/resource.h>
+
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "framework/compiled_model.h"
+#include "framework/jacobian_sparsity.h"
+#include "framework/simulation.h"
+#include "framework/xml_loader.h"
+#include "tools/bench/scaling_diagram.h"
+
+namespace {
+
+using namespace blocksim;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// CPU time of the process: on a shared machine, wall time also counts the waits for
+// a core; CPU time does not.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double max_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // Linux: kilobytes
+}
+
+struct Run {
+  int n = 0, states = 0, blocks = 0;
+  double load_s = 0, compile_s = 0, solve_s = 0, rss_mb = 0;
+  double load_cpu_s = 0, compile_cpu_s = 0, solve_cpu_s = 0;
+  std::string linear_solver;
+  long steps = 0, rhs_evals = 0, jac_evals = 0;
+  int colours = 0, nonzeros = 0;
+  double x_end = 0, spread = 0;  // x of the first actuator at t_end; |x_first - x_last| max
+  std::string failure;
+  double per_actuator() const { return solve_s / n; }
+  double cpu_per_actuator() const { return solve_cpu_s / n; }
+};
+
+struct Loaded {
+  std::unique_ptr<CompiledModel> model;
+  SimulationOptions options;
+  double load_s = 0, compile_s = 0, load_cpu_s = 0, compile_cpu_s = 0;
+};
+
+Loaded load_and_compile(const std::string& dir, int n, double t_end) {
+  Loaded l;
+  const std::string xml = bench::actuator_array_xml(n, t_end);
+  auto start = Clock::now();
+  double cpu = cpu_seconds();
+  LoadedDiagram d = load_diagram_text(xml, dir + "/actuator_array.xml");
+  l.load_s = seconds_since(start);
+  l.load_cpu_s = cpu_seconds() - cpu;
+  l.options = d.simulation;
+  start = Clock::now();
+  cpu = cpu_seconds();
+  l.model = compile(std::move(d.diagram));
+  l.compile_s = seconds_since(start);
+  l.compile_cpu_s = cpu_seconds() - cpu;
+  return l;
+}
+
+Run run(const std::string& dir, int n, double t_end, const std::string& linear_solver) {
+  Loaded l = load_and_compile(dir, n, t_end);
+  Run r;
+  r.n = n;
+  r.states = l.model->num_states();
+  r.blocks = l.model->num_blocks();
+  r.load_s = l.load_s;
+  r.compile_s = l.compile_s;
+  r.load_cpu_s = l.load_cpu_s;
+  r.compile_cpu_s = l.compile_cpu_s;
+  l.options.solver.linear_solver = linear_solver;
+  // Small runs are repeated and the fastest kept: a millisecond run on a shared
+  // machine is mostly noise otherwise.
+  const int reps = n <= 10 ? 5 : n <= 100 ? 2 : 1;
+  SimulationResult res;
+  for (int rep = 0; rep < reps; ++rep) {
+    const double cpu = cpu_seconds();
+    res = simulate(*l.model, l.options);
+    const double cpu_s = cpu_seconds() - cpu;
+    r.solve_cpu_s = rep == 0 ? cpu_s : std::min(r.solve_cpu_s, cpu_s);
+    r.solve_s = rep == 0 ? res.solve_seconds : std::min(r.solve_s, res.solve_seconds);
+  }
+  r.linear_solver = res.linear_solver;
+  r.steps = res.stats.steps;
+  r.rhs_evals = res.stats.rhs_evals;
+  r.jac_evals = res.stats.jac_evals;
+  if (res.failure) r.failure = *res.failure;
+  ColumnColouring c = colour_columns(jacobian_sparsity(*l.model));
+  r.colours = c.colours;
+  r.nonzeros = jacobian_sparsity(*l.model).nonzeros();
+  std::vector<double> first = res.column("x_first"), last = res.column("x_last");
+  if (!first.empty()) r.x_end = first.back();
+  for (size_t i = 0; i < first.size(); ++i) r.spread = std::max(r.spread, std::abs(first[i] - last[i]));
+  r.rss_mb = max_rss_mb();
+  return r;
+}
+
+std::vector<int> parse_list(const std::string& text) {
+  std::vector<int> v;
+  std::stringstream s(text);
+  for (std::string item; std::getline(s, item, ',');) v.push_back(std::stoi(item));
+  return v;
+}
+
+int main_impl(int argc, char** argv) {
+  std::vector<int> sizes{1, 10, 100, 1000};
+  double t_end = 1.0;
+  std::string linear_solver = "auto", json_path, dir = BLOCKSIM_DIAGRAM_DIR;
+  int compile_blocks = 100000;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--n") sizes = parse_list(value());
+    else if (a == "--t-end") t_end = std::stod(value());
+    else if (a == "--linear-solver") linear_solver = value();
+    else if (a == "--compile-blocks") compile_blocks = std::stoi(value());
+    else if (a == "--json") json_path = value();
+    else if (a == "--diagram-dir") dir = value();
+    else throw std::runtime_error("unknown option '" + a + "' (see the comment at the top of bench_scaling.cpp)");
+  }
+
+  std::printf("bench_scaling: N cascade-controlled actuators, %g s simulated, CVODE BDF rtol 1e-6, linear solver %s\n",
+              t_end, linear_solver.c_str());
+  std::printf("times in seconds, wall (CPU)\n");
+  std::printf("%5s %6s %6s %6s %15s %15s %17s %19s %5s %4s %3s %6s\n", "N", "states", "blocks", "linsol", "load",
+              "compile", "solve", "solve per actuator", "steps", "jacs", "col", "RSS MB");
+  nlohmann::json runs = nlohmann::json::array();
+  bool ok = true;
+  for (int n : sizes) {
+    Run r = run(dir, n, t_end, linear_solver);
+    std::printf("%5d %6d %6d %6s %6.3f (%6.3f) %6.3f (%6.3f) %7.3f (%7.3f) %8.5f (%8.5f) %5ld %4ld %3d %6.1f\n", r.n,
+                r.states, r.blocks, r.linear_solver.c_str(), r.load_s, r.load_cpu_s, r.compile_s, r.compile_cpu_s,
+                r.solve_s, r.solve_cpu_s, r.per_actuator(), r.cpu_per_actuator(), r.steps, r.jac_evals, r.colours,
+                r.rss_mb);
+    std::fflush(stdout);
+    if (!r.failure.empty() || r.spread > 1e-9) {
+      std::printf("  %s\n", r.failure.empty() ? "copies disagree" : r.failure.c_str());
+      ok = false;
+    }
+    runs.push_back({{"n", r.n},
+                    {"states", r.states},
+                    {"blocks", r.blocks},
+                    {"linear_solver", r.linear_solver},
+                    {"load_s", r.load_s},
+                    {"compile_s", r.compile_s},
+                    {"solve_s", r.solve_s},
+                    {"seconds_per_actuator", r.per_actuator()},
+                    {"load_cpu_s", r.load_cpu_s},
+                    {"compile_cpu_s", r.compile_cpu_s},
+                    {"solve_cpu_s", r.solve_cpu_s},
+                    {"cpu_seconds_per_actuator", r.cpu_per_actuator()},
+                    {"steps", r.steps},
+                    {"rhs_evals", r.rhs_evals},
+                    {"jac_evals", r.jac_evals},
+                    {"jacobian_nonzeros", r.nonzeros},
+                    {"jacobian_colours", r.colours},
+                    {"x_end", r.x_end},
+                    {"max_rss_mb", r.rss_mb}});
+  }
+
+  nlohmann::json compile_only = nullptr;
+  if (compile_blocks > 0) {
+    // Blocks per copy, from a one-copy diagram.
+    const int per_copy = load_and_compile(dir, 1, t_end).model->num_blocks();
+    const int n = (compile_blocks + per_copy - 1) / per_copy;
+    Loaded l = load_and_compile(dir, n, t_end);
+    const double rss = max_rss_mb();
+    std::printf("compile only: %d actuators, %d blocks, %d states: load %.3f s (CPU %.3f), compile %.3f s (CPU %.3f), "
+                "RSS %.1f MB\n",
+                n, l.model->num_blocks(), l.model->num_states(), l.load_s, l.load_cpu_s, l.compile_s, l.compile_cpu_s,
+                rss);
+    compile_only = {{"n", n},
+                    {"blocks", l.model->num_blocks()},
+                    {"states", l.model->num_states()},
+                    {"load_s", l.load_s},
+                    {"compile_s", l.compile_s},
+                    {"load_cpu_s", l.load_cpu_s},
+                    {"compile_cpu_s", l.compile_cpu_s},
+                    {"max_rss_mb", rss}};
+  }
+
+  if (!json_path.empty()) {
+    nlohmann::json j = {{"t_end", t_end}, {"linear_solver", linear_solver}, {"runs", runs}, {"compile_only", compile_only}};
+    std::ofstream(json_path) << j.dump(2) << "\n";
+  }
+  return ok ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return main_impl(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_scaling: %s\n", e.what());
+    return 2;
+  }
+}
