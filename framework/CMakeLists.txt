@@ -8,6 +8,11 @@ target_link_libraries(blocksim_framework
           SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared nlohmann_json::nlohmann_json Threads::Threads NLopt::nlopt)
 
+# The band and sparse (KLU, from libsuitesparse-dev) linear solvers of cvode_solver.cpp.
+target_link_libraries(blocksim_framework
+  PRIVATE SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared
+          SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunlinsolklu_shared)
+
 # IDA for diagrams with algebraic loops (ida_solver.cpp).
 target_link_libraries(blocksim_framework PRIVATE SUNDIALS::ida_shared)
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "framework/expression.h"
 #include "framework/param_binding.h"
 #include "framework/parameter_scope.h"
 #include "framework/registry.h"
@@ -35,6 +36,7 @@ void apply_simulation_attributes(const DiagramRecipe& recipe, const ParameterSco
   number("max_steps", max_steps);
   sim.solver.max_steps = static_cast<long>(max_steps);
   if (const std::string* v = text("solver")) sim.solver.method = *v;
+  if (const std::string* v = text("linear_solver")) sim.solver.linear_solver = *v;  // checked by the loader
   if (const std::string* v = text("output_times")) {
     try {
       sim.output_times = evaluate_expressions(*v, scope.lookup_function());
@@ -79,6 +81,23 @@ struct DiagramTemplate::Scopes {
   std::vector<std::unique_ptr<ParameterScope>> scopes;  // as recipe_->scopes
 };
 
+// Entries are numbered across scopes: scope s's entry k is first[s] + k.
+struct DiagramTemplate::Dependencies {
+  std::vector<int> first;
+  std::vector<std::vector<int>> of_entry;  // the entries an entry's text refers to
+  struct Text {
+    std::string param;
+    std::vector<int> refers;  // the entries the text refers to
+    bool always = false;      // names it could not resolve: evaluate it every time
+  };
+  std::vector<std::vector<Text>> of_block;  // per block, its expression texts
+  std::vector<Params> params;               // each block's values with the base overrides
+  std::vector<ParameterRecord> top;        // the diagram's parameters with the base overrides
+  SimulationOptions simulation;            // <simulation> with the base overrides
+  std::vector<int> of_simulation;          // the entries <simulation> refers to
+  bool simulation_always = false;
+};
+
 std::shared_ptr<const DiagramTemplate> DiagramTemplate::load(const std::string& path, const LoadOptions& base) {
   std::shared_ptr<DiagramTemplate> t(new DiagramTemplate);
   LoadedDiagram loaded = load_diagram(path, base);
@@ -88,7 +107,70 @@ std::shared_ptr<const DiagramTemplate> DiagramTemplate::load(const std::string& 
   t->base_ = base.overrides;
   t->recipe_ = loaded.recipe;  // already holds the base overrides
   t->layout_ = compile(std::move(loaded.diagram));
+  t->find_dependencies();
   return t;
+}
+
+void DiagramTemplate::find_dependencies() {
+  const DiagramRecipe& r = *recipe_;
+  auto d = std::make_shared<Dependencies>();
+  int n = 0;
+  for (const auto& s : r.scopes) {
+    d->first.push_back(n);
+    n += static_cast<int>(s.entries.size());
+  }
+  // What NAME means in scope s, as ParameterScope::lookup resolves it.
+  auto resolve = [&](int s, const std::string& name) {
+    for (; s >= 0; s = r.scopes[s].parent)
+      for (size_t k = 0; k < r.scopes[s].entries.size(); ++k)
+        if (r.scopes[s].entries[k].name == name) return d->first[s] + static_cast<int>(k);
+    return -1;
+  };
+  // The entries a text refers to; false when it cannot tell.
+  auto refers = [&](int s, const std::string& text, std::vector<int>& out) {
+    try {
+      for (const auto& name : expression_names(text)) {
+        int e = resolve(s, name);
+        if (e < 0) return false;
+        out.push_back(e);
+      }
+      return true;
+    } catch (const ParamError&) {
+      return false;
+    }
+  };
+  d->of_entry.resize(n);
+  for (size_t s = 0; s < r.scopes.size(); ++s)
+    for (size_t k = 0; k < r.scopes[s].entries.size(); ++k) {
+      const auto& e = r.scopes[s].entries[k];
+      // An entry that cannot be resolved is never evaluated by the load (it would have
+      // failed); an override replaces it before anything could use it.
+      refers(e.eval_scope >= 0 ? e.eval_scope : static_cast<int>(s), e.text, d->of_entry[d->first[s] + k]);
+    }
+  std::unique_ptr<Scopes> scopes = evaluate_scopes({});
+  const auto& blocks = layout_->diagram().blocks();
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    const DiagramRecipe::Block& rb = r.blocks[b];
+    const BlockType& t = Registry::instance().get(blocks[b].type);
+    std::vector<Dependencies::Text> texts;
+    for (const auto& [name, text] : rb.given) {
+      const ParamSpec* spec = t.schema.find(name);
+      if (spec && (spec->kind == ParamKind::Scalar || spec->kind == ParamKind::Integer || spec->kind == ParamKind::Vector)) {
+        Dependencies::Text x{name, {}, false};
+        x.always = !refers(rb.scope, text, x.refers);
+        texts.push_back(std::move(x));
+      }
+    }
+    d->of_block.push_back(std::move(texts));
+    d->params.push_back(bind_params(t.schema, rb.given, scopes->scopes[rb.scope]->lookup_function()));
+  }
+  for (const auto& [entry, value] : scopes->scopes.front()->evaluated())
+    d->top.push_back({entry.name, entry.text, entry.unit, value});
+  apply_simulation_attributes(r, *scopes->scopes.front(), d->simulation);
+  for (const auto& [name, text] : r.simulation)
+    if (name != "solver" && name != "linear_solver")
+      d->simulation_always = !refers(0, text, d->of_simulation) || d->simulation_always;
+  deps_ = std::move(d);
 }
 
 namespace {
@@ -111,7 +193,8 @@ bool defines(const DiagramRecipe::Scope& s, const std::string& name) {
 }
 }  // namespace
 
-std::unique_ptr<DiagramTemplate::Scopes> DiagramTemplate::evaluate_scopes(const Overrides& overrides) const {
+std::unique_ptr<DiagramTemplate::Scopes> DiagramTemplate::evaluate_scopes(const Overrides& overrides,
+                                                                        std::vector<int>* overridden) const {
   const DiagramRecipe& r = *recipe_;
   std::vector<std::map<std::string, std::string>> by_scope(r.scopes.size());
   for (const auto& [full, value] : overrides) {
@@ -132,7 +215,10 @@ std::unique_ptr<DiagramTemplate::Scopes> DiagramTemplate::evaluate_scopes(const 
     auto scope = std::make_unique<ParameterScope>(s.label, s.parent >= 0 ? out->scopes[s.parent].get() : nullptr);
     for (const auto& e : s.entries) {
       scope->define(e.name, e.text, e.unit, e.where, e.eval_scope >= 0 ? out->scopes[e.eval_scope].get() : nullptr);
-      if (auto o = by_scope[i].find(e.name); o != by_scope[i].end()) scope->override_value(e.name, o->second);
+      if (auto o = by_scope[i].find(e.name); o != by_scope[i].end()) {
+        scope->override_value(e.name, o->second);
+        if (overridden) overridden->push_back(deps_->first[i] + static_cast<int>(&e - s.entries.data()));
+      }
     }
     out->scopes.push_back(std::move(scope));
   }
@@ -140,7 +226,23 @@ std::unique_ptr<DiagramTemplate::Scopes> DiagramTemplate::evaluate_scopes(const 
 }
 
 DiagramInstance DiagramTemplate::instantiate(const Overrides& overrides) const {
-  std::unique_ptr<Scopes> scopes = evaluate_scopes(overrides);
+  std::vector<int> overridden;
+  std::unique_ptr<Scopes> scopes = evaluate_scopes(overrides, &overridden);
+  // The entries the overrides reach: theirs, and every one referring to a reached one.
+  const Dependencies& deps = *deps_;
+  std::vector<char> reached(deps.of_entry.size(), 0);
+  for (int e : overridden) reached[e] = 1;
+  for (bool changed = !overridden.empty(); changed;) {
+    changed = false;
+    for (size_t e = 0; e < reached.size(); ++e)
+      if (!reached[e])
+        for (int on : deps.of_entry[e])
+          if (reached[on]) {
+            reached[e] = 1;
+            changed = true;
+            break;
+          }
+  }
   DiagramInstance inst;
   const ParameterScope& top = *scopes->scopes.front();
   const Diagram& layout = layout_->diagram();
@@ -150,8 +252,16 @@ DiagramInstance DiagramTemplate::instantiate(const Overrides& overrides) const {
     const DiagramRecipe::Block& rb = recipe_->blocks[b];
     const BlockType& t = Registry::instance().get(bi.type);
     try {
-      d.add_block(bi.path, bi.type, t.create(bind_params(t.schema, rb.given, scopes->scopes[rb.scope]->lookup_function())),
-                  bi.where);
+      // The kept values, with the texts the overrides reach evaluated again.
+      Params params = deps.params[b];
+      for (const auto& text : deps.of_block[b]) {
+        bool again = text.always;
+        for (int on : text.refers) again = again || reached[on];
+        if (again)
+          params.set(text.param, parse_param_value(*t.schema.find(text.param), rb.given.at(text.param),
+                                                   scopes->scopes[rb.scope]->lookup_function()));
+      }
+      d.add_block(bi.path, bi.type, t.create(params), bi.where);
     } catch (const ParamError& e) {
       throw InputError(bi.where, "block '" + bi.path + "' (" + bi.type + "): " + e.what());
     } catch (const InputError& e) {
@@ -159,8 +269,19 @@ DiagramInstance DiagramTemplate::instantiate(const Overrides& overrides) const {
       throw InputError(bi.where, "block '" + bi.path + "' (" + bi.type + "): " + e.message());
     }
   }
-  for (const auto& [entry, value] : top.evaluated()) inst.parameters.push_back({entry.name, entry.text, entry.unit, value});
-  apply_simulation_attributes(*recipe_, top, inst.simulation);
+  // The diagram's parameters and <simulation>: evaluated again only where reached.
+  inst.parameters = deps.top;
+  for (size_t k = 0; k < inst.parameters.size(); ++k)
+    if (reached[k]) {
+      inst.parameters[k].value = *top.lookup(inst.parameters[k].name);
+      inst.parameters[k].text = recipe_->scopes.front().entries[k].text;
+      for (const auto& [name, text] : overrides)
+        if (name == inst.parameters[k].name) inst.parameters[k].text = text;
+    }
+  bool simulation = deps.simulation_always;
+  for (int on : deps.of_simulation) simulation = simulation || reached[on];
+  if (simulation) apply_simulation_attributes(*recipe_, top, inst.simulation);
+  else inst.simulation = deps.simulation;
   bool same = true;
   for (size_t b = 0; b < layout.blocks().size() && same; ++b)
     same = same_interface(*layout.blocks()[b].block, *d.blocks()[b].block);

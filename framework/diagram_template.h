@@ -8,10 +8,21 @@
 // its parameter definitions. An instance re-evaluates those scopes with the run's
 // overrides, constructs the blocks again and wires them as the first load did
 // (connections and logs by port index), then compiles: the file is neither read nor
-// flattened again. (Compiling, the feedthrough sort and buffer layout, costs a few
-// percent of the load; bench_sweep measures both.) When a parameter changes a
-// block's ports or states (an `inputs` count given as an expression, say), the
-// instance is loaded from the file afresh, exactly as run_diagram does.
+// flattened again.
+//
+// Evaluating expressions is most of the cost of a load, so the template also
+// records which parameter entries every text refers to (resolved through the scopes
+// as ParameterScope does) and keeps every block's bound values. An instance marks
+// the entries its overrides reach (theirs, and every entry referring to a reached
+// one), evaluates again only the block parameters whose texts refer to a reached
+// entry, and takes the kept values for the rest: a run with ML changed evaluates a
+// handful of expressions instead of hundreds. Compiling (the feedthrough sort and
+// buffer layout) is a small part of a load and is done per instance; bench_sweep
+// measures reload against reuse.
+//
+// When a parameter changes a block's ports or states (an `inputs` count given as an
+// expression, say), the instance is loaded from the file afresh, exactly as
+// run_diagram does.
 //
 // A template is immutable once loaded: instantiate() and run() are const and may be
 // called from many threads at once. Every instance owns its blocks, its compiled
@@ -102,12 +113,16 @@ class DiagramTemplate {
  private:
   DiagramTemplate() = default;
   struct Scopes;
-  std::unique_ptr<Scopes> evaluate_scopes(const Overrides& overrides) const;
+  struct Dependencies;
+  // Fresh scopes with the overrides; `overridden` gets their entries (flat indices).
+  std::unique_ptr<Scopes> evaluate_scopes(const Overrides& overrides, std::vector<int>* overridden = nullptr) const;
+  void find_dependencies();
 
   std::string path_, file_, name_;
   Overrides base_;
   std::shared_ptr<const DiagramRecipe> recipe_;
   std::unique_ptr<CompiledModel> layout_;  // never simulated: the blocks of the first load
+  std::shared_ptr<const Dependencies> deps_;
 };
 
 }  // namespace blocksim

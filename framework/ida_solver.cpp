@@ -70,9 +70,16 @@ class IdaSolver : public Solver {
     int flag = IDASolve(mem_.get(), t_out, &t_reached, yy_.get(), yp_.get(), IDA_NORMAL);
     if (flag < 0) fail(flag, "IDASolve", t_reached, true);
     t_ = t_reached;
+    at_root_ = flag == IDA_ROOT_RETURN;
+    if (at_root_) check(IDAGetRootInfo(mem_.get(), roots_found_.data()), "IDAGetRootInfo", t_);
     std::copy(data(yy_), data(yy_) + nx_, x);
     problem_.accept(t_, data(yy_));
   }
+
+  bool locates_roots() const override { return true; }
+  bool at_root() const override { return at_root_; }
+  double root_time() const override { return t_; }
+  const std::vector<int>& roots_found() const override { return roots_found_; }
 
   SolverStats stats() const override {
     SolverStats s = carried_;
@@ -81,12 +88,18 @@ class IdaSolver : public Solver {
   }
 
   std::string name() const override { return "ida"; }
+  std::string linear_solver() const override { return "dense"; }
 
  private:
   static int residual(double t, N_Vector y, N_Vector yp, N_Vector f, void* user) {
     auto* self = static_cast<IdaSolver*>(user);
     return self->problem_.residual(std::min(t, self->t_left_), N_VGetArrayPointer(y), N_VGetArrayPointer(yp),
                                    N_VGetArrayPointer(f));
+  }
+
+  static int root_functions(double t, N_Vector y, N_Vector, double* g, void* user) {
+    auto* self = static_cast<IdaSolver*>(user);
+    return self->problem_.roots(std::min(t, self->t_left_), N_VGetArrayPointer(y), g);
   }
 
   // SUNDIALS would print to stderr; keep the text for the exception instead.
@@ -112,6 +125,14 @@ class IdaSolver : public Solver {
     ss::check_created(id_.get(), "N_VNew_Serial");
     for (int i = 0; i < n_; ++i) data(id_)[i] = i < nx_ ? 1.0 : 0.0;
     check(IDASetId(mem_.get(), id_.get()), "IDASetId", t);
+    if (const int nr = problem_.num_roots(); nr > 0) {
+      check(IDARootInit(mem_.get(), nr, root_functions), "IDARootInit", t);
+      std::vector<int> directions = problem_.root_directions();
+      directions.resize(static_cast<size_t>(nr), 0);
+      check(IDASetRootDirection(mem_.get(), directions.data()), "IDASetRootDirection", t);
+      check(IDASetNoInactiveRootWarn(mem_.get()), "IDASetNoInactiveRootWarn", t);
+      roots_found_.assign(static_cast<size_t>(nr), 0);
+    }
     check(IDASetMaxNumSteps(mem_.get(), options_.max_steps), "IDASetMaxNumSteps", t);
     if (options_.max_step > 0) check(IDASetMaxStep(mem_.get(), options_.max_step), "IDASetMaxStep", t);
     matrix_.reset(SUNDenseMatrix(n_, n_, ctx_));
@@ -133,6 +154,7 @@ class IdaSolver : public Solver {
     long fe_ls = 0;  // difference-quotient Jacobian residuals count as residual work
     IDAGetNumLinResEvals(mem_.get(), &fe_ls);
     s.rhs_evals += fe_ls;
+    if (!roots_found_.empty()) IDAGetNumGEvals(mem_.get(), &v), s.root_evals = v;
     return s;
   }
 
@@ -204,6 +226,8 @@ class IdaSolver : public Solver {
   std::unique_ptr<void, IdaDeleter> mem_;  // declared last: freed first
   SolverStats carried_;
   std::string last_message_;
+  bool at_root_ = false;
+  std::vector<int> roots_found_;  // IDAGetRootInfo of the last root
 };
 
 // An ODE as a DAE without algebraic unknowns: F = f(t, x) - x'.
@@ -222,6 +246,9 @@ class OdeAsDae : public DaeProblem {
   const std::vector<double>& nominals() const override { return ode_.nominals(); }
   const std::vector<std::string>& names() const override { return ode_.state_names(); }
   std::string describe_algebraic(int) const override { return ""; }
+  int num_roots() const override { return ode_.num_roots(); }
+  int roots(double t, const double* y, double* g) override { return ode_.roots(t, y, g); }
+  const std::vector<int>& root_directions() const override { return ode_.root_directions(); }
 
  private:
   OdeProblem& ode_;
@@ -233,8 +260,13 @@ class OdeIdaSolver : public Solver {
   OdeIdaSolver(const SolverOptions& o, OdeProblem& ode) : dae_(ode), ida_(o, dae_) {}
   void reset(double t, const double* x) override { ida_.reset(t, x); }
   void advance(double t_out, double t_stop, double* x) override { ida_.advance(t_out, t_stop, x); }
+  bool locates_roots() const override { return ida_.locates_roots(); }
+  bool at_root() const override { return ida_.at_root(); }
+  double root_time() const override { return ida_.root_time(); }
+  const std::vector<int>& roots_found() const override { return ida_.roots_found(); }
   SolverStats stats() const override { return ida_.stats(); }
   std::string name() const override { return ida_.name(); }
+  std::string linear_solver() const override { return ida_.linear_solver(); }
 
  private:
   OdeAsDae dae_;
@@ -242,6 +274,11 @@ class OdeIdaSolver : public Solver {
 };
 
 }  // namespace
+
+const std::vector<int>& DaeProblem::root_directions() const {
+  static const std::vector<int> none;
+  return none;
+}
 
 std::unique_ptr<Solver> make_ida_solver(const SolverOptions& options, DaeProblem& problem) {
   return std::make_unique<IdaSolver>(options, problem);

@@ -6,10 +6,12 @@
 // Variable-order BDF with Newton iteration and a dense direct linear solver on a
 // difference-quotient Jacobian. IDASetId marks x differential and z algebraic;
 // IDACalcIC(IDA_YA_YDP_INIT) makes (z, x') consistent with x at the start and after
-// every restart. Tolerances: rtol; atol * nominal per state, atol * 1 per algebraic
-// unknown. A torn signal is an arbitrary block output, and no block declares a
-// magnitude for its outputs, so 1 is the neutral choice: with rtol it gives relative
-// precision for large signals and absolute precision atol for small ones.
+// every restart. Zero crossings as with CVODE: IDARootInit with each function's
+// direction; an IDA_ROOT_RETURN ends the advance at the root.
+// Tolerances: rtol; atol * nominal per state, atol * 1 per algebraic unknown. A torn
+// signal is an arbitrary block output, and no block declares a magnitude for its
+// outputs, so 1 is the neutral choice: with rtol it gives relative precision for
+// large signals and absolute precision atol for small ones.
 // As with CVODE (framework/cvode_solver.cpp), the residual never sees a time past
 // the left side of the current stop, and output comes from IDA's interpolant.
 #pragma once
@@ -39,6 +41,10 @@ class DaeProblem {
   virtual const std::vector<std::string>& names() const = 0;  // per component of y
   // For failure messages: what algebraic unknown k belongs to ("algebraic loop through ...").
   virtual std::string describe_algebraic(int k) const = 0;
+  // Zero-crossing functions of (t, y), as OdeProblem's: IDARootInit locates them.
+  virtual int num_roots() const { return 0; }
+  virtual int roots(double /*t*/, const double* /*y*/, double* /*g*/) { return 0; }
+  virtual const std::vector<int>& root_directions() const;
 };
 
 std::unique_ptr<Solver> make_ida_solver(const SolverOptions& options, DaeProblem& problem);

@@ -26,6 +26,12 @@ void ModelDae::accept(double t, const double* y) {
   model_.settle_loops(t, y);  // at worst keeps IDA's values
 }
 
+int ModelDae::roots(double t, const double* y, double* g) {
+  model_.set_algebraic(y + model_.num_states());
+  if (model_.num_algebraic() > 0) model_.settle_loops(t, y);
+  return model_.compute_zero_crossings(t, y, g) ? 0 : -1;
+}
+
 std::string ModelDae::describe_algebraic(int k) const {
   return model_.algebraic_loops()[model_.loop_of_algebraic(k)].describe();
 }

@@ -9,6 +9,7 @@
 
 #include "framework/error.h"
 #include "framework/model_dae.h"
+#include "framework/jacobian_sparsity.h"
 #include "framework/progress.h"
 
 namespace blocksim {
@@ -33,9 +34,15 @@ class ModelProblem : public OdeProblem {
     return model_.compute_zero_crossings(t, x, g) ? 0 : -1;
   }
   const std::vector<int>& root_directions() const override { return model_.zero_crossing_directions(); }
+  // Built when a band or sparse linear solver first asks.
+  const SparsityPattern* jacobian_pattern() override {
+    if (!pattern_) pattern_ = jacobian_sparsity(model_);
+    return &*pattern_;
+  }
 
  private:
   CompiledModel& model_;
+  std::optional<SparsityPattern> pattern_;
   bool roots_ = false;
 };
 
@@ -132,12 +139,14 @@ SimulationResult simulate(CompiledModel& model, const SimulationOptions& o) {
   problem.enable_roots(o.zero_crossing);
   // A model with algebraic loops runs on IDA, as the DAE of its states and loop unknowns.
   ModelDae dae(model);
+  dae.enable_roots(o.zero_crossing);
   SolverOptions solver_options = o.solver;
   solver_options.method = solver_method_for(model, o.solver);
   std::unique_ptr<Solver> solver = model.num_algebraic() > 0 ? make_ida_solver(solver_options, dae)
                                    : model.num_states() > 0  ? make_solver(solver_options, problem)
                                                              : std::make_unique<AlgebraicOnly>();
   r.solver = solver->name();
+  r.linear_solver = solver->linear_solver();
 
   auto start = std::chrono::steady_clock::now();
   std::vector<double> x;

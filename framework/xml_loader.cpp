@@ -494,10 +494,17 @@ class Loader {
     if (s->NextSiblingElement("simulation"))
       throw InputError({file, s->NextSiblingElement("simulation")->GetLineNum()}, "more than one <simulation>");
     check_attributes(s, file, {"t_start", "t_end", "solver", "rtol", "atol", "output_interval", "output_times",
-                               "max_step", "fixed_step", "max_steps"});
+                               "max_step", "fixed_step", "max_steps", "linear_solver"});
     recipe_.simulation_where = {file, s->GetLineNum()};
     for (const auto* a = s->FirstAttribute(); a; a = a->Next()) recipe_.simulation.emplace_back(a->Name(), a->Value());
     apply_simulation_attributes(recipe_, scope, sim);
+    if (const char* v = s->Attribute("linear_solver")) {
+      const auto& names = linear_solvers();
+      if (std::find(names.begin(), names.end(), v) == names.end())
+        throw InputError({file, s->GetLineNum()}, "<simulation> linear_solver: unknown '" + std::string(v) +
+                                                      "' (linear solvers: auto, dense, band, klu)");
+      sim.solver.linear_solver = v;
+    }
   }
 
   static void check_attributes(const XMLElement* el, const std::string& file, const std::vector<std::string>& allowed) {

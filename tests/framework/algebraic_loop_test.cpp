@@ -313,6 +313,7 @@ TEST(AlgebraicLoopIda, IdaOnALoopFreeDiagramMatchesTheClosedForm) {
   SimulationResult r = simulate(*model, o);
   ASSERT_FALSE(r.failure) << *r.failure;
   EXPECT_EQ(r.solver, "ida");
+  EXPECT_EQ(r.linear_solver, "dense");
   std::vector<double> t = r.column("time"), x = r.column("x");
   for (size_t i = 0; i < t.size(); ++i)
     EXPECT_NEAR(x[i], t[i] < 0.5 ? 0.0 : 1 - std::exp(-(t[i] - 0.5)), 1e-6) << "t = " << t[i];
@@ -399,6 +400,53 @@ TEST(AlgebraicLoopIda, LoopTurningSingularMidRunFailsThere) {
   ASSERT_GT(t.size(), 50u);
   for (size_t i = 0; i < t.size() && t[i] < 0.9; ++i) EXPECT_NEAR(y[i], 1 / (1 - t[i]), 1e-8 / (1 - t[i]));
 }
+
+// y = u - a*y with u = 3 sin(2 pi t), a = 0.5, so y = 2 sin(2 pi t), into a Saturation
+// [-1, 1]: IDA locates its crossings, whose surfaces depend on the loop unknown, at
+// sin = +-1/2: t = 1/12, 5/12, 7/12, 11/12. `loop` false: the same without the loop
+// (u = 2 sin), on IDA as well.
+void expect_saturation_events_on_ida(bool loop) {
+  Diagram d("loop_into_saturation");
+  d.add("Sine", "u", {{"amplitude", loop ? "3" : "2"}, {"frequency", "1"}});
+  d.add("Saturation", "sat", {{"lower", "-1"}, {"upper", "1"}});
+  d.add("Integrator", "area");
+  if (loop) {
+    d.add("Sum", "s", {{"signs", "+-"}});
+    d.add("Gain", "g", {{"K", "0.5"}});
+    d.connect("u.y", "s.in1");
+    d.connect("g", "s.in2");
+    d.connect("s", "g");
+    d.connect("s", "sat.u");
+  } else {
+    d.connect("u.y", "sat.u");
+  }
+  d.connect("sat", "area.u");
+  d.log("sat", "y");
+  d.log("area", "area");
+  auto model = compile(std::move(d));
+  EXPECT_EQ(model->num_algebraic(), loop ? 1 : 0);
+  SimulationOptions o = options(1, 1e-3);
+  o.solver.method = loop ? "auto" : "ida";
+  o.solver.rtol = 1e-8;
+  SimulationResult r = simulate(*model, o);
+  ASSERT_FALSE(r.failure) << *r.failure;
+  EXPECT_EQ(r.solver, "ida");
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
+  std::vector<ZeroCrossingEvent> ev;
+  for (const auto& e : r.events)
+    if (e.block == "sat") ev.push_back(e);
+  ASSERT_EQ(ev.size(), 4u);
+  const double expected[] = {1.0 / 12, 5.0 / 12, 7.0 / 12, 11.0 / 12};
+  for (size_t k = 0; k < 4; ++k) EXPECT_NEAR(ev[k].time, expected[k], 1e-9) << k;
+  // Half a period of the clipped sine: 2 (1 - cos(pi/6))/pi + 1/3; a whole one: 0.
+  const double half = 2 * (1 - std::cos(M_PI / 6)) / M_PI + 1.0 / 3;
+  std::vector<double> area = r.column("area");
+  EXPECT_NEAR(area[500], half, 1e-6);
+  EXPECT_NEAR(area.back(), 0.0, 1e-6);
+}
+
+TEST(AlgebraicLoopIda, LocatesZeroCrossingsThatDependOnTheLoop) { expect_saturation_events_on_ida(true); }
+TEST(AlgebraicLoopIda, LocatesZeroCrossingsWithoutALoopToo) { expect_saturation_events_on_ida(false); }
 
 TEST(AlgebraicLoopIda, TwoLoopsAreTornSeparately) {
   Diagram d("two");

@@ -47,7 +47,11 @@ TEST(DiagramTemplate, RunsAreTheRunsOfRunDiagram) {
   SimulationOverrides sim;
   sim.t_end = 2.0;
   auto t = DiagramTemplate::load(kCascade);
-  for (const Overrides& o : {Overrides{}, Overrides{{"ML", "5"}, {"Kp", "150"}}, Overrides{{"plant/Cf", "0.7"}}}) {
+  // Overrides reaching blocks directly, through subsystem parameters, and through
+  // chains of expressions (plant/d sets the areas AA = pi*d^2/4, AB, the volumes...).
+  for (const Overrides& o : {Overrides{}, Overrides{{"ML", "5"}, {"Kp", "150"}}, Overrides{{"plant/Cf", "0.7"}},
+                             Overrides{{"plant/d", "0.016"}, {"x_final", "0.3"}}, Overrides{{"ctrl/position/N", "50"}},
+                             Overrides{{"plant/ML", "4"}, {"Kp", "2*Kd + 100"}, {"Kd", "20"}}}) {
     RunOutcome a = t->run(o, sim);
     EXPECT_FALSE(a.result.failure);
     expect_same(a, reference(kCascade, o, sim));

@@ -20,6 +20,11 @@ foreach(bench bench_actuator bench_paper)
   target_compile_definitions(${bench} PRIVATE BLOCKSIM_DIAGRAM_DIR="${PROJECT_SOURCE_DIR}/diagrams")
 endforeach()
 
+# Scaling with diagram size: N cascade-controlled actuators, and a 100,000-block compile.
+add_executable(bench_scaling bench_scaling.cpp)
+target_link_libraries(bench_scaling PRIVATE blocksim::all nlohmann_json::nlohmann_json blocksim::warnings)
+target_compile_definitions(bench_scaling PRIVATE BLOCKSIM_DIAGRAM_DIR="${PROJECT_SOURCE_DIR}/diagrams")
+
 # Sweep throughput with one and two threads, and the cost of a run's setup (reload
 # against a DiagramTemplate's reuse).
 add_executable(bench_sweep bench_sweep.cpp)

@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
       reuse = seconds_since(start) / reps_setup;
     }
     for (const auto& row : rows[1]) solve += row.solve_seconds / static_cast<double>(rows[1].size());
-    std::printf("  setup per run: reload (read, flatten, compile) %.3f ms, reuse (new blocks, compile) %.3f ms: "
+    std::printf("  setup per run: reload (read, flatten, compile) %.3f ms, reuse (re-create blocks, compile) %.3f ms: "
                 "%.1fx less; mean solve %.1f ms, so reuse saves %.1f %% of a run\n",
                 1e3 * reload, 1e3 * reuse, reload / reuse, 1e3 * solve, 100 * (reload - reuse) / (reload + solve));
     return same ? 0 : 1;
