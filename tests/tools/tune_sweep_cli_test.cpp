@@ -202,7 +202,7 @@ TEST_F(TuneSweepCli, TuneCombinesExperimentsWithAGlobalStage) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, ContainsRegex("K = 3 -> (0\\.999|1\\.000?)"));
   EXPECT_THAT(r.out, HasSubstr("direct then bobyqa"));
-  EXPECT_THAT(r.out, HasSubstr("x0=2; weight:0.25 (ise, 0.25): 6.66867 -> 4.000"));  // unweighted
+  EXPECT_THAT(r.out, HasSubstr("loop(x0=2) (ise, 0.25): 6.66867 -> 4.000"));  // unweighted
 }
 
 // e = (a - 1/2)^2 + 1/sqrt(1 - a) is not finite for a >= 1: those runs fail. The

@@ -132,8 +132,12 @@ int tune(const TuneArgs& a) {
   for (const auto& text : experiment_texts) {
     ExperimentSpec spec = text.empty() ? ExperimentSpec{} : parse_experiment(text);
     Experiment x;
-    x.label = text.empty() ? main_diagram->name() : spec.text;
     x.diagram = spec.diagram ? diagram(*spec.diagram) : main_diagram;
+    // "tracking_pid(ML=2.5, f=0.5)": which diagram and which overrides; the objective
+    // and weight are printed beside it.
+    std::string set;
+    for (const auto& [name, value] : spec.overrides) set += (set.empty() ? "" : ", ") + name + "=" + value;
+    x.label = x.diagram->name() + (set.empty() ? "" : "(" + set + ")");
     x.overrides = spec.overrides;
     x.simulation = sim;
     if (spec.t_end) x.simulation.t_end = spec.t_end;
@@ -235,7 +239,7 @@ int tune(const TuneArgs& a) {
   std::string description;
   for (size_t i = 0; i < experiments.size(); ++i)
     description += (i ? (combine == Combine::Sum ? " + " : ", ") : "") + g(experiments[i].weight) + "*" +
-                   to_string(experiments[i].objective.kind) + "[" + experiments[i].label + "]";
+                   to_string(experiments[i].objective.kind) + " of " + experiments[i].label;
   if (combine == Combine::Max) description = "max(" + description + ")";
   if (!a.out.empty()) {
     ParameterFile pf;
