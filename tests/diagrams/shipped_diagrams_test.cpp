@@ -38,6 +38,9 @@ struct Case {
   double t_end;
 };
 
+// Names the case in test listings (gtest would otherwise print its bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.file; }
+
 class ShippedDiagram : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ShippedDiagram, RunsToTheEndWithTheNamedColumnsInSiUnits) {
