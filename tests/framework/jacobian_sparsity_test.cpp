@@ -16,6 +16,7 @@
 #include "framework/diagram.h"
 #include "framework/jacobian_sparsity.h"
 #include "framework/xml_loader.h"
+#include "tests/framework/mass_chain_fixture.h"
 #include "tools/bench/scaling_diagram.h"
 
 namespace blocksim {
@@ -67,31 +68,9 @@ std::string names(const CompiledModel& m, const Entries& e) {
   return s;
 }
 
-// A chain of K masses between two walls, coupled by unit springs, each with its own
-// damper: a'' = x(k-1) - 2 x(k) + x(k+1) - c v(k). Scalar integrators only, so the
-// block-level pattern is the exact one: tridiagonal in the positions.
+// The spring-mass chain of mass_chain_fixture.h, masses at 0.1, 0.2, ...
 Diagram mass_chain(int k_masses) {
-  Diagram d("chain");
-  d.add("Constant", "wall", {{"value", "0"}});
-  for (int k = 0; k < k_masses; ++k) {
-    std::string i = std::to_string(k);
-    d.add("Integrator", "v" + i, {{"x0", "0"}});
-    d.add("Integrator", "x" + i, {{"x0", std::to_string(0.1 * (k + 1))}});
-    d.add("Sum", "acc" + i, {{"signs", "+-+-"}});
-    d.add("Gain", "two" + i, {{"K", "2"}});
-    d.add("Gain", "damp" + i, {{"K", "0.3"}});
-    d.connect("acc" + i, "v" + i);
-    d.connect("v" + i, "x" + i);
-    d.connect("x" + i, "two" + i);
-    d.connect("v" + i, "damp" + i);
-  }
-  for (int k = 0; k < k_masses; ++k) {
-    std::string i = std::to_string(k);
-    d.connect(k > 0 ? "x" + std::to_string(k - 1) : "wall", "acc" + i + ".in1");
-    d.connect("two" + i, "acc" + i + ".in2");
-    d.connect(k + 1 < k_masses ? "x" + std::to_string(k + 1) : "wall", "acc" + i + ".in3");
-    d.connect("damp" + i, "acc" + i + ".in4");
-  }
+  Diagram d = testing::mass_chain(k_masses, [](int k) { return 0.1 * (k + 1); });
   d.log("x0", "x0");
   return d;
 }

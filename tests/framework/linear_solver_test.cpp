@@ -15,6 +15,7 @@
 #include "framework/error.h"
 #include "framework/simulation.h"
 #include "framework/xml_loader.h"
+#include "tests/framework/mass_chain_fixture.h"
 #include "tools/bench/scaling_diagram.h"
 
 namespace blocksim {
@@ -44,30 +45,10 @@ double deviation(const SimulationResult& a, const SimulationResult& b, const std
   return worst;
 }
 
-// The same spring-mass chain as the sparsity test, long enough (2 x 40 states) for
-// `auto` to take KLU.
+// The spring-mass chain of mass_chain_fixture.h, long enough (2 x 40 states) for
+// `auto` to take KLU; the first mass starts displaced.
 Diagram chain(int k_masses) {
-  Diagram d("chain");
-  d.add("Constant", "wall", {{"value", "0"}});
-  for (int k = 0; k < k_masses; ++k) {
-    std::string i = std::to_string(k);
-    d.add("Integrator", "v" + i, {{"x0", "0"}});
-    d.add("Integrator", "x" + i, {{"x0", k == 0 ? "1" : "0"}});
-    d.add("Sum", "acc" + i, {{"signs", "+-+-"}});
-    d.add("Gain", "two" + i, {{"K", "2"}});
-    d.add("Gain", "damp" + i, {{"K", "0.3"}});
-    d.connect("acc" + i, "v" + i);
-    d.connect("v" + i, "x" + i);
-    d.connect("x" + i, "two" + i);
-    d.connect("v" + i, "damp" + i);
-  }
-  for (int k = 0; k < k_masses; ++k) {
-    std::string i = std::to_string(k);
-    d.connect(k > 0 ? "x" + std::to_string(k - 1) : "wall", "acc" + i + ".in1");
-    d.connect("two" + i, "acc" + i + ".in2");
-    d.connect(k + 1 < k_masses ? "x" + std::to_string(k + 1) : "wall", "acc" + i + ".in3");
-    d.connect("damp" + i, "acc" + i + ".in4");
-  }
+  Diagram d = testing::mass_chain(k_masses, [](int k) { return k == 0 ? 1.0 : 0.0; });
   d.log("x0", "first");
   d.log("x" + std::to_string(k_masses / 2), "middle");
   d.log("x" + std::to_string(k_masses - 1), "last");
