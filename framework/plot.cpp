@@ -223,7 +223,8 @@ std::string make_script(const PlotSpec& spec, const Headers& headers, const fs::
       const bool same_file = i > 0 && series_csv(spec, s) == series_csv(spec, panel.series[i - 1]);
       gp << (same_file ? std::string("''") : quote(fs::absolute(series_csv(spec, s)).string(), "CSV path"))
          << " using 1:" << column_index(s)
-         << " with lines linewidth 1.5 title "
+         << " with lines linewidth 1.5"
+         << (s.colour.empty() ? std::string() : " linecolor rgb " + quote(s.colour, "colour")) << " title "
          << quote(s.label.empty() ? s.column : s.label, "legend label")
          << (i + 1 < panel.series.size() ? ", \\\n     " : "\n");
     }

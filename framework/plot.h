@@ -22,6 +22,9 @@ struct PlotSeries {
   std::string column;
   std::string label;
   std::filesystem::path csv;  // empty: PlotSpec::csv
+  // gnuplot colour ("#0072b2", "black"): the same thing in the same colour across
+  // panels and figures. Empty: the next of gnuplot's cycle within the panel.
+  std::string colour = {};
 };
 
 // One stacked panel: its curves share the y axis.

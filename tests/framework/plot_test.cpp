@@ -145,6 +145,21 @@ TEST_F(PlotTest, GnuplotFailureKeepsTheOldPngAndReportsGnuplotsMessage) {
   EXPECT_EQ(entries(), (std::vector<std::string>{"empty.csv", "empty.png"}));
 }
 
+// What gnuplot is asked to draw: a stand-in "gnuplot" keeps the script and fails.
+TEST_F(PlotTest, SeriesColoursReachTheScriptAndOthersFollowTheCycle) {
+  const fs::path kept = dir_ / "script.gp", fake = dir_ / "fake-gnuplot";
+  std::ofstream(fake) << "#!/bin/sh\ncp \"$1\" '" << kept.string() << "'\nexit 1\n";
+  fs::permissions(fake, fs::perms::owner_all);
+  PlotSpec spec = default_plot(write_csv("run.csv"), dir_ / "run.png", "t", {"x", "x_ref"}, {"m", "m"});
+  spec.panels[0].series[0].colour = "#d55e00";
+  spec.gnuplot = fake.string();
+  EXPECT_THROW(plot_csv(spec), std::runtime_error);
+  std::ifstream in(kept);
+  const std::string script(std::istreambuf_iterator<char>(in), {});
+  EXPECT_THAT(script, HasSubstr("using 1:2 with lines linewidth 1.5 linecolor rgb '#d55e00' title 'x'"));
+  EXPECT_THAT(script, HasSubstr("using 1:3 with lines linewidth 1.5 title 'x_ref'"));
+}
+
 TEST(DefaultPlot, GroupsSignalsByUnitInOrderOfFirstAppearance) {
   const PlotSpec spec = default_plot("a.csv", "a.png", "A", {"time", "u", "x", "PA", "x_ref", "k"},
                                      {"s", "V", "m", "Pa", "m", ""});

@@ -18,8 +18,15 @@ struct Figure {
   std::vector<PlotPanel> panels;
 };
 
-PlotSeries series(const fs::path& csv, const std::string& column, const std::string& label) {
-  return PlotSeries{column, label, csv};
+// One colour per controller in every figure (Okabe-Ito, readable with colour-blindness),
+// the reference in black.
+const char* const kReference = "black";
+const char* const kCascade = "#0072b2";
+const char* const kPid = "#d55e00";
+
+PlotSeries series(const fs::path& csv, const std::string& column, const std::string& label,
+                  const std::string& colour = "") {
+  return PlotSeries{column, label, csv, colour};
 }
 
 }  // namespace
@@ -60,21 +67,25 @@ std::vector<std::string> write_outputs(const Study& study, const std::string& di
   figures.push_back({"fig08_mass_flow.png", "Fig. 8: net mass flow into the chambers",
                      open_loop_pair({"mA", "mB"}, "mA, mB [kg/s]")});
   figures.push_back({"fig09_step_pid_vs_cascade.png", "Fig. 9: step response, ML = 2.5 kg: cascade vs classical PID",
-                     {{{series(e2c, "x_ref", "x_ref"), series(e2c, "x", "x cascade"), series(e2p, "x", "x PID")},
+                     {{{series(e2c, "x_ref", "x_ref", kReference), series(e2c, "x", "x cascade", kCascade),
+                        series(e2p, "x", "x PID", kPid)},
                        "x [m]",
                        std::pair<double, double>{0, 10}},
-                      {{series(e2c, "u", "u cascade"), series(e2p, "u", "u PID")}, "u [V]", std::pair<double, double>{0, 10}}}});
+                      {{series(e2c, "u", "u cascade", kCascade), series(e2p, "u", "u PID", kPid)}, "u [V]", std::pair<double, double>{0, 10}}}});
   figures.push_back({"fig10_tracking_pid.png", "Fig. 10: tracking 0.5 Hz, ML = 2.5 kg, classical PID",
-                     {{{series(e3p, "x_ref", "x_ref"), series(e3p, "x", "x")}, "x [m]", std::nullopt},
-                      {{series(e3p, "e", "e")}, "e [m]", std::nullopt}}});
+                     {{{series(e3p, "x_ref", "x_ref", kReference), series(e3p, "x", "x", kPid)}, "x [m]", std::nullopt},
+                      {{series(e3p, "e", "e", kPid)}, "e [m]", std::nullopt}}});
   figures.push_back({"fig11_tracking_cascade.png", "Fig. 11: tracking 0.5 Hz, ML = 2.5 kg, cascade",
-                     {{{series(e3c, "x_ref", "x_ref"), series(e3c, "x", "x")}, "x [m]", std::nullopt},
-                      {{series(e3c, "e", "e")}, "e [m]", std::nullopt}}});
+                     {{{series(e3c, "x_ref", "x_ref", kReference), series(e3c, "x", "x", kCascade)}, "x [m]", std::nullopt},
+                      {{series(e3c, "e", "e", kCascade)}, "e [m]", std::nullopt}}});
   figures.push_back({"fig12_varying_frequency.png",
                      "Fig. 12: varying frequency 0.2 / 1 / 0.5 Hz, ML = 2.5 kg: (a) cascade, (b) classical PID",
-                     {{{series(e4c, "x_ref", "x_ref"), series(e4c, "x", "x cascade")}, "(a) x [m]", std::nullopt},
-                      {{series(e4p, "x_ref", "x_ref"), series(e4p, "x", "x PID")}, "(b) x [m]", std::nullopt},
-                      {{series(e4c, "e", "e cascade"), series(e4p, "e", "e PID")}, "e [m]", std::nullopt}}});
+                     {{{series(e4c, "x_ref", "x_ref", kReference), series(e4c, "x", "x cascade", kCascade)}, "(a) x [m]",
+                       std::nullopt},
+                      {{series(e4p, "x_ref", "x_ref", kReference), series(e4p, "x", "x PID", kPid)}, "(b) x [m]",
+                       std::nullopt},
+                      {{series(e4c, "e", "e cascade", kCascade), series(e4p, "e", "e PID", kPid)}, "e [m]",
+                       std::nullopt}}});
 
   std::vector<std::string> written;
   for (const auto& f : figures) {
