@@ -28,5 +28,8 @@
   <log signal="plant.Ff" as="Ff" unit="N"/>
   <log signal="ref" as="x_ref" unit="m"/>
   <log signal="ctrl.e" as="e" unit="m"/>
-  <simulation t_end="15" solver="cvode-bdf" rtol="1e-6" output_interval="1e-3"/>
+  <!-- jacobian="fd": the paper tables in README.md were computed with difference-quotient
+       Jacobians. An analytic one (jacobian="auto" or "analytic") moves some cascade rows in
+       the third or fourth digit at rtol 1e-6; both converge to the same values as rtol shrinks. -->
+  <simulation t_end="15" solver="cvode-bdf" rtol="1e-6" output_interval="1e-3" jacobian="fd"/>
 </diagram>

@@ -26,5 +26,8 @@
   <log signal="plant.mA" as="mA" unit="kg/s"/>
   <log signal="plant.mB" as="mB" unit="kg/s"/>
   <log signal="plant.Ff" as="Ff" unit="N"/>
-  <simulation t_end="4" solver="cvode-bdf" rtol="1e-6" output_interval="1e-3"/>
+  <!-- jacobian="fd": the paper tables in README.md were computed with difference-quotient
+       Jacobians. An analytic one (jacobian="auto" or "analytic") moves some cascade rows in
+       the third or fourth digit at rtol 1e-6; both converge to the same values as rtol shrinks. -->
+  <simulation t_end="4" solver="cvode-bdf" rtol="1e-6" output_interval="1e-3" jacobian="fd"/>
 </diagram>

@@ -17,6 +17,6 @@ target_link_libraries(blocksim_framework
 target_link_libraries(blocksim_framework PRIVATE SUNDIALS::ida_shared)
 
 # Test support: runs one block alone (framework/testing/).
-add_library(blocksim_testing STATIC testing/block_harness.cpp)
+add_library(blocksim_testing STATIC testing/block_harness.cpp testing/partials_check.cpp)
 add_library(blocksim::testing ALIAS blocksim_testing)
 target_link_libraries(blocksim_testing PUBLIC blocksim::framework PRIVATE blocksim::warnings)

@@ -45,6 +45,7 @@ void Block::zero_crossings(const Context&) const {}
 void Block::update_modes(const Context&) const {}
 void Block::on_crossing(const Context&) const {}
 void Block::update(const Context&) const {}
+void Block::partials(const Context&, const Partials&) const {}
 
 SampleTime Block::sample_time() const {
   if (sample_time_declared_) return sample_time_;

@@ -35,6 +35,11 @@
 //   between hits its outputs hold. Its `outputs` reads its discrete states (declared
 //   with `declare_discrete_state`) and inputs; `update` then writes the states of the
 //   next hit. Discrete blocks have no continuous states.
+//
+// Analytic partial derivatives are opt-in too (see `Partials` below): a block that
+// calls `declare_partials()` in its constructor and overrides `partials` lets the
+// solver assemble the model's Jacobian by the chain rule instead of by finite
+// differences (framework/analytic_jacobian.h).
 #pragma once
 
 #include <cmath>
@@ -258,6 +263,57 @@ class Context {
   Access access_;
 };
 
+// Where a block writes its local partial derivatives at the current t, states, inputs
+// and modes: one dense matrix per block (blocks are small), zeroed before every call,
+// so a block writes only its nonzeros. f is dx/dt. Element i of a port or state slice
+// is the row, element j the column:
+//   dy_du(y, u, i, j) = d y[i] / d u[j]     (only for inputs y feeds through from)
+//   dy_dx(y, s, i, j) = d y[i] / d s[j]
+//   df_du(s, u, i, j) = d (ds[i]/dt) / d u[j]
+//   df_dx(s, r, i, j) = d (ds[i]/dt) / d r[j]
+// A mass-spring-damper block (states p, v; input F; output x = p):
+//
+//   Msd(...) { ...; declare_partials(); }
+//   void partials(const Context&, const Partials& p) const override {
+//     p.dy_dx(x_, pos_) = 1;                        // x = p
+//     p.df_dx(pos_, vel_) = 1;                      // dp/dt = v
+//     p.df_dx(vel_, pos_) = -k_ / m_;               // dv/dt = (F - k p - c v) / m
+//     p.df_dx(vel_, vel_) = -c_ / m_;
+//     p.df_du(vel_, f_) = 1 / m_;
+//   }
+//
+// A mode-dependent block gives the partials of the formula its current mode selects
+// (Saturation: 1 inside, 0 at a limit), as its outputs do. The Context is the one
+// `outputs` sees, with the outputs already computed at this point.
+class Partials {
+ public:
+  // `m` is row-major with `cols` columns; out_row/in_col: per port, the row of its
+  // first element (outputs) and the column of its first element (inputs).
+  Partials(double* m, int cols, const int* out_row, const int* in_col, int ny, int nu)
+      : m_(m), cols_(cols), out_row_(out_row), in_col_(in_col), ny_(ny), nu_(nu) {}
+
+  double& dy_du(OutputPort y, InputPort u, int i = 0, int j = 0) const {
+    return at(out_row_[y.index] + i, in_col_[u.index] + j);
+  }
+  double& dy_dx(OutputPort y, State s, int i = 0, int j = 0) const {
+    return at(out_row_[y.index] + i, nu_ + s.offset + j);
+  }
+  double& df_du(State s, InputPort u, int i = 0, int j = 0) const {
+    return at(ny_ + s.offset + i, in_col_[u.index] + j);
+  }
+  double& df_dx(State s, State r, int i = 0, int j = 0) const {
+    return at(ny_ + s.offset + i, nu_ + r.offset + j);
+  }
+
+ private:
+  double& at(int row, int col) const { return m_[static_cast<size_t>(row) * cols_ + col]; }
+  double* m_;
+  int cols_;
+  const int* out_row_;
+  const int* in_col_;
+  int ny_, nu_;
+};
+
 class Block {
  public:
   virtual ~Block() = default;
@@ -301,6 +357,13 @@ class Block {
   // discrete states and inputs: writes the next hit's states (c.xd_next).
   virtual void update(const Context& c) const;
 
+  // --- Analytic partial derivatives (blocks that call declare_partials) ---
+  // Writes this block's nonzero partials at (t, x, u, modes) into p (see Partials).
+  // Called after the outputs at the same point; never called on a block that did not
+  // declare them.
+  virtual void partials(const Context& c, const Partials& p) const;
+  bool provides_partials() const { return provides_partials_; }
+
   const std::vector<InputDecl>& inputs() const { return inputs_; }
   const std::vector<OutputDecl>& outputs_decl() const { return outputs_; }
   const std::vector<StateDecl>& states() const { return states_; }
@@ -336,6 +399,8 @@ class Block {
   // A discrete state of `width` elements starting at `initial`; see update().
   DiscreteState declare_discrete_state(std::string name, double initial = 0.0, Width width = 1);
   void declare_sample_time(SampleTime st, InputRates inputs = InputRates::Same);
+  // This block overrides `partials`: the model's Jacobian may then be analytic.
+  void declare_partials() { provides_partials_ = true; }
 
  private:
   std::vector<InputDecl> inputs_;
@@ -348,6 +413,7 @@ class Block {
   bool sample_time_declared_ = false;
   SampleTime sample_time_;
   InputRates input_rates_ = InputRates::Same;
+  bool provides_partials_ = false;
 };
 
 }  // namespace blocksim

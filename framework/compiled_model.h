@@ -126,6 +126,7 @@ class CompiledModel {
 
  private:
   friend std::unique_ptr<CompiledModel> compile(Diagram diagram);
+  friend class AnalyticJacobian;  // reads the layout to propagate sensitivities
   explicit CompiledModel(Diagram diagram) : diagram_(std::move(diagram)) {}
 
   struct Slot {

@@ -6,6 +6,9 @@
 // finite-difference Jacobian of framework/jacobian_sparsity.h (one right-hand side
 // per colour, with the increments CVODE's own difference quotients use); `auto`
 // takes KLU for a large sparse model and dense otherwise (solver.h).
+// The Jacobian is analytic instead (framework/analytic_jacobian.h, through
+// CVodeSetJacFn, scattered from the pattern's CSC values into the dense, band or
+// sparse matrix) when the options ask for it or say `auto` and the problem has one.
 // Relative tolerance rtol; absolute tolerance per state = atol * nominal magnitude of
 // that state, so a pressure in Pa and a friction bristle deflection in m are both
 // controlled to the same relative precision. Output values come from CVODE's interpolant (CV_NORMAL), steps are
@@ -30,6 +33,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -63,6 +67,13 @@ class CvodeSolver : public Solver {
         const SparsityPattern* pat = n_ >= kAutoSparseStates ? problem_.jacobian_pattern() : nullptr;
         const bool sparse = pat && pat->nonzeros() <= kAutoSparseFill * static_cast<double>(n_) * n_;
         linear_kind_ = sparse ? "klu" : "dense";
+      }
+      jacobian_kind_ = "fd";
+      if (o.jacobian != "fd") {
+        const std::string why = problem_.analytic_jacobian_unavailable();
+        if (why.empty()) jacobian_kind_ = "analytic";
+        else if (o.jacobian == "analytic")
+          throw InputError("jacobian 'analytic' is not available: " + why + " (use 'auto' or 'fd')");
       }
     }
     y_.reset(N_VNew_Serial(n_, ctx_));
@@ -104,11 +115,13 @@ class CvodeSolver : public Solver {
     SolverStats s = carried_;
     s += current();
     s.rhs_evals += fd_rhs_evals_;  // the coloured Jacobian's, which CVODE does not count
+    s.jac_seconds = jac_seconds_;
     return s;
   }
 
   std::string name() const override { return options_.method; }
   std::string linear_solver() const override { return linear_kind_; }
+  std::string jacobian() const override { return jacobian_kind_; }
 
  private:
   static int rhs(double t, N_Vector y, N_Vector ydot, void* user) {
@@ -127,6 +140,13 @@ class CvodeSolver : public Solver {
   // 1000 |h| eps n ||f||_wrms, so the dense and the KLU runs see the same Jacobian
   // up to rounding. SUNMatZero has cleared the index arrays: they are written anew.
   int fill_sparse_jacobian(double t, N_Vector y, N_Vector fy, SUNMatrix J, N_Vector ewt) {
+    const auto start = std::chrono::steady_clock::now();
+    const int code = coloured_differences(t, y, fy, J, ewt);
+    jac_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return code;
+  }
+
+  int coloured_differences(double t, N_Vector y, N_Vector fy, SUNMatrix J, N_Vector ewt) {
     if (CVodeGetErrWeights(mem_.get(), ewt) < 0) return -1;
     double h = 0;
     CVodeGetCurrentStep(mem_.get(), &h);
@@ -145,6 +165,37 @@ class CvodeSolver : public Solver {
         yv, N_VGetArrayPointer(fy), increments_.data(), SM_DATA_S(J));
     std::copy(col_start_.begin(), col_start_.end(), SM_INDEXPTRS_S(J));
     std::copy(row_index_.begin(), row_index_.end(), SM_INDEXVALS_S(J));
+    return code;
+  }
+
+  static int analytic_jacobian(double t, N_Vector y, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector,
+                               N_Vector) {
+    return static_cast<CvodeSolver*>(user)->fill_analytic_jacobian(t, y, J);
+  }
+
+  // The model's values on its pattern, then into the matrix CVODE zeroed: the sparse
+  // one takes them as they are, dense and band element by element (the band matrix's
+  // bandwidths come from the same pattern, so every entry fits).
+  int fill_analytic_jacobian(double t, N_Vector y, SUNMatrix J) {
+    const auto start = std::chrono::steady_clock::now();
+    const SparsityPattern& p = pattern();
+    const bool sparse = linear_kind_ == "klu";
+    double* values = sparse ? SM_DATA_S(J) : jacobian_values_.data();
+    const int code = problem_.analytic_jacobian(std::min(t, t_left_), N_VGetArrayPointer(y), values);
+    if (code == 0) {
+      if (sparse) {
+        std::copy(col_start_.begin(), col_start_.end(), SM_INDEXPTRS_S(J));
+        std::copy(row_index_.begin(), row_index_.end(), SM_INDEXVALS_S(J));
+      } else {
+        const bool band = linear_kind_ == "band";
+        for (int j = 0; j < n_; ++j)
+          for (int k = p.col_start[j]; k < p.col_start[j + 1]; ++k) {
+            if (band) SM_ELEMENT_B(J, p.rows[k], j) = values[k];
+            else SM_ELEMENT_D(J, p.rows[k], j) = values[k];
+          }
+      }
+    }
+    jac_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return code;
   }
 
@@ -216,8 +267,8 @@ class CvodeSolver : public Solver {
       linear_.reset(SUNLinSol_Band(y_.get(), matrix_.get(), ctx_));
       ss::check_created(linear_.get(), "SUNLinSol_Band");
     } else {
-      coloured_.emplace(pattern());
-      const SparsityPattern& p = coloured_->pattern();
+      if (jacobian_kind_ == "fd") coloured_.emplace(pattern());
+      const SparsityPattern& p = pattern();
       col_start_.assign(p.col_start.begin(), p.col_start.end());
       row_index_.assign(p.rows.begin(), p.rows.end());
       increments_.assign(n_, 0.0);
@@ -227,7 +278,12 @@ class CvodeSolver : public Solver {
       ss::check_created(linear_.get(), "SUNLinSol_KLU");
     }
     check(CVodeSetLinearSolver(mem_.get(), linear_.get(), matrix_.get()), "CVodeSetLinearSolver", t);
-    if (coloured_) check(CVodeSetJacFn(mem_.get(), sparse_jacobian), "CVodeSetJacFn", t);
+    if (jacobian_kind_ == "analytic") {
+      if (linear_kind_ != "klu") jacobian_values_.assign(static_cast<size_t>(pattern().nonzeros()), 0.0);
+      check(CVodeSetJacFn(mem_.get(), analytic_jacobian), "CVodeSetJacFn", t);
+    } else if (coloured_) {
+      check(CVodeSetJacFn(mem_.get(), sparse_jacobian), "CVodeSetJacFn", t);
+    }
   }
 
   SolverStats current() const {
@@ -287,6 +343,9 @@ class CvodeSolver : public Solver {
   ss::Matrix matrix_;
   ss::LinearSolver linear_;
   std::string linear_kind_;
+  std::string jacobian_kind_;  // "analytic" or "fd" (bdf only)
+  std::vector<double> jacobian_values_;  // analytic, dense and band: on the pattern
+  double jac_seconds_ = 0;
   std::optional<SparsityPattern> dense_pattern_;
   std::optional<ColouredJacobian> coloured_;  // klu only
   std::vector<sunindextype> col_start_, row_index_;

@@ -37,6 +37,7 @@ void apply_simulation_attributes(const DiagramRecipe& recipe, const ParameterSco
   sim.solver.max_steps = static_cast<long>(max_steps);
   if (const std::string* v = text("solver")) sim.solver.method = *v;
   if (const std::string* v = text("linear_solver")) sim.solver.linear_solver = *v;  // checked by the loader
+  if (const std::string* v = text("jacobian")) sim.solver.jacobian = *v;            // likewise
   if (const std::string* v = text("output_times")) {
     try {
       sim.output_times = evaluate_expressions(*v, scope.lookup_function());
@@ -168,7 +169,7 @@ void DiagramTemplate::find_dependencies() {
     d->top.push_back({entry.name, entry.text, entry.unit, value});
   apply_simulation_attributes(r, *scopes->scopes.front(), d->simulation);
   for (const auto& [name, text] : r.simulation)
-    if (name != "solver" && name != "linear_solver")
+    if (name != "solver" && name != "linear_solver" && name != "jacobian")
       d->simulation_always = !refers(0, text, d->of_simulation) || d->simulation_always;
   deps_ = std::move(d);
 }

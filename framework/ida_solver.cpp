@@ -89,6 +89,7 @@ class IdaSolver : public Solver {
 
   std::string name() const override { return "ida"; }
   std::string linear_solver() const override { return "dense"; }
+  std::string jacobian() const override { return "fd"; }  // IDA's own difference quotients
 
  private:
   static int residual(double t, N_Vector y, N_Vector yp, N_Vector f, void* user) {
@@ -267,6 +268,7 @@ class OdeIdaSolver : public Solver {
   SolverStats stats() const override { return ida_.stats(); }
   std::string name() const override { return ida_.name(); }
   std::string linear_solver() const override { return ida_.linear_solver(); }
+  std::string jacobian() const override { return ida_.jacobian(); }
 
  private:
   OdeAsDae dae_;

@@ -13,6 +13,7 @@ void SimulationOverrides::apply(SimulationOptions& o) const {
   if (fixed_step) o.solver.fixed_step = *fixed_step;
   if (solver) o.solver.method = *solver;
   if (linear_solver) o.solver.linear_solver = *linear_solver;
+  if (jacobian) o.solver.jacobian = *jacobian;
   if (output_times) o.output_times = *output_times;
   o.progress = progress;
   if (no_zero_crossing) o.zero_crossing = false;

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "framework/analytic_jacobian.h"
 #include "framework/error.h"
 #include "framework/model_dae.h"
 #include "framework/jacobian_sparsity.h"
@@ -39,10 +40,17 @@ class ModelProblem : public OdeProblem {
     if (!pattern_) pattern_ = jacobian_sparsity(model_);
     return &*pattern_;
   }
+  std::string analytic_jacobian_unavailable() override { return AnalyticJacobian::unavailable_reason(model_); }
+  // Built on the pattern when the solver first asks.
+  int analytic_jacobian(double t, const double* x, double* values) override {
+    if (!analytic_) analytic_.emplace(model_, *jacobian_pattern());
+    return analytic_->evaluate(t, x, values) ? 0 : 1;
+  }
 
  private:
   CompiledModel& model_;
   std::optional<SparsityPattern> pattern_;
+  std::optional<AnalyticJacobian> analytic_;
   bool roots_ = false;
 };
 
@@ -142,11 +150,19 @@ SimulationResult simulate(CompiledModel& model, const SimulationOptions& o) {
   dae.enable_roots(o.zero_crossing);
   SolverOptions solver_options = o.solver;
   solver_options.method = solver_method_for(model, o.solver);
+  check_jacobian_kind(solver_options.jacobian);
   std::unique_ptr<Solver> solver = model.num_algebraic() > 0 ? make_ida_solver(solver_options, dae)
                                    : model.num_states() > 0  ? make_solver(solver_options, problem)
                                                              : std::make_unique<AlgebraicOnly>();
   r.solver = solver->name();
   r.linear_solver = solver->linear_solver();
+  r.jacobian = solver->jacobian();
+  // CVODE refuses an analytic Jacobian it cannot have; IDA never has one.
+  if (solver_options.jacobian == "analytic" && r.jacobian == "fd") {
+    std::string why = AnalyticJacobian::unavailable_reason(model);
+    if (why.empty()) why = "solver " + r.solver + " uses its own finite differences";
+    throw InputError("jacobian 'analytic' is not available: " + why + " (use 'auto' or 'fd')");
+  }
 
   auto start = std::chrono::steady_clock::now();
   std::vector<double> x;

@@ -52,6 +52,7 @@ struct SimulationResult {
   std::vector<double> values;        // row-major, columns.size() per row
   std::string solver;
   std::string linear_solver;  // "dense", "band", "klu"; "" when the method has none
+  std::string jacobian;       // "analytic", "fd"; "" when the method has none
   SolverStats stats;
   double solve_seconds = 0;
   std::optional<std::string> failure;  // set when the solver failed; rows stop there

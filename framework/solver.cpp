@@ -20,6 +20,19 @@ const std::vector<std::string>& linear_solvers() {
   return names;
 }
 
+const std::vector<std::string>& jacobian_kinds() {
+  static const std::vector<std::string> names{"auto", "analytic", "fd"};
+  return names;
+}
+
+void check_jacobian_kind(const std::string& kind) {
+  const auto& names = jacobian_kinds();
+  if (std::find(names.begin(), names.end(), kind) != names.end()) return;
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw InputError("unknown Jacobian '" + kind + "' (Jacobians: " + list + ")");
+}
+
 const std::vector<int>& OdeProblem::root_directions() const {
   static const std::vector<int> none;
   return none;
@@ -38,6 +51,7 @@ SolverStats& SolverStats::operator+=(const SolverStats& o) {
   nonlinear_failures += o.nonlinear_failures;
   restarts += o.restarts;
   root_evals += o.root_evals;
+  jac_seconds += o.jac_seconds;
   return *this;
 }
 
@@ -48,6 +62,7 @@ std::unique_ptr<Solver> make_solver(const SolverOptions& options, OdeProblem& pr
     for (const auto& l : ls) list += (list.empty() ? "" : ", ") + l;
     throw InputError("unknown linear solver '" + options.linear_solver + "' (linear solvers: " + list + ")");
   }
+  check_jacobian_kind(options.jacobian);
   if (options.method == "auto") {  // an ODE: no algebraic loops
     SolverOptions bdf = options;
     bdf.method = "cvode-bdf";

@@ -23,6 +23,11 @@ class OdeProblem {
   // Structural nonzeros of d(rhs)/dx, for the band and sparse linear solvers; null
   // when unknown (then every entry counts as a nonzero).
   virtual const SparsityPattern* jacobian_pattern() { return nullptr; }
+  // The analytic d(rhs)/dx: why the problem has none ("" when it has one), and its
+  // values at (t, x) on jacobian_pattern()'s nonzeros in CSC order (returns 0, > 0
+  // for a recoverable failure such as a non-finite value, < 0 fatal).
+  virtual std::string analytic_jacobian_unavailable() { return "the problem provides none"; }
+  virtual int analytic_jacobian(double /*t*/, const double* /*x*/, double* /*values*/) { return -1; }
   // Zero-crossing functions whose roots the solver locates (events): how many, their
   // values at (t, x) (returns 0, nonzero on failure), and per function which sign
   // changes count (+1 rising only, -1 falling only, 0 both).
@@ -42,7 +47,18 @@ struct SolverOptions {
   // cvode-bdf's Newton linear solver: dense | band | klu | auto (see
   // kAutoSparseStates). Ignored by cvode-adams and rk4.
   std::string linear_solver = "auto";
+  // cvode-bdf's Jacobian: analytic (the chain rule over the blocks' partials,
+  // framework/analytic_jacobian.h; an error when a block that matters has none) | fd
+  // (difference quotients: CVODE's own for dense and band, coloured for klu) | auto
+  // (analytic when every block that matters provides partials, else fd). IDA always
+  // uses its own difference quotients; cvode-adams and rk4 need no Jacobian.
+  std::string jacobian = "auto";
 };
+
+// Names accepted by --jacobian.
+const std::vector<std::string>& jacobian_kinds();
+// InputError for a --jacobian value not in jacobian_kinds(), naming them.
+void check_jacobian_kind(const std::string& kind);
 
 // `auto` takes KLU from this many states on, unless the Jacobian pattern is more
 // than kAutoSparseFill full; dense otherwise. Measured on copies of the cascade
@@ -68,6 +84,9 @@ struct SolverStats {
   long nonlinear_failures = 0;
   long restarts = 0;  // re-initialisations at discontinuities, events and sample hits
   long root_evals = 0;  // evaluations of the zero-crossing functions
+  // Wall time in the Jacobians the engine computes (analytic, coloured FD for klu);
+  // CVODE's internal dense and band difference quotients are not timed (0).
+  double jac_seconds = 0;
   SolverStats& operator+=(const SolverStats& o);
 };
 
@@ -96,6 +115,9 @@ class Solver {
   // The Newton iteration's linear solver as chosen ("dense", "band", "klu"), or ""
   // for a method without one.
   virtual std::string linear_solver() const { return ""; }
+  // The Newton iteration's Jacobian as chosen ("analytic", "fd"), or "" for a method
+  // without one.
+  virtual std::string jacobian() const { return ""; }
 };
 
 std::unique_ptr<Solver> make_solver(const SolverOptions& options, OdeProblem& problem);

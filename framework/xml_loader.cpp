@@ -494,7 +494,7 @@ class Loader {
     if (s->NextSiblingElement("simulation"))
       throw InputError({file, s->NextSiblingElement("simulation")->GetLineNum()}, "more than one <simulation>");
     check_attributes(s, file, {"t_start", "t_end", "solver", "rtol", "atol", "output_interval", "output_times",
-                               "max_step", "fixed_step", "max_steps", "linear_solver"});
+                               "max_step", "fixed_step", "max_steps", "linear_solver", "jacobian"});
     recipe_.simulation_where = {file, s->GetLineNum()};
     for (const auto* a = s->FirstAttribute(); a; a = a->Next()) recipe_.simulation.emplace_back(a->Name(), a->Value());
     apply_simulation_attributes(recipe_, scope, sim);
@@ -504,6 +504,13 @@ class Loader {
         throw InputError({file, s->GetLineNum()}, "<simulation> linear_solver: unknown '" + std::string(v) +
                                                       "' (linear solvers: auto, dense, band, klu)");
       sim.solver.linear_solver = v;
+    }
+    if (const char* v = s->Attribute("jacobian")) {
+      const auto& names = jacobian_kinds();
+      if (std::find(names.begin(), names.end(), v) == names.end())
+        throw InputError({file, s->GetLineNum()}, "<simulation> jacobian: unknown '" + std::string(v) +
+                                                      "' (Jacobians: auto, analytic, fd)");
+      sim.solver.jacobian = v;
     }
   }
 

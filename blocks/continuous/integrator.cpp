@@ -39,6 +39,7 @@ Integrator::Integrator(const Params& p) : lower_(p.scalar("lower")), upper_(p.sc
   y_ = declare_output("y", n, Depends::none());
   // Nominal magnitude for the absolute tolerance: the start value, at least 1.
   x_ = declare_state("x", x0, std::max(1.0, std::abs(x0)), "", n);
+  declare_partials();
   if (const std::string& reset = p.text("reset"); reset != "none") {
     resettable_ = true;
     reset_ = declare_input("reset", 1);
@@ -72,6 +73,16 @@ void Integrator::derivatives(const Context& c) const {
   for (size_t i = 0; i < x.size(); ++i) {
     bool held = (x[i] >= upper_ && u[i] > 0) || (x[i] <= lower_ && u[i] < 0);
     dx[i] = held ? 0.0 : u[i];
+  }
+}
+
+void Integrator::partials(const Context& c, const Partials& p) const {
+  auto x = c.x_vec(x_);
+  auto u = c.in_vec(u_);
+  for (int i = 0, n = static_cast<int>(x.size()); i < n; ++i) {
+    p.dy_dx(y_, x_, i, i) = x[i] >= lower_ && x[i] <= upper_ ? 1.0 : 0.0;
+    const bool held = (x[i] >= upper_ && u[i] > 0) || (x[i] <= lower_ && u[i] < 0);
+    p.df_du(x_, u_, i, i) = held ? 0.0 : 1.0;
   }
 }
 

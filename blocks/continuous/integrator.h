@@ -10,6 +10,8 @@
 //   the state jumps to x0's value just before the event (clamped to the limits).
 //   A bouncing ball: v = Integrator(reset=falling) with trigger the height and
 //   x0 = -e*v.
+// Partials: dy[i]/dx[i] = 1 inside [lower, upper], else 0; d(dx[i]/dt)/du[i] = 1, or
+//   0 while held at a limit. The reset inputs act only at events: no partials.
 #pragma once
 
 #include "framework/block.h"
@@ -21,6 +23,7 @@ class Integrator : public Block {
   static void declare_params(ParamSchema& s);
   explicit Integrator(const Params& p);
   void outputs(const Context& c) const override;
+  void partials(const Context& c, const Partials& p) const override;
   void derivatives(const Context& c) const override;
   void zero_crossings(const Context& c) const override;
   void on_crossing(const Context& c) const override;

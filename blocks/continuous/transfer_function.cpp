@@ -45,6 +45,7 @@ TransferFunction::TransferFunction(const Params& p) {
   u_ = declare_input("u", 1);
   y_ = declare_output("y", 1, d_ != 0 ? Depends::on({u_}) : Depends::none());
   if (n > 0) x_ = declare_state("x", 0.0, 1.0, "", static_cast<int>(n));
+  declare_partials();
 }
 
 void TransferFunction::outputs(const Context& c) const {
@@ -61,6 +62,17 @@ void TransferFunction::derivatives(const Context& c) const {
   for (size_t i = 0; i + 1 < n; ++i)
     c.dx(x_, static_cast<int>(i)) = c.x(x_, static_cast<int>(i + 1));
   c.dx(x_, static_cast<int>(n - 1)) = top;
+}
+
+void TransferFunction::partials(const Context&, const Partials& p) const {
+  p.dy_du(y_, u_) = d_;
+  const int n = static_cast<int>(a_.size());
+  for (int i = 0; i < n; ++i) {
+    p.dy_dx(y_, x_, 0, i) = c_[static_cast<size_t>(i)];
+    if (i + 1 < n) p.df_dx(x_, x_, i, i + 1) = 1.0;
+    p.df_dx(x_, x_, n - 1, i) = -a_[static_cast<size_t>(i)];
+  }
+  if (n > 0) p.df_du(x_, u_, n - 1) = 1.0;
 }
 
 }  // namespace blocksim::blocks

@@ -8,6 +8,8 @@
 // Ports: in u (scalar), out y (scalar; feeds through only when deg num = deg den).
 // States: x (width n = deg den, zero at start, nominal 1).
 // Parameters: num [-] (vector), den [-] (vector, den[0] != 0, deg num <= deg den).
+// Partials: the realisation's matrices: dy/du = b0, dy/dx[i] = b(n-i) - b0 a(n-i),
+//   d(dx[i]/dt)/dx[i+1] = 1, d(dx[n-1]/dt)/dx[i] = -a(n-i), d(dx[n-1]/dt)/du = 1.
 #pragma once
 
 #include <vector>
@@ -21,6 +23,7 @@ class TransferFunction : public Block {
   static void declare_params(ParamSchema& s);
   explicit TransferFunction(const Params& p);
   void outputs(const Context& c) const override;
+  void partials(const Context& c, const Partials& p) const override;
   void derivatives(const Context& c) const override;
 
  private:

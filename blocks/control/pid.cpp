@@ -52,6 +52,7 @@ Pid::Pid(const Params& p)
   // about 0.1*Kd. Its absolute tolerance matters because D = N*(Kd*e - F) magnifies an
   // error in F by N; the floor keeps the nominal positive when Kd = 0.
   f_ = declare_state("F", 0.0, std::max(std::abs(kd_) * 0.1, 1e-3));
+  declare_partials();
 }
 
 void Pid::outputs(const Context& c) const {
@@ -87,6 +88,39 @@ void Pid::derivatives(const Context& c) const {
 void Pid::initialize(const Context& c) const {
   c.set_x(i_, 0.0);
   c.set_x(f_, kd_ * error(c));
+}
+
+void Pid::partials(const Context& c, const Partials& p) const {
+  const double e = c.in(e_);
+  const double u_pre = kp_ * e + c.x(i_) + n_ * (kd_ * e - c.x(f_));
+  const double s = u_pre >= umin_ && u_pre <= umax_ ? 1.0 : 0.0;
+  const double g_e = kp_ + n_ * kd_, g_i = 1.0, g_f = -n_;
+  if (feeds_through_) {
+    p.dy_du(u_unsat_, e_) = g_e;
+    p.dy_du(u_, e_) = s * g_e;
+  }
+  p.dy_dx(u_unsat_, i_) = g_i;
+  p.dy_dx(u_unsat_, f_) = g_f;
+  p.dy_dx(u_, i_) = s * g_i;
+  p.dy_dx(u_, f_) = s * g_f;
+  p.df_du(f_, e_) = n_ * kd_;
+  p.df_dx(f_, f_) = -n_;
+  switch (anti_windup_) {
+    case AntiWindup::BackCalculation:
+      p.df_du(i_, e_) = ki_ + kb_ * (s - 1.0) * g_e;
+      p.df_dx(i_, i_) = kb_ * (s - 1.0) * g_i;
+      p.df_dx(i_, f_) = kb_ * (s - 1.0) * g_f;
+      break;
+    case AntiWindup::Clamping: {
+      const double di = ki_ * e;
+      const bool held = (u_pre > umax_ && di > 0) || (u_pre < umin_ && di < 0);
+      p.df_du(i_, e_) = held ? 0.0 : ki_;
+      break;
+    }
+    case AntiWindup::None:
+      p.df_du(i_, e_) = ki_;
+      break;
+  }
 }
 
 }  // namespace blocksim::blocks

@@ -9,6 +9,10 @@
 // Ports: in e (scalar error), out u (saturated), out u_unsat (u_pre, for diagnosis).
 // States: I [units of u], F [units of Kd*e]. Parameters: Kp, Ki [1/s], Kd [s], N [rad/s],
 // Kb [1/s], umin, umax (may be -inf/inf, umin < umax), anti_windup (text).
+// Partials, with g = (Kp + N*Kd, 1, -N) = d u_pre/d(e, I, F) and s = 1 inside
+// [umin, umax], 0 beyond: d u_unsat = g, d u = s*g, d(dF/dt) = (N*Kd, 0, -N),
+// d(dI/dt) = (Ki, 0, 0) + Kb*(s - 1)*g (back-calculation), (Ki, 0, 0) or 0 while
+// clamped (clamping), (Ki, 0, 0) (none).
 #pragma once
 
 #include "framework/block.h"
@@ -20,6 +24,7 @@ class Pid : public Block {
   static void declare_params(ParamSchema& s);
   explicit Pid(const Params& p);
   void outputs(const Context& c) const override;
+  void partials(const Context& c, const Partials& p) const override;
   void derivatives(const Context& c) const override;
   void initialize(const Context& c) const override;
 

@@ -27,6 +27,7 @@ Saturation::Saturation(const Params& p) : lower_(p.scalar("lower")), upper_(p.sc
   lower_zc_ = declare_zero_crossing("lower", Width::of(u_));
   upper_zc_ = declare_zero_crossing("upper", Width::of(u_));
   region_ = declare_mode("region", 0, Width::of(u_));
+  declare_partials();
 }
 
 void Saturation::outputs(const Context& c) const {
@@ -63,6 +64,11 @@ void Saturation::update_modes(const Context& c) const {
     else if (u[i] == lower_ && u[i] < upper_) m = c.mode(region_, e) < 0 ? -1 : 0;
     c.set_mode(region_, m, e);
   }
+}
+
+void Saturation::partials(const Context& c, const Partials& p) const {
+  for (int i = 0, n = static_cast<int>(c.in_vec(u_).size()); i < n; ++i)
+    p.dy_du(y_, u_, i, i) = c.mode(region_, i) == 0 ? 1.0 : 0.0;
 }
 
 }  // namespace blocksim::blocks

@@ -6,6 +6,7 @@
 //   mode -1: y = lower,  0: y = u,  +1: y = upper.
 // Ports: in u (any width), out y (width of u). Modes: region (width of u).
 // Parameters: lower [-] (may be -inf), upper [-] (may be inf), lower <= upper.
+// Partials (of the current mode's formula): dy[i]/du[i] = 1 in mode 0, else 0.
 #pragma once
 
 #include "framework/block.h"
@@ -17,6 +18,7 @@ class Saturation : public Block {
   static void declare_params(ParamSchema& s);
   explicit Saturation(const Params& p);
   void outputs(const Context& c) const override;
+  void partials(const Context& c, const Partials& p) const override;
   void zero_crossings(const Context& c) const override;
   void update_modes(const Context& c) const override;
 

@@ -19,6 +19,7 @@ Sum::Sum(const Params& p) {
     in_.push_back(declare_input("in" + std::to_string(in_.size() + 1), Width::inherited()));
   }
   y_ = declare_output("y", Width::of(in_[0]), Depends::all_inputs());
+  declare_partials();
 }
 
 namespace {
@@ -48,6 +49,12 @@ void Sum::outputs(const Context& c) const {
 
 std::string Sum::check_widths(std::span<const int> widths) const {
   return equal_widths(inputs(), widths);
+}
+
+void Sum::partials(const Context& c, const Partials& p) const {
+  const int n = static_cast<int>(c.out_vec(y_).size());
+  for (size_t k = 0; k < in_.size(); ++k)
+    for (int i = 0; i < n; ++i) p.dy_du(y_, in_[k], i, i) = sign_[k];
 }
 
 }  // namespace blocksim::blocks

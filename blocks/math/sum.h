@@ -2,6 +2,7 @@
 //   y = s1*in1 + s2*in2 + ... + sN*inN,  si = +1 or -1 from `signs`
 // Ports: in in1..inN (any width, all the same), out y (width of in1).
 // Parameters: signs [-] (text of '+' and '-', one per input, e.g. "+-").
+// Partials: dy[i]/dink[i] = sk.
 #pragma once
 
 #include <span>
@@ -17,6 +18,7 @@ class Sum : public Block {
   static void declare_params(ParamSchema& s);
   explicit Sum(const Params& p);
   void outputs(const Context& c) const override;
+  void partials(const Context& c, const Partials& p) const override;
   std::string check_widths(std::span<const int> widths) const override;
 
  private:

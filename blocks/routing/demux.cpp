@@ -15,11 +15,16 @@ Demux::Demux(const Params& p) {
   u_ = declare_input("u", n);
   for (int i = 1; i <= n; ++i)
     y_.push_back(declare_output("y" + std::to_string(i), 1, Depends::on({u_})));
+  declare_partials();
 }
 
 void Demux::outputs(const Context& c) const {
   auto u = c.in_vec(u_);
   for (size_t k = 0; k < y_.size(); ++k) c.out(y_[k]) = u[k];
+}
+
+void Demux::partials(const Context&, const Partials& p) const {
+  for (size_t k = 0; k < y_.size(); ++k) p.dy_du(y_[k], u_, 0, static_cast<int>(k)) = 1.0;
 }
 
 }  // namespace blocksim::blocks

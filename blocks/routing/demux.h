@@ -14,6 +14,7 @@ class Demux : public Block {
   static void declare_params(ParamSchema& s);
   explicit Demux(const Params& p);
   void outputs(const Context& c) const override;
+  void partials(const Context& c, const Partials& p) const override;
 
  private:
   InputPort u_;

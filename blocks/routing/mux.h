@@ -15,6 +15,7 @@ class Mux : public Block {
   static void declare_params(ParamSchema& s);
   explicit Mux(const Params& p);
   void outputs(const Context& c) const override;
+  void partials(const Context& c, const Partials& p) const override;
 
  private:
   std::vector<InputPort> in_;

@@ -230,4 +230,26 @@ std::vector<double> BlockHarness::discontinuities(double t0, double t_end) const
   return times;
 }
 
+BlockHarness::LocalPartials BlockHarness::partials(double t) {
+  follow(t);
+  Context c = context(t, false);
+  block_->outputs(c);
+  LocalPartials lp;
+  std::vector<int> out_row, in_col;
+  for (int w : out_width_) out_row.push_back(lp.ny), lp.ny += w;
+  for (int w : in_width_) in_col.push_back(lp.nu), lp.nu += w;
+  lp.nx = block_->num_states();
+  lp.values.assign(static_cast<size_t>(lp.ny + lp.nx) * (lp.nu + lp.nx), 0.0);
+  block_->partials(c, Partials(lp.values.data(), lp.nu + lp.nx, out_row.data(), in_col.data(), lp.ny, lp.nu));
+  return lp;
+}
+
+std::vector<double> BlockHarness::evaluate_flat(double t) {
+  std::vector<double> dx = derivatives(t);
+  std::vector<double> flat;
+  for (const auto& o : out_values_) flat.insert(flat.end(), o.begin(), o.end());
+  flat.insert(flat.end(), dx.begin(), dx.end());
+  return flat;
+}
+
 }  // namespace blocksim::testing

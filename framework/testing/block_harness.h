@@ -42,8 +42,24 @@ class BlockHarness {
   double derivative(const std::string& state, int i = 0);  // from the last derivatives() call
   std::vector<double> discontinuities(double t0, double t_end) const;
 
+  // --- Analytic partials (framework/testing/partials_check.h compares them with FD) ---
+  // Rows: every output element, then every state derivative; columns: every input
+  // element, then every state (Partials' layout), row-major.
+  struct LocalPartials {
+    int ny = 0, nu = 0, nx = 0;
+    std::vector<double> values;
+    double at(int row, int col) const { return values[static_cast<size_t>(row) * (nu + nx) + col]; }
+  };
+  // Outputs at t (modes following as for compute_outputs), then the block's partials.
+  LocalPartials partials(double t);
+  // Outputs then derivatives at t, flattened in the rows' order above.
+  std::vector<double> evaluate_flat(double t);
+  // Input port values by index, for perturbing them element by element.
+  std::vector<double>& input(int port) { return in_values_.at(static_cast<size_t>(port)); }
+
   // --- Modes, zero crossings, discrete states ---
   void set_follow_modes(bool follow) { follow_modes_ = follow; }
+  bool follow_modes() const { return follow_modes_; }
   int mode(const std::string& name, int i = 0);
   void set_mode(const std::string& name, int value, int i = 0);
   void update_modes(double t);  // after computing the outputs at t

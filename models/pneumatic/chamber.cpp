@@ -49,6 +49,7 @@ Chamber::Chamber(const Params& p)
   v_ = declare_input("v", 1, "m/s");
   P_out_ = declare_output("P", 1, Depends::none(), "Pa");
   V_out_ = declare_output("V", 1, Depends::on({x_}), "m^3");
+  declare_partials();
 }
 
 void Chamber::outputs(const Context& c) const {
@@ -58,6 +59,21 @@ void Chamber::outputs(const Context& c) const {
 
 void Chamber::derivatives(const Context& c) const {
   c.dx(P_) = chamber_pressure_rate(c.x(P_), c.in(mdot_), c.in(x_), c.in(v_), c_);
+}
+
+void Chamber::partials(const Context& c, const Partials& p) const {
+  const double P = c.x(P_), x = c.in(x_), v = c.in(v_);
+  const double signed_area = c_.side == ChamberSide::A ? c_.area : -c_.area;
+  const double stroke = c_.side == ChamberSide::A ? x : c_.L - x;
+  const double V = chamber_volume(x, c_);
+  const double dV_dx = c_.area * stroke + c_.V0 >= 1e-3 * c_.V0 ? signed_area : 0.0;
+  const double f = chamber_pressure_rate(P, c.in(mdot_), x, v, c_);
+  p.dy_dx(P_out_, P_) = 1.0;
+  p.dy_du(V_out_, x_) = dV_dx;
+  p.df_dx(P_, P_) = -c_.k * signed_area * v / V;
+  p.df_du(P_, mdot_) = c_.k * c_.R * c_.T / V;
+  p.df_du(P_, v_) = -c_.k * P * signed_area / V;
+  p.df_du(P_, x_) = -f / V * dV_dx;
 }
 
 }  // namespace blocksim::pneumatic

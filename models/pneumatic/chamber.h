@@ -9,6 +9,9 @@
 // Parameters: side "A" | "B", area [m^2] piston area on that side (AA = pi*d^2/4 for A,
 //   AB = AA - pi*drod^2/4 for B; required, so a B chamber never takes A's area silently),
 //   L [m] stroke, V0 [m^3] dead volume, k [-], R [J/(kg K)], T [K], P0 [Pa abs].
+// Partials (MODEL.md 1.3), f = dP/dt, A = +area for side A, -area for side B:
+//   dV/dx = A (0 where the floor holds V), df/dP = -k*A*v/V, df/dmdot = k*R*T/V,
+//   df/dv = -k*P*A/V, df/dx = -f/V * dV/dx; output P: dP/dP = 1, output V: dV/dx.
 #pragma once
 
 #include "framework/block.h"
@@ -41,6 +44,7 @@ class Chamber : public Block {
   static void declare_params(ParamSchema& s);
   explicit Chamber(const Params& p);
   void outputs(const Context& c) const override;
+  void partials(const Context& c, const Partials& p) const override;
   void derivatives(const Context& c) const override;
 
  private:

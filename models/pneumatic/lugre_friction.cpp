@@ -42,6 +42,7 @@ LuGreFriction::LuGreFriction(const Params& p)
   z_ = declare_state("z", 0.0, 1e-5, "m");
   v_ = declare_input("v", 1, "m/s");
   Ff_ = declare_output("Ff", 1, Depends::on({v_}), "N");
+  declare_partials();
 }
 
 void LuGreFriction::outputs(const Context& c) const {
@@ -50,6 +51,20 @@ void LuGreFriction::outputs(const Context& c) const {
 
 void LuGreFriction::derivatives(const Context& c) const {
   c.dx(z_) = lugre_z_rate(c.in(v_), c.x(z_), c_);
+}
+
+void LuGreFriction::partials(const Context& c, const Partials& p) const {
+  const double v = c.in(v_), z = c.x(z_);
+  const double s = v / c_.vs;
+  const double g = lugre_stribeck(v, c_);
+  const double dg = -2.0 * (c_.Fs - c_.Fc) * s / c_.vs * std::exp(-s * s);
+  const double sgn = (v > 0) - (v < 0);
+  const double dzr_dz = -c_.sigma0 * std::abs(v) / g;
+  const double dzr_dv = 1.0 - c_.sigma0 * z * (sgn * g - std::abs(v) * dg) / (g * g);
+  p.df_dx(z_, z_) = dzr_dz;
+  p.df_du(z_, v_) = dzr_dv;
+  p.dy_dx(Ff_, z_) = c_.sigma0 + c_.sigma1 * dzr_dz;
+  p.dy_du(Ff_, v_) = c_.sigma1 * dzr_dv + c_.B;
 }
 
 }  // namespace blocksim::pneumatic

@@ -9,6 +9,10 @@
 // Parameters: sigma0 [N/m] bristle stiffness, sigma1 [N s/m] bristle damping, B [N s/m]
 //   viscous coefficient, Fc [N] Coulomb force, Fs [N] static force (>= Fc), vs [m/s]
 //   Stribeck velocity.
+// Partials (MODEL.md 1.5), zr = dz/dt: g' = -2*(Fs - Fc)*v/vs^2*exp(-(v/vs)^2),
+//   dzr/dz = -sigma0*|v|/g,  dzr/dv = 1 - sigma0*z*(sgn(v)*g - |v|*g')/g^2
+//   (at v = 0, where |v| has no derivative, sgn(0) = 0, the mean of the one-sided ones),
+//   dFf/dz = sigma0 + sigma1*dzr/dz,  dFf/dv = sigma1*dzr/dv + B.
 #pragma once
 
 #include "framework/block.h"
@@ -28,6 +32,7 @@ class LuGreFriction : public Block {
   static void declare_params(ParamSchema& s);
   explicit LuGreFriction(const Params& p);
   void outputs(const Context& c) const override;
+  void partials(const Context& c, const Partials& p) const override;
   void derivatives(const Context& c) const override;
 
  private:

@@ -48,6 +48,36 @@ double orifice_mass_flow(double p1, double p2, double area, const OrificeConstan
   return forward ? m : -m;
 }
 
+OrificeFlowPartials orifice_mass_flow_partials(double p1, double p2, double area, const OrificeConstants& c) {
+  OrificeFlowPartials d;
+  const bool forward = p1 >= p2;  // at p1 = p2 the laminar band's slope, either way
+  const double pu = forward ? p1 : p2;
+  const double pd = forward ? p2 : p1;
+  if (!(area > 0) || !(pu > 0)) return d;
+  const double r = pd / pu;
+  const double k = c.gas.k;
+  const double kk = c.Cf / c.sqrt_T;
+  double phi, dphi;
+  if (r <= c.gas.Pcr) {
+    phi = c.gas.C1;
+    dphi = 0.0;
+  } else if (r <= c.r_lam) {
+    const double a = std::pow(r, (k - 1.0) / k);
+    const double root = std::sqrt(1.0 - a);
+    phi = c.gas.C2 * std::pow(r, 1.0 / k) * root;
+    dphi = c.gas.C2 * (std::pow(r, 1.0 / k - 1.0) * root / k - (k - 1.0) / (2.0 * k * root));
+  } else {
+    phi = c.gas.C2 * c.psi_lam * (1.0 - r) / (1.0 - c.r_lam);
+    dphi = -c.gas.C2 * c.psi_lam / (1.0 - c.r_lam);
+  }
+  const double dm_dpu = kk * area * (phi - r * dphi);
+  const double dm_dpd = kk * area * dphi;
+  const double dm_darea = kk * pu * phi;
+  if (forward) d = {dm_dpu, dm_dpd, dm_darea};
+  else d = {-dm_dpd, -dm_dpu, -dm_darea};
+  return d;
+}
+
 void Orifice::declare_params(ParamSchema& s) {
   s.scalar("Cf", "-", "0.75", "discharge coefficient (sharp-edged metering: 0.6-0.8)",
            checks::all_of({checks::positive(), checks::in_range(0, 1)}));
@@ -65,10 +95,18 @@ Orifice::Orifice(const Params& p)
   p2_ = declare_input("p2", 1, "Pa");
   area_ = declare_input("area", 1, "m^2");
   mdot_ = declare_output("mdot", 1, Depends::on({p1_, p2_, area_}), "kg/s");
+  declare_partials();
 }
 
 void Orifice::outputs(const Context& c) const {
   c.out(mdot_) = orifice_mass_flow(c.in(p1_), c.in(p2_), c.in(area_), c_);
+}
+
+void Orifice::partials(const Context& c, const Partials& p) const {
+  const OrificeFlowPartials d = orifice_mass_flow_partials(c.in(p1_), c.in(p2_), c.in(area_), c_);
+  p.dy_du(mdot_, p1_) = d.dp1;
+  p.dy_du(mdot_, p2_) = d.dp2;
+  p.dy_du(mdot_, area_) = d.darea;
 }
 
 }  // namespace blocksim::pneumatic

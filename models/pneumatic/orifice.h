@@ -8,6 +8,15 @@
 // Ports: in p1 [Pa abs], p2 [Pa abs], area [m^2]; out mdot [kg/s], positive from p1 to p2.
 // Parameters: Cf [-] discharge coefficient, T [K] upstream temperature, k [-], R [J/(kg K)],
 //   r_lam [-] start of the laminar band, in (Pcr, 1).
+// Partials (MODEL.md 1.1): with m = K*area*Pu*phi(r), K = Cf/sqrt(T), r = Pd/Pu,
+//   dm/darea = K*Pu*phi,  dm/dPu = K*area*(phi - r*phi'),  dm/dPd = K*area*phi'
+//   phi = C1, phi' = 0                                                   (choked)
+//   phi = C2*psi(r), psi' = r^(1/k-1)*sqrt(1-a)/k - (k-1)/(2k*sqrt(1-a)),
+//     a = r^((k-1)/k)                                                    (subsonic)
+//   phi = C2*psi(r_lam)*(1-r)/(1-r_lam), phi' = -C2*psi(r_lam)/(1-r_lam)   (laminar)
+// and for p1 < p2 (mdot = -m with Pu = p2): dmdot/dp1 = -dm/dPd, dmdot/dp2 = -dm/dPu.
+// At p1 = p2 the laminar slope (mdot is 0 there, its derivative is not); a closed
+// path (area <= 0) or Pu <= 0 has zero partials, as its flow is identically 0.
 #pragma once
 
 #include "framework/block.h"
@@ -33,11 +42,18 @@ double subsonic_flow_function(double r, double k);
 // upstream pressure gives 0 (solver trial iterates may produce either).
 double orifice_mass_flow(double p1, double p2, double area, const OrificeConstants& c);
 
+// d mdot / d(p1, p2, area) of orifice_mass_flow, as documented above.
+struct OrificeFlowPartials {
+  double dp1 = 0, dp2 = 0, darea = 0;
+};
+OrificeFlowPartials orifice_mass_flow_partials(double p1, double p2, double area, const OrificeConstants& c);
+
 class Orifice : public Block {
  public:
   static void declare_params(ParamSchema& s);
   explicit Orifice(const Params& p);
   void outputs(const Context& c) const override;
+  void partials(const Context& c, const Partials& p) const override;
 
  private:
   OrificeConstants c_;

@@ -76,6 +76,7 @@ Piston::Piston(const Params& p)
   retracted_ = declare_zero_crossing("retracted_stop");
   extended_ = declare_zero_crossing("extended_stop");
   contact_ = declare_mode("contact", x0 < 0 ? -1 : x0 > L_ ? 1 : 0);
+  declare_partials();
 }
 
 void Piston::outputs(const Context& c) const {
@@ -104,6 +105,27 @@ void Piston::derivatives(const Context& c) const {
   const double Fstop = end_stop_force(c.mode(contact_), x, v, L_, kstop_, cstop_);
   c.dx(x_) = v;
   c.dx(v_) = piston_net_force(c.in(PA_), c.in(PB_), c.in(Ff_), c.in(FL_), Fstop, Pa_, g_) / mass_;
+}
+
+void Piston::partials(const Context& c, const Partials& p) const {
+  const double x = c.x(x_), v = c.x(v_);
+  const int contact = c.mode(contact_);
+  // The stop pushes exactly when its max(0, ...) is positive; the force is then
+  // -kstop*x - cstop*v plus a constant, on either stop.
+  const bool pushing = (contact < 0 && kstop_ * (0.0 - x) - cstop_ * v > 0) ||
+                       (contact > 0 && kstop_ * (x - L_) + cstop_ * v > 0);
+  const double dF_dx = pushing ? -kstop_ : 0.0, dF_dv = pushing ? -cstop_ : 0.0;
+  p.dy_dx(x_out_, x_) = 1.0;
+  p.dy_dx(v_out_, v_) = 1.0;
+  p.dy_dx(Fstop_out_, x_) = dF_dx;
+  p.dy_dx(Fstop_out_, v_) = dF_dv;
+  p.df_dx(x_, v_) = 1.0;
+  p.df_dx(v_, x_) = dF_dx / mass_;
+  p.df_dx(v_, v_) = dF_dv / mass_;
+  p.df_du(v_, PA_) = g_.AA / mass_;
+  p.df_du(v_, PB_) = -g_.AB / mass_;
+  p.df_du(v_, Ff_) = -1.0 / mass_;
+  p.df_du(v_, FL_) = -1.0 / mass_;
 }
 
 }  // namespace blocksim::pneumatic

@@ -15,6 +15,10 @@
 // Parameters: ML [kg] load mass, Mp [kg] piston and rod mass, d [m] bore, drod [m] rod
 //   diameter (< d), L [m] stroke, Pa [Pa abs] ambient pressure, kstop [N/m], cstop [N s/m],
 //   x0 [m] in [0, L], v0 [m/s].
+// Partials (MODEL.md 1.4), M = ML + Mp: d(dx/dt)/dv = 1; d(dv/dt)/d(PA, PB, Ff, FL) =
+//   (AA, -AB, -1, -1)/M; d(dv/dt)/d(x, v) = dFstop/d(x, v)/M with, in a contact mode
+//   while the stop pushes (the max(0, ...) positive), dFstop/d(x, v) = (-kstop, -cstop),
+//   and 0 free or while the stop would pull. Outputs x, v: 1; Fstop: as above.
 #pragma once
 
 #include "framework/block.h"
@@ -44,6 +48,7 @@ class Piston : public Block {
   static void declare_params(ParamSchema& s);
   explicit Piston(const Params& p);
   void outputs(const Context& c) const override;
+  void partials(const Context& c, const Partials& p) const override;
   void derivatives(const Context& c) const override;
   void zero_crossings(const Context& c) const override;
   void update_modes(const Context& c) const override;

@@ -38,6 +38,7 @@ Valve4Way::Valve4Way(const Params& p) : Cv_(p.scalar("Cv")), umax_(p.scalar("uma
   BE_ = declare_output("area_BE", 1, on_u, "m^2");
   sign_change_ = declare_zero_crossing("u=0");
   direction_ = declare_mode("direction", 0);
+  declare_partials();
 }
 
 void Valve4Way::zero_crossings(const Context& c) const { c.zc(sign_change_) = c.in(u_); }
@@ -56,6 +57,20 @@ void Valve4Way::outputs(const Context& c) const {
   c.out(AE_) = o.area_AE;
   c.out(PB_) = o.area_PB;
   c.out(BE_) = o.area_BE;
+}
+
+void Valve4Way::partials(const Context& c, const Partials& p) const {
+  const double u = c.in(u_);
+  const double s = u >= -umax_ && u <= umax_ ? 1.0 : 0.0;
+  const double X = Cv_ * std::clamp(u, -umax_, umax_);
+  const double dAv = std::numbers::pi / 2.0 * Cv_ * X * s;
+  const int direction = c.mode(direction_);
+  p.dy_du(X_, u_) = Cv_ * s;
+  p.dy_du(Av_, u_) = dAv;
+  p.dy_du(PA_, u_) = direction > 0 ? dAv : 0.0;
+  p.dy_du(BE_, u_) = direction > 0 ? dAv : 0.0;
+  p.dy_du(PB_, u_) = direction < 0 ? dAv : 0.0;
+  p.dy_du(AE_, u_) = direction < 0 ? dAv : 0.0;
 }
 
 }  // namespace blocksim::pneumatic

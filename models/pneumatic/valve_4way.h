@@ -9,6 +9,8 @@
 // Ports: in u [V]; out X [m] spool displacement, Av [m^2] metering area, area_PA, area_AE,
 //   area_PB, area_BE [m^2] the path areas to feed the four Orifice blocks.
 // Parameters: Cv [m/V] spool gain, umax [V] saturation.
+// Partials (MODEL.md 1.2), s = 1 for |u| <= umax, else 0: dX/du = Cv*s,
+//   dAv/du = (pi/2)*Cv*X*s, and each path area's is dAv/du when the mode opens it, else 0.
 #pragma once
 
 #include "framework/block.h"
@@ -31,6 +33,7 @@ class Valve4Way : public Block {
   static void declare_params(ParamSchema& s);
   explicit Valve4Way(const Params& p);
   void outputs(const Context& c) const override;
+  void partials(const Context& c, const Partials& p) const override;
   void zero_crossings(const Context& c) const override;
   void update_modes(const Context& c) const override;
 

@@ -30,6 +30,7 @@ SimulationResult run(CompiledModel& m, double t_end, const std::string& linear_s
   o.solver.rtol = rtol;
   o.output_interval = 1e-2;
   o.solver.linear_solver = linear_solver;
+  o.solver.jacobian = "fd";  // the difference quotients each linear solver comes with
   SimulationResult r = simulate(m, o);
   EXPECT_FALSE(r.failure) << linear_solver << ": " << *r.failure;
   return r;

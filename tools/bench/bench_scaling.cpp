@@ -9,12 +9,18 @@
 // and one factorisation per actuator as N grows. Then it loads and compiles, without
 // solving, a diagram of about --compile-blocks blocks (default 100000).
 //
+// --jacobian (default both) runs each N with the finite-difference Jacobian (fd:
+// CVODE's own difference quotients for dense, the coloured ones for KLU), the
+// analytic one (framework/analytic_jacobian.h), or both, one after the other, so
+// that one run compares them: right-hand sides, Jacobians, and the time spent
+// computing Jacobians ("jac s"; not measured for CVODE's internal dense quotients).
+//
 // Memory is the process's peak resident set (getrusage) after each run; the runs
 // go in increasing size, so each figure is that run's peak. Times are wall and
 // process CPU seconds; runs with N <= 10 are repeated 5 times, N <= 100 twice, and
 // the fastest is kept.
 //
-//   bench_scaling [--n 1,10,100,1000] [--t-end T] [--linear-solver S]
+//   bench_scaling [--n 1,10,100,1000] [--t-end T] [--linear-solver S] [--jacobian both|fd|analytic|auto]
 //                 [--compile-blocks B] [--json FILE] [--diagram-dir DIR]
 #include <sys/resource.h>
 
@@ -31,6 +37,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -68,8 +75,9 @@ struct Run {
   int n = 0, states = 0, blocks = 0;
   double load_s = 0, compile_s = 0, solve_s = 0, rss_mb = 0;
   double load_cpu_s = 0, compile_cpu_s = 0, solve_cpu_s = 0;
-  std::string linear_solver;
+  std::string linear_solver, jacobian;
   long steps = 0, rhs_evals = 0, jac_evals = 0;
+  double jac_s = 0;
   int colours = 0, nonzeros = 0;
   double x_end = 0, spread = 0;  // x of the first actuator at t_end; |x_first - x_last| max
   std::string failure;
@@ -100,7 +108,7 @@ Loaded load_and_compile(const std::string& dir, int n, double t_end) {
   return l;
 }
 
-Run run(const std::string& dir, int n, double t_end, const std::string& linear_solver) {
+Run run(const std::string& dir, int n, double t_end, const std::string& linear_solver, const std::string& jacobian) {
   Loaded l = load_and_compile(dir, n, t_end);
   Run r;
   r.n = n;
@@ -111,6 +119,7 @@ Run run(const std::string& dir, int n, double t_end, const std::string& linear_s
   r.load_cpu_s = l.load_cpu_s;
   r.compile_cpu_s = l.compile_cpu_s;
   l.options.solver.linear_solver = linear_solver;
+  l.options.solver.jacobian = jacobian;
   // Small runs are repeated and the fastest kept: a millisecond run on a shared
   // machine is mostly noise otherwise.
   const int reps = n <= 10 ? 5 : n <= 100 ? 2 : 1;
@@ -123,6 +132,8 @@ Run run(const std::string& dir, int n, double t_end, const std::string& linear_s
     r.solve_s = rep == 0 ? res.solve_seconds : std::min(r.solve_s, res.solve_seconds);
   }
   r.linear_solver = res.linear_solver;
+  r.jacobian = res.jacobian;
+  r.jac_s = res.stats.jac_seconds;
   r.steps = res.stats.steps;
   r.rhs_evals = res.stats.rhs_evals;
   r.jac_evals = res.stats.jac_evals;
@@ -147,7 +158,7 @@ std::vector<int> parse_list(const std::string& text) {
 int main_impl(int argc, char** argv) {
   std::vector<int> sizes{1, 10, 100, 1000};
   double t_end = 1.0;
-  std::string linear_solver = "auto", json_path, dir = BLOCKSIM_DIAGRAM_DIR;
+  std::string linear_solver = "auto", jacobian = "both", json_path, dir = BLOCKSIM_DIAGRAM_DIR;
   int compile_blocks = 100000;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -158,25 +169,36 @@ int main_impl(int argc, char** argv) {
     if (a == "--n") sizes = parse_list(value());
     else if (a == "--t-end") t_end = std::stod(value());
     else if (a == "--linear-solver") linear_solver = value();
+    else if (a == "--jacobian") jacobian = value();
     else if (a == "--compile-blocks") compile_blocks = std::stoi(value());
     else if (a == "--json") json_path = value();
     else if (a == "--diagram-dir") dir = value();
     else throw std::runtime_error("unknown option '" + a + "' (see the comment at the top of bench_scaling.cpp)");
   }
 
-  std::printf("bench_scaling: N cascade-controlled actuators, %g s simulated, CVODE BDF rtol 1e-6, linear solver %s\n",
-              t_end, linear_solver.c_str());
+  std::vector<std::string> jacobians{jacobian};
+  if (jacobian == "both") jacobians = {"fd", "analytic"};
+  std::printf("bench_scaling: N cascade-controlled actuators, %g s simulated, CVODE BDF rtol 1e-6, linear solver %s, "
+              "Jacobian %s\n",
+              t_end, linear_solver.c_str(), jacobian.c_str());
   std::printf("times in seconds, wall (CPU)\n");
-  std::printf("%5s %6s %6s %6s %15s %15s %17s %19s %5s %4s %3s %6s\n", "N", "states", "blocks", "linsol", "load",
-              "compile", "solve", "solve per actuator", "steps", "jacs", "col", "RSS MB");
+  std::printf("%5s %6s %6s %6s %8s %15s %15s %17s %19s %5s %6s %4s %7s %3s %6s\n", "N", "states", "blocks", "linsol",
+              "jacobian", "load", "compile", "solve", "solve per actuator", "steps", "rhs", "jacs", "jac s", "col",
+              "RSS MB");
   nlohmann::json runs = nlohmann::json::array();
   bool ok = true;
-  for (int n : sizes) {
-    Run r = run(dir, n, t_end, linear_solver);
-    std::printf("%5d %6d %6d %6s %6.3f (%6.3f) %6.3f (%6.3f) %7.3f (%7.3f) %8.5f (%8.5f) %5ld %4ld %3d %6.1f\n", r.n,
-                r.states, r.blocks, r.linear_solver.c_str(), r.load_s, r.load_cpu_s, r.compile_s, r.compile_cpu_s,
-                r.solve_s, r.solve_cpu_s, r.per_actuator(), r.cpu_per_actuator(), r.steps, r.jac_evals, r.colours,
-                r.rss_mb);
+  std::vector<std::pair<int, std::string>> cases;  // each size with each Jacobian
+  for (int n : sizes)
+    for (const std::string& kind : jacobians) cases.emplace_back(n, kind);
+  for (const auto& [n, kind] : cases) {
+    Run r = run(dir, n, t_end, linear_solver, kind);
+    char jac_s[16] = "-";  // CVODE's internal dense and band quotients are not timed
+    if (r.jac_s > 0) std::snprintf(jac_s, sizeof jac_s, "%7.4f", r.jac_s);
+    std::printf("%5d %6d %6d %6s %8s %6.3f (%6.3f) %6.3f (%6.3f) %7.3f (%7.3f) %8.5f (%8.5f) %5ld %6ld %4ld %7s %3d "
+                "%6.1f\n",
+                r.n, r.states, r.blocks, r.linear_solver.c_str(), r.jacobian.c_str(), r.load_s, r.load_cpu_s,
+                r.compile_s, r.compile_cpu_s, r.solve_s, r.solve_cpu_s, r.per_actuator(), r.cpu_per_actuator(),
+                r.steps, r.rhs_evals, r.jac_evals, jac_s, r.colours, r.rss_mb);
     std::fflush(stdout);
     if (!r.failure.empty() || r.spread > 1e-9) {
       std::printf("  %s\n", r.failure.empty() ? "copies disagree" : r.failure.c_str());
@@ -186,6 +208,8 @@ int main_impl(int argc, char** argv) {
                     {"states", r.states},
                     {"blocks", r.blocks},
                     {"linear_solver", r.linear_solver},
+                    {"jacobian", r.jacobian},
+                    {"jac_s", r.jac_s},
                     {"load_s", r.load_s},
                     {"compile_s", r.compile_s},
                     {"solve_s", r.solve_s},
@@ -225,7 +249,11 @@ int main_impl(int argc, char** argv) {
   }
 
   if (!json_path.empty()) {
-    nlohmann::json j = {{"t_end", t_end}, {"linear_solver", linear_solver}, {"runs", runs}, {"compile_only", compile_only}};
+    nlohmann::json j = {{"t_end", t_end},
+                        {"linear_solver", linear_solver},
+                        {"jacobian", jacobian},
+                        {"runs", runs},
+                        {"compile_only", compile_only}};
     std::ofstream(json_path) << j.dump(2) << "\n";
   }
   return ok ? 0 : 1;

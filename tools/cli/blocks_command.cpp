@@ -53,6 +53,8 @@ void print_text(const BlockType& t) {
         std::cout << (s ? ", " : "") << b->states()[s].name << (b->states()[s].unit.empty() ? "" : " [" + b->states()[s].unit + "]");
       std::cout << "\n";
     }
+    // Whether --jacobian auto can be analytic with this block in the loop.
+    if (b->provides_partials()) std::cout << "  analytic partial derivatives\n";
   }
   for (const auto& s : t.schema.specs())
     std::cout << "  " << s.name << " = " << default_text(s) << " [" << s.unit << "] (" << to_string(s.kind)
@@ -68,6 +70,7 @@ void print_markdown(const BlockType& t) {
     for (const auto& o : b->outputs_decl())
       std::cout << "| " << o.name << " | out | " << width_text(o.width) << " | " << o.unit << " |\n";
     std::cout << "\n";
+    if (b->provides_partials()) std::cout << "Provides analytic partial derivatives (`--jacobian`).\n\n";
   }
   if (!t.schema.specs().empty()) {
     std::cout << "| parameter | default | unit | kind | meaning |\n|---|---|---|---|---|\n";

@@ -46,6 +46,10 @@ void add_simulation_options(CLI::App& app, SimulationOverrides& sim, std::string
                  "cvode-bdf's linear solver: auto (default: klu from 20 states if the Jacobian is sparse, else dense) | dense | "
                  "band | klu")
       ->check(CLI::IsMember({"auto", "dense", "band", "klu"}));
+  app.add_option("--jacobian", sim.jacobian,
+                 "cvode-bdf's Jacobian: auto (default: analytic when every block that matters provides partial "
+                 "derivatives, else fd) | analytic | fd")
+      ->check(CLI::IsMember(jacobian_kinds()));
   app.add_option("--rtol", sim.rtol, "relative tolerance")->check(CLI::PositiveNumber);
   app.add_option("--atol", sim.atol, "absolute tolerance per unit of each state's nominal magnitude (default rtol)")
       ->check(CLI::PositiveNumber);
@@ -85,6 +89,8 @@ nlohmann::json summary_json(const RunOutcome& o) {
                      {"states", o.num_states}};
   j["solver"] = {{"name", r.solver},
                  {"linear_solver", r.linear_solver.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.linear_solver)},
+                 {"jacobian", r.jacobian.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.jacobian)},
+                 {"jac_s", r.stats.jac_seconds},
                  {"rtol", o.options.solver.rtol},
                  {"atol", o.options.solver.atol > 0 ? o.options.solver.atol : o.options.solver.rtol},
                  {"steps", r.stats.steps},
@@ -143,7 +149,7 @@ void print_summary(std::ostream& out, const RunOutcome& o, const std::string& cs
   out << o.diagram_name << ": " << o.num_blocks << " blocks, " << o.num_states << " states, t = " << o.options.t0
       << " .. " << o.options.t_end << " s, " << r.rows() << " rows -> " << csv << "\n";
   out << "  solver " << r.solver << (r.linear_solver.empty() ? "" : " (" + r.linear_solver + ")") << ": " << r.stats.steps << " steps, " << r.stats.rhs_evals << " rhs evals, "
-      << r.stats.jac_evals << " Jacobians, " << r.stats.error_test_failures << " error-test fails, "
+      << r.stats.jac_evals << " Jacobians" << (r.jacobian.empty() ? "" : " (" + r.jacobian + ")") << ", " << r.stats.error_test_failures << " error-test fails, "
       << r.stats.nonlinear_failures << " nonlinear fails, " << r.stats.restarts << " restarts\n";
   if (!r.events.empty() || r.sample_hits > 0)
     out << "  events: " << r.events.size() << " zero crossings, " << r.sample_hits << " sample hits\n";
