@@ -60,28 +60,17 @@ AnalyticJacobian::AnalyticJacobian(CompiledModel& m, SparsityPattern pattern)
   nu_.assign(nb, 0);
   out_row_.assign(m.out_width_.size(), 0);
   in_col_.assign(m.in_width_.size(), 0);
-  in_off_.assign(m.in_width_.size(), 0);
-  for (size_t i = 0; i < m.in_ptr_.size(); ++i)
-    in_off_[i] = static_cast<int>(m.in_ptr_[i] - m.signals_.data());
-  ft_start_.assign(m.out_width_.size() + 1, 0);
   size_t total = 0;
   for (size_t b = 0; b < nb; ++b) {
     const Block& block = *blocks[b].block;
     const auto& slot = m.slots_[b];
-    const int n_out = static_cast<int>(block.outputs_decl().size());
-    const int n_in = static_cast<int>(block.inputs().size());
-    for (int o = 0; o < n_out; ++o) {
+    for (size_t o = 0; o < block.outputs_decl().size(); ++o) {
       out_row_[slot.out_first + o] = ny_[b];
       ny_[b] += m.out_width_[slot.out_first + o];
     }
-    for (int i = 0; i < n_in; ++i) {
+    for (size_t i = 0; i < block.inputs().size(); ++i) {
       in_col_[slot.in_first + i] = nu_[b];
       nu_[b] += m.in_width_[slot.in_first + i];
-    }
-    for (int o = 0; o < n_out; ++o) {
-      for (int i = 0; i < n_in; ++i)
-        if (block.feeds_through(o, i)) ft_in_.push_back(i);
-      ft_start_[slot.out_first + o + 1] = static_cast<int>(ft_in_.size());
     }
     if (!needs[b]) continue;
     active_[b] = 1;
@@ -90,9 +79,49 @@ AnalyticJacobian::AnalyticJacobian(CompiledModel& m, SparsityPattern pattern)
     total += static_cast<size_t>(ny_[b] + block.num_states()) * cols_[b];
   }
   mat_.assign(total, 0.0);
-  tangent_.assign(m.signals_.size(), 0.0);
-  seed_.assign(m.num_states(), 0.0);
-  dtangent_.assign(m.num_states(), 0.0);
+  const int n_signals = static_cast<int>(m.signals_.size());
+  seed_at_ = n_signals;
+  dx_at_ = n_signals + m.num_states();
+  tangent_.assign(static_cast<size_t>(n_signals) + 2 * static_cast<size_t>(m.num_states()), 0.0);
+
+  // Output rows in the outputs order: each reads the inputs it feeds through from.
+  std::vector<int> inputs;
+  for (int b : m.hybrid_.continuous_order) {
+    if (!active_[b]) continue;
+    const Block& block = *blocks[b].block;
+    const auto& slot = m.slots_[b];
+    for (int o = 0; o < static_cast<int>(block.outputs_decl().size()); ++o) {
+      inputs.clear();
+      for (int i = 0; i < static_cast<int>(block.inputs().size()); ++i)
+        if (block.feeds_through(o, i)) inputs.push_back(i);
+      const int go = slot.out_first + o;
+      for (int e = 0; e < m.out_width_[go]; ++e)
+        add_row(out_rows_, out_terms_, m.out_offset_[go] + e, b, out_row_[go] + e, inputs, slot.x_offset);
+    }
+  }
+  // State rows: every input and state of the block.
+  for (int b : m.state_blocks_) {
+    const Block& block = *blocks[b].block;
+    const auto& slot = m.slots_[b];
+    inputs.clear();
+    for (int i = 0; i < static_cast<int>(block.inputs().size()); ++i) inputs.push_back(i);
+    for (int k = 0; k < block.num_states(); ++k)
+      add_row(dx_rows_, dx_terms_, dx_at_ + slot.x_offset + k, b, ny_[b] + k, inputs, slot.x_offset);
+  }
+}
+
+void AnalyticJacobian::add_row(std::vector<Row>& rows, std::vector<Term>& terms, int dst, int b, int row,
+                               const std::vector<int>& inputs, int x_offset) {
+  const CompiledModel& m = model_;
+  const auto& slot = m.slots_[b];
+  const int base = mat_at_[b] + row * cols_[b];
+  for (int i : inputs) {
+    const int gi = slot.in_first + i;
+    const int src = static_cast<int>(m.in_ptr_[gi] - m.signals_.data());
+    for (int j = 0; j < m.in_width_[gi]; ++j) terms.push_back({base + in_col_[gi] + j, src + j});
+  }
+  for (int k = 0; k < slot.block->num_states(); ++k) terms.push_back({base + nu_[b] + k, seed_at_ + x_offset + k});
+  rows.push_back({dst, static_cast<int>(terms.size())});
 }
 
 bool AnalyticJacobian::evaluate(double t, const double* x, double* values) {
@@ -108,78 +137,36 @@ bool AnalyticJacobian::evaluate(double t, const double* x, double* values) {
   }
   if (!std::all_of(mat_.begin(), mat_.end(), [](double v) { return std::isfinite(v); })) return false;
 
+  double* tan = tangent_.data();
+  double* seed = tan + seed_at_;
+  const double* dtan = tan + dx_at_;
   const int* cols = colouring_.columns.data();
   for (int c = 0; c < colouring_.colours; ++c) {
     const int* first = cols + colouring_.group_start[c];
     const int* last = cols + colouring_.group_start[c + 1];
-    for (const int* j = first; j != last; ++j) seed_[*j] = 1.0;
-    sweep_outputs();
-    sweep_derivatives();
+    for (const int* j = first; j != last; ++j) seed[*j] = 1.0;
+    sweep(out_rows_, out_terms_, mat_.data(), tan);
+    sweep(dx_rows_, dx_terms_, mat_.data(), tan);
     for (const int* j = first; j != last; ++j) {
-      seed_[*j] = 0.0;
+      seed[*j] = 0.0;
       for (int k = pattern_.col_start[*j]; k < pattern_.col_start[*j + 1]; ++k)
-        values[k] = dtangent_[pattern_.rows[k]];
+        values[k] = dtan[pattern_.rows[k]];
     }
   }
   return true;
 }
 
-// The tangent of every output of every active block, in the outputs order. A block
-// evaluated more than once (outputs at different depths) recomputes all its
-// outputs' tangents each time, as its values: the last evaluation before a reader
-// has the inputs that output needs, exactly as for the values.
-void AnalyticJacobian::sweep_outputs() {
-  const CompiledModel& m = model_;
-  double* tan = tangent_.data();
-  for (int b : m.hybrid_.continuous_order) {
-    if (!active_[b]) continue;
-    const auto& slot = m.slots_[b];
-    const int n_out = static_cast<int>(slot.block->outputs_decl().size());
-    const int nx = slot.block->num_states();
-    const double* mat = mat_.data() + mat_at_[b];
-    const double* seed = seed_.data() + slot.x_offset;
-    const int cols = cols_[b];
-    for (int o = 0; o < n_out; ++o) {
-      const int go = slot.out_first + o;
-      const int row0 = out_row_[go];
-      for (int e = 0; e < m.out_width_[go]; ++e) {
-        const double* row = mat + static_cast<size_t>(row0 + e) * cols;
-        double acc = 0.0;
-        for (int f = ft_start_[go]; f < ft_start_[go + 1]; ++f) {
-          const int gi = slot.in_first + ft_in_[f];
-          const double* in_tan = tan + in_off_[gi];
-          const double* r = row + in_col_[gi];
-          for (int j = 0; j < m.in_width_[gi]; ++j) acc += r[j] * in_tan[j];
-        }
-        for (int k = 0; k < nx; ++k) acc += row[nu_[b] + k] * seed[k];
-        tan[m.out_offset_[go] + e] = acc;
-      }
-    }
-  }
-}
-
-void AnalyticJacobian::sweep_derivatives() {
-  const CompiledModel& m = model_;
-  const double* tan = tangent_.data();
-  for (int b : m.state_blocks_) {
-    const auto& slot = m.slots_[b];
-    const int n_in = static_cast<int>(slot.block->inputs().size());
-    const int nx = slot.block->num_states();
-    const double* mat = mat_.data() + mat_at_[b];
-    const double* seed = seed_.data() + slot.x_offset;
-    const int cols = cols_[b];
-    for (int s = 0; s < nx; ++s) {
-      const double* row = mat + static_cast<size_t>(ny_[b] + s) * cols;
-      double acc = 0.0;
-      for (int i = 0; i < n_in; ++i) {
-        const int gi = slot.in_first + i;
-        const double* in_tan = tan + in_off_[gi];
-        const double* r = row + in_col_[gi];
-        for (int j = 0; j < m.in_width_[gi]; ++j) acc += r[j] * in_tan[j];
-      }
-      for (int k = 0; k < nx; ++k) acc += row[nu_[b] + k] * seed[k];
-      dtangent_[slot.x_offset + s] = acc;
-    }
+// Rows in order, so that a tangent is written before the rows that read it. A block
+// evaluated more than once (outputs at different depths) has every output's rows at
+// each evaluation, as its values: the last one before a reader has the inputs that
+// output needs.
+void AnalyticJacobian::sweep(const std::vector<Row>& rows, const std::vector<Term>& terms, const double* mat,
+                             double* tan) {
+  const Term* term = terms.data();
+  for (const Row& r : rows) {
+    double acc = 0.0;
+    for (const Term* end = terms.data() + r.term_end; term != end; ++term) acc += mat[term->m] * tan[term->src];
+    tan[r.dst] = acc;
   }
 }
 

@@ -51,8 +51,20 @@ class AnalyticJacobian {
  private:
   // Per block: it must provide partials (see the file comment).
   static std::vector<char> needs_partials(const CompiledModel& model);
-  void sweep_outputs();
-  void sweep_derivatives();
+  // The sweeps as flat lists, built once: each row is one output element (in the
+  // outputs order, a block evaluated twice has its rows twice) or one state
+  // derivative, the sum of its terms mat_[m] * tangent_[src]. Reading the blocks'
+  // objects and port tables in every sweep made the analytic Jacobian slower than
+  // the coloured differences at 1000 actuators (bench_scaling): cache misses.
+  struct Term {
+    int m, src;
+  };
+  struct Row {
+    int dst, term_end;
+  };
+  void add_row(std::vector<Row>& rows, std::vector<Term>& terms, int dst, int b, int row,
+               const std::vector<int>& inputs, int x_offset);
+  static void sweep(const std::vector<Row>& rows, const std::vector<Term>& terms, const double* mat, double* tan);
 
   CompiledModel& model_;
   SparsityPattern pattern_;
@@ -62,11 +74,13 @@ class AnalyticJacobian {
   std::vector<int> ny_, nu_;         // per block: output and input elements
   std::vector<int> out_row_;         // per global output: row of its first element
   std::vector<int> in_col_;          // per global input: column of its first element
-  std::vector<int> in_off_;          // per global input: offset of its signal in the buffer
-  std::vector<int> ft_start_, ft_in_;  // per global output: its feedthrough inputs (local)
   std::vector<double> mat_;          // every active block's partials, row-major
-  std::vector<double> tangent_;      // per signal element
-  std::vector<double> seed_, dtangent_;  // per state: direction, d(dx/dt) along it
+  // Signal tangents, then the direction's state components (the seed), then the
+  // state derivatives' tangents: one buffer the terms index.
+  std::vector<double> tangent_;
+  int seed_at_ = 0, dx_at_ = 0;
+  std::vector<Term> out_terms_, dx_terms_;
+  std::vector<Row> out_rows_, dx_rows_;
 };
 
 }  // namespace blocksim
