@@ -23,6 +23,7 @@ DeadZone::DeadZone(const Params& p) : start_(p.scalar("start")), end_(p.scalar("
   start_zc_ = declare_zero_crossing("start", Width::of(u_));
   end_zc_ = declare_zero_crossing("end", Width::of(u_));
   region_ = declare_mode("region", 0, Width::of(u_));
+  declare_partials();
 }
 
 void DeadZone::outputs(const Context& c) const {
@@ -51,6 +52,11 @@ void DeadZone::update_modes(const Context& c) const {
     else if (c.crossed(end_zc_, e) < 0 || c.crossed(start_zc_, e) > 0) m = 0;
     c.set_mode(region_, m, e);
   }
+}
+
+void DeadZone::partials(const Context& c, const Partials& p) const {
+  for (int i = 0, n = static_cast<int>(c.in_vec(u_).size()); i < n; ++i)
+    p.dy_du(y_, u_, i, i) = c.mode(region_, i) != 0 ? 1.0 : 0.0;
 }
 
 }  // namespace blocksim::blocks

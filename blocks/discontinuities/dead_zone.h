@@ -5,6 +5,7 @@
 // u - start, "end" = u - end).
 // Ports: in u (any width), out y (width of u). Modes: region (width of u).
 // Parameters: start [-], end [-], start <= end.
+// Partials (of the current mode's formula): dy[i]/du[i] = 0 inside the band, else 1.
 #pragma once
 
 #include "framework/block.h"
@@ -16,6 +17,7 @@ class DeadZone : public Block {
   static void declare_params(ParamSchema& s);
   explicit DeadZone(const Params& p);
   void outputs(const Context& c) const override;
+  void partials(const Context& c, const Partials& p) const override;
   void zero_crossings(const Context& c) const override;
   void update_modes(const Context& c) const override;
 

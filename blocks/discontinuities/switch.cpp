@@ -28,6 +28,7 @@ Switch::Switch(const Params& p) : threshold_(p.scalar("threshold")) {
     threshold_zc_ = declare_zero_crossing("threshold");
     first_ = declare_mode("passes_in1", 1);
   }
+  declare_partials();
 }
 
 bool Switch::passes_first(double u2) const {
@@ -60,6 +61,12 @@ void Switch::update_modes(const Context& c) const {
 
 std::string Switch::check_widths(std::span<const int> widths) const {
   return equal_widths(inputs(), widths, {in1_.index, in3_.index});
+}
+
+void Switch::partials(const Context& c, const Partials& p) const {
+  const bool first = criterion_ == Criterion::NonZero ? passes_first(c.in(in2_)) : c.mode(first_) != 0;
+  const InputPort passing = first ? in1_ : in3_;
+  for (int i = 0, n = static_cast<int>(c.out_vec(y_).size()); i < n; ++i) p.dy_du(y_, passing, i, i) = 1.0;
 }
 
 }  // namespace blocksim::blocks

@@ -7,6 +7,8 @@
 // threshold criteria it declares the surface "threshold" = in2 - threshold and a mode
 // (1: in1 passes, 0: in3 passes) that switches where in2 crosses the threshold. The
 // criterion u2~=0 has no surface: it changes only at the instant in2 is exactly 0.
+// Partials: dy[i]/din1[i] = 1 while in1 passes, dy[i]/din3[i] = 1 while in3 does;
+// none on in2, which only selects.
 #pragma once
 
 #include <span>
@@ -21,6 +23,7 @@ class Switch : public Block {
   static void declare_params(ParamSchema& s);
   explicit Switch(const Params& p);
   void outputs(const Context& c) const override;
+  void partials(const Context& c, const Partials& p) const override;
   std::string check_widths(std::span<const int> widths) const override;
   void zero_crossings(const Context& c) const override;
   void update_modes(const Context& c) const override;

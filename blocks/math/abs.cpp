@@ -11,6 +11,7 @@ Abs::Abs(const Params&) {
   y_ = declare_output("y", Width::of(u_), Depends::on({u_}));
   zero_ = declare_zero_crossing("zero", Width::of(u_));
   sign_ = declare_mode("sign", 1, Width::of(u_));
+  declare_partials();
 }
 
 void Abs::outputs(const Context& c) const {
@@ -31,6 +32,10 @@ void Abs::update_modes(const Context& c) const {
     const int crossed = c.crossed(zero_, e);
     c.set_mode(sign_, crossed != 0 ? crossed : u[i] > 0 ? 1 : u[i] < 0 ? -1 : c.mode(sign_, e), e);
   }
+}
+
+void Abs::partials(const Context& c, const Partials& p) const {
+  for (int i = 0, n = static_cast<int>(c.in_vec(u_).size()); i < n; ++i) p.dy_du(y_, u_, i, i) = c.mode(sign_, i);
 }
 
 }  // namespace blocksim::blocks

@@ -18,6 +18,7 @@ MinMax::MinMax(const Params& p) : max_(p.text("function") == "max") {
   for (int i = 1; i <= p.integer("inputs"); ++i)
     in_.push_back(declare_input("in" + std::to_string(i), Width::inherited()));
   y_ = declare_output("y", Width::of(in_[0]), Depends::all_inputs());
+  declare_partials();
 }
 
 void MinMax::outputs(const Context& c) const {
@@ -33,6 +34,19 @@ void MinMax::outputs(const Context& c) const {
 
 std::string MinMax::check_widths(std::span<const int> widths) const {
   return equal_widths(inputs(), widths);
+}
+
+void MinMax::partials(const Context& c, const Partials& p) const {
+  const size_t n = c.out_vec(y_).size();
+  for (size_t i = 0; i < n; ++i) {
+    // The same comparisons as outputs: a later input wins only when strictly beyond.
+    size_t best = 0;
+    for (size_t k = 1; k < in_.size(); ++k) {
+      const double u = c.in_vec(in_[k])[i], b = c.in_vec(in_[best])[i];
+      if (max_ ? b < u : u < b) best = k;
+    }
+    p.dy_du(y_, in_[best], static_cast<int>(i), static_cast<int>(i)) = 1.0;
+  }
 }
 
 }  // namespace blocksim::blocks

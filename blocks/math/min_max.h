@@ -2,6 +2,8 @@
 //   y = min(in1, ..., inN)  or  y = max(in1, ..., inN)
 // Ports: in in1..inN (any width, all the same), out y (width of in1).
 // Parameters: function [-] ("min" or "max"), inputs [-] (N >= 2).
+// Partials: dy[i]/dink[i] = 1 for the input that gives y[i] (the first one on a tie,
+// as outputs picks it), 0 for the others.
 #pragma once
 
 #include <span>
@@ -17,6 +19,7 @@ class MinMax : public Block {
   static void declare_params(ParamSchema& s);
   explicit MinMax(const Params& p);
   void outputs(const Context& c) const override;
+  void partials(const Context& c, const Partials& p) const override;
   std::string check_widths(std::span<const int> widths) const override;
 
  private:

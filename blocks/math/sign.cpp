@@ -11,6 +11,7 @@ Sign::Sign(const Params&) {
   y_ = declare_output("y", Width::of(u_), Depends::on({u_}));
   zero_ = declare_zero_crossing("zero", Width::of(u_));
   sign_ = declare_mode("sign", 0, Width::of(u_));
+  declare_partials();
 }
 
 void Sign::outputs(const Context& c) const {
@@ -32,6 +33,8 @@ void Sign::update_modes(const Context& c) const {
     c.set_mode(sign_, crossed != 0 ? crossed : (u[i] > 0) - (u[i] < 0), e);
   }
 }
+
+void Sign::partials(const Context&, const Partials&) const {}  // all zero: see the header
 
 }  // namespace blocksim::blocks
 

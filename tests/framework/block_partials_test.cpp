@@ -78,6 +78,32 @@ std::vector<Case> cases() {
          h.set_input("u", uniform(r, -2, 2));
          h.states() = uniform_vec(r, 2, -2, 2);
        }},
+      {"Abs", "Abs", {}, [](BlockHarness& h, Rng& r) { h.set_input("u", {nonzero(r, 0.1, 3), nonzero(r, 0.1, 3)}); }},
+      {"Sign", "Sign", {}, [](BlockHarness& h, Rng& r) { h.set_input("u", {nonzero(r, 0.1, 3), nonzero(r, 0.1, 3)}); }},
+      {"DeadZone", "DeadZone", {{"start", "-0.5"}, {"end", "1"}},
+       [](BlockHarness& h, Rng& r) { h.set_input("u", uniform_vec(r, 3, -3, 3)); }},
+      {"MinMax (min)", "MinMax", {{"function", "min"}, {"inputs", "3"}},
+       [](BlockHarness& h, Rng& r) {
+         for (const char* in : {"in1", "in2", "in3"}) h.set_input(in, uniform_vec(r, 2, -3, 3));
+       }},
+      {"MinMax (max)", "MinMax", {{"function", "max"}, {"inputs", "2"}},
+       [](BlockHarness& h, Rng& r) {
+         for (const char* in : {"in1", "in2"}) h.set_input(in, uniform_vec(r, 2, -3, 3));
+       }},
+      // Each side of the threshold, and the u2~=0 criterion (no mode; in2 = 0, where
+      // in3 passes, is a jump no difference quotient can straddle).
+      {"Switch", "Switch", {{"threshold", "0.5"}},
+       [](BlockHarness& h, Rng& r) {
+         h.set_input("in1", uniform_vec(r, 2, -3, 3));
+         h.set_input("in2", uniform(r, 0, 1) < 0.5 ? uniform(r, -1, 0.4) : uniform(r, 0.6, 2));
+         h.set_input("in3", uniform_vec(r, 2, -3, 3));
+       }},
+      {"Switch (u2~=0)", "Switch", {{"criterion", "u2~=0"}},
+       [](BlockHarness& h, Rng& r) {
+         h.set_input("in1", uniform_vec(r, 1, -3, 3));
+         h.set_input("in2", nonzero(r, 0.1, 2));
+         h.set_input("in3", uniform_vec(r, 1, -3, 3));
+       }},
       {"Mux", "Mux", {{"inputs", "2"}},
        [](BlockHarness& h, Rng& r) {
          h.set_input("in1", uniform_vec(r, 2, -2, 2));

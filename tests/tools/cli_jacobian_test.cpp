@@ -89,6 +89,17 @@ TEST_F(CliJacobian, AutoFallsBackWhereABlockHasNoPartials) {
   EXPECT_THAT(out, HasSubstr("jacobian 'analytic' is not available: block 'decay' (Fcn) provides no partial derivatives"));
 }
 
+TEST_F(CliJacobian, CheckSaysWhetherTheAnalyticJacobianIsAvailable) {
+  auto [code, out] = run({"check", kCascade});
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_THAT(out, HasSubstr("analytic Jacobian: available\n"));
+  const fs::path diagram = dir_ / "fcn_loop.xml";
+  std::ofstream(diagram) << kFcnLoop;
+  auto [code2, out2] = run({"check", diagram.string()});
+  EXPECT_EQ(code2, 0) << out2;
+  EXPECT_THAT(out2, HasSubstr("analytic Jacobian: none, block 'decay' (Fcn) provides no partial derivatives\n"));
+}
+
 TEST_F(CliJacobian, AnUnknownChoiceExits2) {
   auto [code, out] = run({"run", kCascade, "--jacobian", "symbolic", "--out", (dir_ / "x.csv").string()});
   EXPECT_EQ(code, 2);

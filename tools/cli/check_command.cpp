@@ -2,6 +2,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "framework/analytic_jacobian.h"
 #include "framework/compiled_model.h"
 #include "framework/error.h"
 #include "framework/model_dae.h"
@@ -55,6 +56,9 @@ int check(const CheckArgs& a) {
     std::cout << " (" << l.unknowns << (l.unknowns == 1 ? " unknown" : " unknowns") << ")\n    solver: " << method
               << "\n";
   }
+  // What --jacobian auto will take, and why not analytic.
+  const std::string why = AnalyticJacobian::unavailable_reason(*model);
+  std::cout << "analytic Jacobian: " << (why.empty() ? "available" : "none, " + why) << "\n";
   // Events and discrete time: the surfaces the solver locates, and the sample rates.
   const int nz = model->num_zero_crossings();
   std::cout << "zero crossings: " << nz << (nz == 1 ? " surface" : " surfaces") << "\n";
