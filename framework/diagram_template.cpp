@@ -126,15 +126,18 @@ void DiagramTemplate::find_dependencies() {
         if (r.scopes[s].entries[k].name == name) return d->first[s] + static_cast<int>(k);
     return -1;
   };
-  // The entries a text refers to; false when it cannot tell.
+  // The entries the `names` of a text refer to; false when it cannot tell.
+  auto refers_by = [&](int s, const std::vector<std::string>& names, std::vector<int>& out) {
+    for (const auto& name : names) {
+      int e = resolve(s, name);
+      if (e >= 0) out.push_back(e);
+      else if (!builtin_constant(name)) return false;  // pi, e, inf: no entry to depend on
+    }
+    return true;
+  };
   auto refers = [&](int s, const std::string& text, std::vector<int>& out) {
     try {
-      for (const auto& name : expression_names(text)) {
-        int e = resolve(s, name);
-        if (e < 0) return false;
-        out.push_back(e);
-      }
-      return true;
+      return refers_by(s, expression_names(text), out);
     } catch (const ParamError&) {
       return false;
     }

@@ -22,12 +22,20 @@ double* create_variable(const char* name, void* user) {
   return &(*static_cast<Storage*>(user))[name];
 }
 
+// muparser's own constants (`_pi`, `_e`) are removed and ours are not defined: a
+// constant would win over a variable of the same name, so a diagram parameter named
+// `e` would silently read Euler's number. Every name becomes a variable instead, and
+// the caller resolves it: the parameters in scope first, then builtin_constant().
 void prepare(mu::Parser& p, Storage& storage, const std::string& text) {
-  p.DefineConst("pi", M_PI);
-  p.DefineConst("e", M_E);
-  p.DefineConst("inf", std::numeric_limits<double>::infinity());
+  p.ClearConst();
   p.SetVarFactory(create_variable, &storage);
   p.SetExpr(text);
+}
+
+// A parameter in scope shadows a built-in constant of the same name.
+std::optional<double> resolve(const std::string& name, const NameLookup& lookup) {
+  if (std::optional<double> v = lookup ? lookup(name) : std::nullopt) return v;
+  return builtin_constant(name);
 }
 
 std::string describe(const mu::Parser::exception_type& e) {
@@ -39,7 +47,7 @@ std::string describe(const mu::Parser::exception_type& e) {
 // Most parameter texts are a number ("0.35"), a name ("Kp") or a negated one
 // ("-umax"); creating a muparser parser costs tens of microseconds, which dominated
 // loading a large diagram. Those forms are evaluated here, with muparser's meaning
-// (its constants pi, e, inf included); anything else, and any name the lookup does
+// (names resolved as resolve() does); anything else, and any name the lookup does
 // not know (for muparser's error message), goes to muparser. Returns false when it
 // did not handle the text.
 bool evaluate_simple(std::string_view text, const NameLookup& lookup, double& value, bool negated = false) {
@@ -76,19 +84,25 @@ bool evaluate_simple(std::string_view text, const NameLookup& lookup, double& va
   if (!letter(t[0])) return false;
   for (char c : t)
     if (!letter(c) && !digit(c) && c != '_') return false;
-  const std::string name(t);
-  if (name == "pi") value = M_PI;
-  else if (name == "e") value = M_E;
-  else if (name == "inf") value = std::numeric_limits<double>::infinity();
-  else {
-    std::optional<double> v = lookup ? lookup(name) : std::nullopt;
-    if (!v) return false;
-    value = *v;
-  }
+  std::optional<double> v = resolve(std::string(t), lookup);
+  if (!v) return false;
+  value = *v;
   return true;
 }
 
 }  // namespace
+
+const std::vector<std::pair<std::string, double>>& builtin_constants() {
+  static const std::vector<std::pair<std::string, double>> constants{
+      {"pi", M_PI}, {"e", M_E}, {"inf", std::numeric_limits<double>::infinity()}, {"_pi", M_PI}, {"_e", M_E}};
+  return constants;
+}
+
+std::optional<double> builtin_constant(const std::string& name) {
+  for (const auto& [n, v] : builtin_constants())
+    if (n == name) return v;
+  return std::nullopt;
+}
 
 std::vector<std::string> expression_names(const std::string& text) {
   Storage storage;
@@ -110,7 +124,7 @@ std::vector<double> evaluate_expressions(const std::string& text, const NameLook
   try {
     prepare(p, storage, text);
     for (const auto& [name, ptr] : p.GetUsedVar()) {
-      std::optional<double> v = lookup ? lookup(name) : std::nullopt;
+      std::optional<double> v = resolve(name, lookup);
       if (!v) throw ParamError("", "unknown name '" + name + "' in '" + text + "'");
       *ptr = *v;
     }

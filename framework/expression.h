@@ -1,10 +1,14 @@
 // Arithmetic expressions (muparser) over named values: diagram parameters,
-// block parameters, Fcn inputs. Adds `pi`, `e` and `inf` to muparser's `_pi`, `_e`.
+// block parameters, Fcn inputs. Knows the constants `pi`, `e`, `inf` (and muparser's
+// spellings `_pi`, `_e`), but a parameter of the same name shadows them: names are
+// resolved through the lookup first. muparser's functions (sin, min, ...) need a
+// parenthesis, so a parameter may also be named like one.
 #pragma once
 
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace blocksim {
@@ -12,7 +16,13 @@ namespace blocksim {
 // Resolves a name to its value, or nullopt when the name is unknown.
 using NameLookup = std::function<std::optional<double>(const std::string& name)>;
 
-// Names an expression refers to, in first-use order. Throws ParamError("", why) on a
+// The built-in constants: pi, e, inf, _pi, _e.
+const std::vector<std::pair<std::string, double>>& builtin_constants();
+// The value of a built-in constant, or nullopt.
+std::optional<double> builtin_constant(const std::string& name);
+
+// Names an expression refers to (the constants' names too: they may be shadowed),
+// sorted. Throws ParamError("", why) on a
 // syntax error.
 std::vector<std::string> expression_names(const std::string& text);
 

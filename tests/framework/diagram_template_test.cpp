@@ -120,6 +120,26 @@ TEST(DiagramTemplate, ParallelRunsGiveTheSerialResults) {
   for (size_t i = 0; i < 8; ++i) EXPECT_TRUE(serial[i].result.values == parallel[i].result.values) << i;
 }
 
+// A block text naming a parameter `e` depends on it: an override of e reaches the
+// block (it is not taken for Euler's number and left out of the dependencies).
+TEST(DiagramTemplate, AParameterNamedLikeAConstantIsADependency) {
+  std::string file = testing::write_file("shadow.xml", R"xml(<?xml version="1.0"?>
+<diagram name="shadow" version="1">
+  <parameters><param name="e" value="0.5"/></parameters>
+  <block type="Constant" name="c" value="2*e + pi"/>
+  <log signal="c" as="y"/>
+  <simulation t_end="1" output_interval="0.5"/>
+</diagram>
+)xml");
+  auto t = DiagramTemplate::load(file);
+  EXPECT_EQ(t->parameter_value("e"), 0.5);
+  RunOutcome base = t->run({});
+  EXPECT_DOUBLE_EQ(base.result.column("y").back(), 1.0 + M_PI);
+  RunOutcome changed = t->run({{"e", "2"}});
+  EXPECT_DOUBLE_EQ(changed.result.column("y").back(), 4.0 + M_PI);
+  expect_same(changed, reference(file, {{"e", "2"}}));
+}
+
 TEST(DiagramTemplate, AParameterThatChangesAPortIsLoadedAfresh) {
   std::string file = testing::write_file("width.xml", R"xml(<?xml version="1.0"?>
 <diagram name="width" version="1">

@@ -42,6 +42,33 @@ TEST(Expression, OtherFormsStillEvaluate) {
   EXPECT_DOUBLE_EQ(evaluate_expression("1e-3", names), 1e-3);
 }
 
+// A parameter named like a constant means the parameter, in the fast path and in
+// muparser alike; without one, the constant. Function names need a parenthesis, so
+// `sin` may be a parameter too.
+TEST(Expression, ParametersShadowTheBuiltInConstants) {
+  auto shadowing = [](const std::string& n) -> std::optional<double> {
+    if (n == "e") return 0.8;
+    if (n == "pi") return 3.0;
+    if (n == "inf") return 1e6;
+    if (n == "_e") return 2.0;
+    if (n == "sin") return 5.0;
+    return std::nullopt;
+  };
+  for (const char* text : {"e", "-e", " e ", "(e)"}) EXPECT_EQ(std::abs(evaluate_expression(text, shadowing)), 0.8) << text;
+  EXPECT_EQ(evaluate_expression("2*e", shadowing), 1.6);
+  EXPECT_EQ(evaluate_expression("pi", shadowing), 3.0);
+  EXPECT_EQ(evaluate_expression("pi*2", shadowing), 6.0);
+  EXPECT_EQ(evaluate_expression("inf/2", shadowing), 5e5);
+  EXPECT_EQ(evaluate_expression("_e + 1", shadowing), 3.0);
+  EXPECT_EQ(evaluate_expressions("e, pi", shadowing), (std::vector<double>{0.8, 3.0}));
+  EXPECT_DOUBLE_EQ(evaluate_expression("sin*sin(0.5)", shadowing), 5.0 * std::sin(0.5));
+  EXPECT_DOUBLE_EQ(evaluate_expression("e*2", names), 2 * M_E);
+  EXPECT_DOUBLE_EQ(evaluate_expression("_pi", names), M_PI);
+  EXPECT_EQ(evaluate_expression("inf*2", names), std::numeric_limits<double>::infinity());
+  // The names list keeps them: a dependency on a parameter `e` must be seen.
+  EXPECT_EQ(expression_names("2*e + pi*x"), (std::vector<std::string>{"e", "pi", "x"}));
+}
+
 TEST(Expression, ErrorsAreMuparsers) {
   try {
     evaluate_expression("foo", names);

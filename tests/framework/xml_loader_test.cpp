@@ -424,6 +424,43 @@ TEST(XmlParameters, ConstantsAndVectors) {
   EXPECT_DOUBLE_EQ(r.column("b[2]")[0], 4.0);
 }
 
+// A diagram parameter named like a built-in constant is that parameter wherever it
+// is used: in other parameters, in block parameters, in subsystem instances.
+TEST(XmlParameters, ParametersShadowPiAndE) {
+  LoadedDiagram loaded = load_diagram_text(R"(<diagram>
+  <parameters>
+    <param name="e" value="0.8" unit="-"/>
+    <param name="pi" value="3"/>
+    <param name="twice_e" value="2*e"/>
+  </parameters>
+  <define name="Scale">
+    <parameters><param name="k" value="e"/></parameters>
+    <inport name="u"/>
+    <block type="Gain" name="g" K="k*pi"/>
+    <connect from="u" to="g"/>
+    <outport name="y" from="g"/>
+  </define>
+  <block type="Constant" name="c" value="e"/>
+  <block type="Constant" name="d" value="e, pi, -e"/>
+  <subsystem type="Scale" name="s"/>
+  <connect from="c" to="s"/>
+  <log signal="s" as="y"/>
+  <log signal="d" as="d"/>
+</diagram>)", "t.xml");
+  ASSERT_EQ(loaded.parameters.size(), 3u);
+  EXPECT_EQ(loaded.parameters[0].value, 0.8);
+  EXPECT_EQ(loaded.parameters[1].value, 3.0);
+  EXPECT_EQ(loaded.parameters[2].value, 1.6);
+  auto model = compile(std::move(loaded.diagram));
+  SimulationOptions o;
+  o.t_end = 0.002;
+  SimulationResult r = simulate(*model, o);
+  EXPECT_DOUBLE_EQ(r.column("y")[0], 0.8 * 0.8 * 3.0);
+  EXPECT_EQ(r.column("d[1]")[0], 0.8);
+  EXPECT_EQ(r.column("d[2]")[0], 3.0);
+  EXPECT_EQ(r.column("d[3]")[0], -0.8);
+}
+
 TEST(XmlParameters, ParametersMayBeUsedBeforeTheyAreDefined) {
   LoadedDiagram loaded = load_diagram_text(R"(<diagram>
   <parameters>
