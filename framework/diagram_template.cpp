@@ -158,9 +158,15 @@ void DiagramTemplate::find_dependencies() {
     std::vector<Dependencies::Text> texts;
     for (const auto& [name, text] : rb.given) {
       const ParamSpec* spec = t.schema.find(name);
-      if (spec && (spec->kind == ParamKind::Scalar || spec->kind == ParamKind::Integer || spec->kind == ParamKind::Vector)) {
+      // Numeric expressions and expression Texts (Fcn's expr) read the scope.
+      if (spec && (spec->kind == ParamKind::Scalar || spec->kind == ParamKind::Integer ||
+                   spec->kind == ParamKind::Vector || spec->own_names)) {
         Dependencies::Text x{name, {}, false};
-        x.always = !refers(rb.scope, text, x.refers);
+        try {
+          x.always = !refers_by(rb.scope, scope_names(*spec, text), x.refers);
+        } catch (const ParamError&) {
+          x.always = true;
+        }
         texts.push_back(std::move(x));
       }
     }

@@ -58,6 +58,11 @@ ParamSchema& ParamSchema::allow_infinite() {
   return *this;
 }
 
+ParamSchema& ParamSchema::expression_of(OwnNames own) {
+  if (!specs_.empty() && specs_.back().kind == ParamKind::Text) specs_.back().own_names = std::move(own);
+  return *this;
+}
+
 const ParamSpec* ParamSchema::find(const std::string& name) const {
   for (const auto& s : specs_)
     if (s.name == name) return &s;
@@ -83,6 +88,9 @@ const std::vector<double>& Params::vector(const std::string& name) const {
 bool Params::flag(const std::string& name) const { return get(name, ParamKind::Bool).flag; }
 const std::string& Params::text(const std::string& name) const {
   return get(name, ParamKind::Text).text;
+}
+const std::map<std::string, double>& Params::scope_values(const std::string& name) const {
+  return get(name, ParamKind::Text).scope_values;
 }
 
 namespace checks {

@@ -26,7 +26,13 @@ struct ParamValue {
   std::vector<double> vector;
   std::string text;
   bool flag = false;
+  // An expression Text (ParamSchema::expression_of): the values of the parameters in
+  // scope that it names, resolved when it was bound.
+  std::map<std::string, double> scope_values;
 };
+
+// True for the names an expression Text's block defines itself (Fcn's inputs).
+using OwnNames = std::function<bool(const std::string& name)>;
 
 // Returns the empty string when the value is acceptable, else why not.
 using ParamCheck = std::function<std::string(const ParamValue&)>;
@@ -39,6 +45,7 @@ struct ParamSpec {
   ParamCheck check;                   // may be empty
   std::string doc;
   bool allow_infinite = false;        // +-inf accepted (an absent limit); NaN never
+  OwnNames own_names;                 // set: a Text that is an expression over its scope
 };
 
 // What a block type declares in its static `declare_params(ParamSchema&)`.
@@ -56,6 +63,11 @@ class ParamSchema {
 
   // Applies to the parameter declared last: `s.scalar("upper", ...).allow_infinite();`
   ParamSchema& allow_infinite();
+  // Applies to the Text parameter declared last: it is an expression the block
+  // compiles itself, over its own names (those `own` accepts) and the parameters in
+  // the enclosing scopes, which are resolved when the block is bound (an unknown name
+  // is an error then) and handed over in ParamValue::scope_values.
+  ParamSchema& expression_of(OwnNames own);
 
   const std::vector<ParamSpec>& specs() const { return specs_; }
   const ParamSpec* find(const std::string& name) const;
@@ -76,6 +88,8 @@ class Params {
   const std::vector<double>& vector(const std::string& name) const;
   bool flag(const std::string& name) const;
   const std::string& text(const std::string& name) const;
+  // The scope's values an expression Text names (ParamSchema::expression_of).
+  const std::map<std::string, double>& scope_values(const std::string& name) const;
 
   const std::map<std::string, ParamValue>& values() const { return values_; }
 

@@ -30,7 +30,40 @@ void require_finite(const ParamSpec& spec, double v, const std::string& text) {
   }
 }
 
+// An expression Text's names other than its block's own, with their values in scope.
+// Syntax errors and unknown names are left to the block, which compiles the text and
+// can say what it accepts (its own names among them).
+std::map<std::string, double> bind_scope_values(const ParamSpec& spec, const std::string& text,
+                                                const NameLookup& lookup) {
+  std::map<std::string, double> values;
+  try {
+    for (const auto& name : scope_names(spec, text))
+      if (std::optional<double> v = lookup ? lookup(name) : std::nullopt) values[name] = *v;
+  } catch (const ParamError&) {
+  }
+  return values;
+}
+
 }  // namespace
+
+std::vector<std::string> scope_names(const ParamSpec& spec, const std::string& text) {
+  switch (spec.kind) {
+    case ParamKind::Scalar:
+    case ParamKind::Integer:
+    case ParamKind::Vector:
+      return expression_names(text);
+    case ParamKind::Text: {
+      if (!spec.own_names) return {};
+      std::vector<std::string> names;
+      for (auto& n : expression_names(text))
+        if (!spec.own_names(n)) names.push_back(std::move(n));
+      return names;
+    }
+    case ParamKind::Bool:
+      break;
+  }
+  return {};
+}
 
 ParamValue parse_param_value(const ParamSpec& spec, const std::string& text,
                              const NameLookup& lookup) {
@@ -81,6 +114,7 @@ ParamValue parse_param_value(const ParamSpec& spec, const std::string& text,
       }
       case ParamKind::Text:
         v.text = text;
+        if (spec.own_names) v.scope_values = bind_scope_values(spec, text, lookup);
         break;
     }
   } catch (const ParamError& e) {

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "framework/expression.h"
 #include "framework/param.h"
@@ -14,6 +15,11 @@ namespace blocksim {
 // rejected parameter. Numeric texts are expressions resolved through `lookup`.
 Params bind_params(const ParamSchema& schema, const std::map<std::string, std::string>& given,
                    const NameLookup& lookup);
+
+// The names TEXT, as the value of SPEC, takes from the parameters in scope: every
+// name of a numeric expression, the names of an expression Text that are not its
+// block's own, none for other kinds. Throws ParamError on a syntax error.
+std::vector<std::string> scope_names(const ParamSpec& spec, const std::string& text);
 
 // Parses one value of the given kind (used for defaults and overrides too).
 ParamValue parse_param_value(const ParamSpec& spec, const std::string& text,

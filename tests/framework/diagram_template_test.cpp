@@ -140,6 +140,33 @@ TEST(DiagramTemplate, AParameterNamedLikeAConstantIsADependency) {
   expect_same(changed, reference(file, {{"e", "2"}}));
 }
 
+// An Fcn expression naming parameters is evaluated again when an override reaches
+// one of them, directly or through another parameter.
+TEST(DiagramTemplate, AnOverrideReachesFcnExpressions) {
+  std::string file = testing::write_file("fcn.xml", R"xml(<?xml version="1.0"?>
+<diagram name="fcn" version="1">
+  <parameters>
+    <param name="K" value="2"/>
+    <param name="x0" value="K/4"/>
+    <param name="unused" value="1"/>
+  </parameters>
+  <block type="Constant" name="c" value="3"/>
+  <block type="Fcn" name="f" expr="K*u^2 + x0"/>
+  <connect from="c" to="f"/>
+  <log signal="f" as="y"/>
+  <simulation t_end="1" output_interval="0.5"/>
+</diagram>
+)xml");
+  auto t = DiagramTemplate::load(file);
+  EXPECT_DOUBLE_EQ(t->run({}).result.column("y").back(), 18.5);
+  for (const Overrides& o : {Overrides{{"K", "4"}}, Overrides{{"x0", "-1"}}, Overrides{{"unused", "5"}}}) {
+    RunOutcome a = t->run(o);
+    expect_same(a, reference(file, o));
+  }
+  EXPECT_DOUBLE_EQ(t->run({{"K", "4"}}).result.column("y").back(), 37.0);
+  EXPECT_DOUBLE_EQ(t->run({{"x0", "-1"}}).result.column("y").back(), 17.0);
+}
+
 TEST(DiagramTemplate, AParameterThatChangesAPortIsLoadedAfresh) {
   std::string file = testing::write_file("width.xml", R"xml(<?xml version="1.0"?>
 <diagram name="width" version="1">

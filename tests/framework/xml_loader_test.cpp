@@ -461,6 +461,46 @@ TEST(XmlParameters, ParametersShadowPiAndE) {
   EXPECT_EQ(r.column("d[3]")[0], -0.8);
 }
 
+// Fcn's expression reads the parameters of its scope: the subsystem's, then the
+// diagram's; an unknown name names the file, line, block and parameter.
+TEST(XmlParameters, FcnExpressionsReadTheParametersInScope) {
+  const char* xml = R"(<diagram name="d">
+  <parameters>
+    <param name="K" value="2"/>
+    <param name="x0" value="0.5"/>
+  </parameters>
+  <define name="Shift">
+    <parameters><param name="offset" value="10*x0"/></parameters>
+    <inport name="u"/>
+    <block type="Fcn" name="f" expr="u + offset + K"/>
+    <connect from="u" to="f"/>
+    <outport name="y" from="f"/>
+  </define>
+  <block type="Constant" name="c" value="3"/>
+  <block type="Fcn" name="f" expr="K*u^2 + x0"/>
+  <subsystem type="Shift" name="s" offset="K*100"/>
+  <connect from="c" to="f, s"/>
+  <log signal="f" as="y"/>
+  <log signal="s" as="z"/>
+</diagram>)";
+  LoadedDiagram loaded = load_diagram_text(xml, "t.xml");
+  auto model = compile(std::move(loaded.diagram));
+  SimulationOptions o;
+  o.t_end = 0.002;
+  SimulationResult r = simulate(*model, o);
+  EXPECT_DOUBLE_EQ(r.column("y")[0], 2 * 9 + 0.5);
+  EXPECT_DOUBLE_EQ(r.column("z")[0], 3 + 200 + 2);
+  LoadOptions set;
+  set.overrides = {{"K", "1"}, {"s/offset", "x0"}};
+  EXPECT_DOUBLE_EQ(final_value(load_diagram_text(xml, "t.xml", set), "z"), 3 + 0.5 + 1);
+  expect_error(R"(<diagram name="d">
+  <parameters><param name="K" value="2"/></parameters>
+  <block type="Constant" name="c" value="3"/>
+  <block type="Fcn" name="f" expr="K*u + Kx"/>
+  <connect from="c" to="f"/>
+</diagram>)", 4, "block 'f' (Fcn): parameter 'expr': cannot compile 'K*u + Kx': unknown name 'Kx'");
+}
+
 TEST(XmlParameters, ParametersMayBeUsedBeforeTheyAreDefined) {
   LoadedDiagram loaded = load_diagram_text(R"(<diagram>
   <parameters>
