@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "framework/expression.h"
+#include "framework/override_check.h"
 #include "framework/param_binding.h"
 #include "framework/parameter_scope.h"
 #include "framework/registry.h"
@@ -205,17 +206,11 @@ bool defines(const DiagramRecipe::Scope& s, const std::string& name) {
 std::unique_ptr<DiagramTemplate::Scopes> DiagramTemplate::evaluate_scopes(const Overrides& overrides,
                                                                         std::vector<int>* overridden) const {
   const DiagramRecipe& r = *recipe_;
+  check_overrides(r, file_, overrides);
   std::vector<std::map<std::string, std::string>> by_scope(r.scopes.size());
   for (const auto& [full, value] : overrides) {
     auto [path, name] = split_name(full);
     const DiagramRecipe::Scope* s = find_scope(r, path);
-    if (!s) throw InputError({file_, 0}, "--set " + full + ": no subsystem instance '" + path + "'");
-    if (!defines(*s, name)) {
-      std::string list;
-      for (const auto& e : s->entries) list += (list.empty() ? "" : ", ") + e.name;
-      throw InputError({file_, 0}, "--set " + full + ": " + s->label + " has no parameter '" + name +
-                                       "' (parameters: " + (list.empty() ? "none" : list) + ")");
-    }
     by_scope[static_cast<size_t>(s - r.scopes.data())][name] = value;
   }
   auto out = std::make_unique<Scopes>();
@@ -340,7 +335,7 @@ bool DiagramTemplate::has_parameter(const std::string& name) const {
 }
 
 double DiagramTemplate::parameter_value(const std::string& name, const Overrides& overrides) const {
-  if (!has_parameter(name)) throw InputError({file_, 0}, "no parameter '" + name + "'");
+  if (std::string why = unknown_parameter(*recipe_, name); !why.empty()) throw InputError({file_, 0}, why);
   auto [path, param] = split_name(name);
   std::unique_ptr<Scopes> scopes = evaluate_scopes(overrides);
   const DiagramRecipe::Scope* s = find_scope(*recipe_, path);

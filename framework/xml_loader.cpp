@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "framework/diagram_template.h"
+#include "framework/override_check.h"
 #include "framework/param_binding.h"
 #include "framework/parameter_scope.h"
 #include "framework/registry.h"
@@ -75,7 +76,7 @@ struct Level {
 
 class Loader {
  public:
-  explicit Loader(const LoadOptions& options) {
+  explicit Loader(const LoadOptions& options) : override_list_(options.overrides) {
     for (const auto& [name, value] : options.overrides) {
       auto slash = name.rfind('/');
       std::string path = slash == std::string::npos ? "" : name.substr(0, slash);
@@ -105,16 +106,13 @@ class Loader {
 
     auto& scope = new_scope("", "diagram '" + name + "'", nullptr);
     define_parameters(root, file, scope, nullptr, nullptr, "");
-    apply_overrides("", scope, file);
+    apply_overrides("", scope);
 
     Level top{"", "diagram '" + name + "'", &scope, nullptr, {}, {}};
     instantiate(root, file, top);
+    // Only now are all scopes known, for the names an unknown one is near to.
+    check_overrides(recipe_, file, override_list_);
     resolve_pending();
-    for (const auto& [path, params] : overrides_) {
-      if (used_override_paths_.count(path)) continue;
-      throw InputError({file, 0}, "--set " + path + "/" + params.begin()->first +
-                                      ": no subsystem instance '" + path + "'");
-    }
 
     for (const auto& [entry, value] : scope.evaluated())
       out.parameters.push_back({entry.name, entry.text, entry.unit, value});
@@ -244,17 +242,11 @@ class Loader {
     }
   }
 
-  void apply_overrides(const std::string& path, ParameterScope& scope, const std::string& file) {
+  void apply_overrides(const std::string& path, ParameterScope& scope) {
     auto it = overrides_.find(path);
     if (it == overrides_.end()) return;
-    used_override_paths_.insert(path);
     for (const auto& [name, value] : it->second) {
-      if (!scope.defines(name)) {
-        std::string list;
-        for (const auto& [e, v] : scope.evaluated()) list += (list.empty() ? "" : ", ") + e.name;
-        throw InputError({file, 0}, "--set " + (path.empty() ? "" : path + "/") + name + ": " + scope.label() +
-                                        " has no parameter '" + name + "' (parameters: " + (list.empty() ? "none" : list) + ")");
-      }
+      if (!scope.defines(name)) continue;  // an error once every scope is known (load())
       scope.override_value(name, value);
       for (auto& entry : recipe_.scopes[scope_index_.at(&scope)].entries)
         if (entry.name == name) {
@@ -359,7 +351,7 @@ class Loader {
     std::string path = level.prefix() + name;
     auto& scope = new_scope(path, "subsystem '" + path + "' (" + type + ")", level.scope);
     define_parameters(def.element, def.file, scope, el, level.scope, file);
-    apply_overrides(path, scope, file);
+    apply_overrides(path, scope);
     instance_where_[path] = where;
     Level child{path, "subsystem '" + path + "' (" + type + ")", &scope, &def, {}, {}};
     instantiating_.push_back(type);
@@ -560,7 +552,7 @@ class Loader {
 
   Diagram* diagram_ = nullptr;
   std::map<std::string, std::map<std::string, std::string>> overrides_;
-  std::set<std::string> used_override_paths_;
+  std::vector<std::pair<std::string, std::string>> override_list_;  // as given, for check_overrides
   std::vector<std::unique_ptr<XMLDocument>> docs_;
   std::map<std::string, Definition> definitions_;
   std::vector<std::string> include_stack_;

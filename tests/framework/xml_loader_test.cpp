@@ -375,14 +375,30 @@ TEST(XmlSet, SubsystemOverrideByPath) {
 
 TEST(XmlSet, UnknownNameIsAnErrorListingTheParameters) {
   LoadOptions o;
-  o.overrides = {{"Kp", "1"}};
+  o.overrides = {{"Q", "1"}};
   EXPECT_EQ(error_of(kSetDiagram, o),
-            "t.xml: error: --set Kp: diagram 'd' has no parameter 'Kp' (parameters: K, K2)");
+            "t.xml: error: --set Q: diagram 'd' has no parameter 'Q' (parameters: K, K2; subsystem instances, "
+            "for PATH/NAME: s)");
   o.overrides = {{"s/kk", "1"}};
   EXPECT_EQ(error_of(kSetDiagram, o),
-            "t.xml: error: --set s/kk: subsystem 's' (Scale) has no parameter 'kk' (parameters: k)");
+            "t.xml: error: --set s/kk: subsystem 's' (Scale) has no parameter 'kk'; did you mean 's/k'? "
+            "(parameters: k)");
   o.overrides = {{"nosuch/k", "1"}};
-  EXPECT_EQ(error_of(kSetDiagram, o), "t.xml: error: --set nosuch/k: no subsystem instance 'nosuch'");
+  EXPECT_EQ(error_of(kSetDiagram, o),
+            "t.xml: error: --set nosuch/k: no subsystem instance 'nosuch'; did you mean 's/k'? (instances: s)");
+}
+
+// The nearest names come from every scope, closest first: a wrong case, a typo, a
+// subsystem's parameter set without its path (tests/tools/cli_test.cpp).
+TEST(XmlSet, UnknownNameSuggestsTheNearestParametersAnywhere) {
+  LoadOptions o;
+  o.overrides = {{"k", "1"}};
+  EXPECT_EQ(error_of(kSetDiagram, o),
+            "t.xml: error: --set k: diagram 'd' has no parameter 'k'; did you mean 'K'? "
+            "(parameters: K, K2; subsystem instances, for PATH/NAME: s)");
+  o.overrides = {{"K", "2"}, {"s/K2", "1"}};
+  EXPECT_THAT(error_of(kSetDiagram, o), HasSubstr("--set s/K2: subsystem 's' (Scale) has no parameter 'K2'; "
+                                                  "did you mean 's/k'?"));
 }
 
 TEST(XmlSet, BadOverrideValueSaysItCameFromSet) {

@@ -254,9 +254,24 @@ TEST_F(Cli, PiLoopExampleIsTheFirstOrderLoopItSaysItIs) {
 TEST_F(Cli, UnknownSetNameExits2AndWritesNothing) {
   Result r = run({"run", kLag, "--set", "Kp=1", "--out", path("x.csv").string(), "--json", path("x.json").string()});
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, kLag + ": error: --set Kp: diagram 'first_order_lag' has no parameter 'Kp' (parameters: K, tau)\n");
+  EXPECT_EQ(r.err, kLag + ": error: --set Kp: diagram 'first_order_lag' has no parameter 'Kp'; did you mean 'K'? "
+                          "(parameters: K, tau)\n");
   EXPECT_FALSE(fs::exists(path("x.csv")));
   EXPECT_TRUE(files().empty());
+}
+
+// A subsystem's parameter set without its path, or with a misspelt one: the message
+// says where it is and which instances there are.
+TEST_F(Cli, UnknownSetNameSuggestsTheSubsystemParameter) {
+  const std::string cascade = BLOCKSIM_SOURCE_DIR "/diagrams/closed_loop_cascade.xml";
+  for (const std::string& name : {"Cf", "plnt/Cf"}) {
+    Result r = run({"run", cascade, "--set", name + "=0.5", "--out", path("x.csv").string()});
+    EXPECT_EQ(r.code, 2) << name;
+    EXPECT_THAT(r.err, ::testing::StartsWith(cascade + ": error: --set " + name + ": ")) << name;
+    EXPECT_THAT(r.err, HasSubstr("; did you mean 'plant/Cf'? (")) << name;
+    EXPECT_THAT(r.err, HasSubstr(": ctrl, ctrl/position, plant)\n")) << name;
+    EXPECT_FALSE(fs::exists(path("x.csv")));
+  }
 }
 
 TEST_F(Cli, MalformedXmlExits2WithFileAndLine) {
