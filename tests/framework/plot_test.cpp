@@ -78,7 +78,7 @@ TEST_F(PlotTest, HonoursAnExplicitPanelLayoutAndXRange) {
   spec.csv = write_csv("run.csv");
   spec.png = dir_ / "zoom.png";
   spec.title = "zoom";
-  spec.panels.push_back({{{"x", "position"}, {"x_ref", "reference"}}, "x [m]", {{0.5, 1.5}}});
+  spec.panels.push_back({{{"x", "position", {}}, {"x_ref", "reference", {}}}, "x [m]", {{0.5, 1.5}}});
   plot_csv(spec);
   EXPECT_TRUE(is_png(spec.png));
 }

@@ -2,8 +2,6 @@
 // stderr and the files it writes.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -14,28 +12,18 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.h"
+
+namespace blocksim {
 namespace {
 
 namespace fs = std::filesystem;
+using cli_testing::slurp;
 using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
 
-const std::string kBinary = BLOCKSIM_BINARY_DIR "/bin/blocksim";
 const std::string kLag = BLOCKSIM_SOURCE_DIR "/diagrams/examples/first_order_lag.xml";
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct Csv {
   std::vector<std::string> header;
@@ -66,45 +54,13 @@ Csv read_csv(const fs::path& p) {
   return csv;
 }
 
-class Cli : public ::testing::Test {
+class Cli : public cli_testing::CliTest {
  protected:
-  void SetUp() override {
-    ASSERT_TRUE(fs::exists(kBinary)) << kBinary << " is missing: build the blocksim target";
-    std::string pattern = (fs::temp_directory_path() / "blocksim_cli_XXXXXX").string();
-    dir_ = ::mkdtemp(pattern.data());
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  struct Result {
-    int code = -1;
-    std::string out, err;
-  };
-
-  // Runs blocksim with these arguments; stderr goes through a file.
-  Result run(const std::vector<std::string>& args) const {
-    fs::path err = dir_ / "stderr.txt";
-    std::string cmd = quote(kBinary);
-    for (const auto& a : args) cmd += " " + quote(a);
-    cmd += " 2> " + quote(err.string());
-    Result r;
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    if (!pipe) return r;
-    char buffer[4096];
-    size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-    int status = ::pclose(pipe);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = read_file(err);
-    fs::remove(err);
-    return r;
-  }
-
   fs::path write(const std::string& name, const std::string& text) const {
     fs::path p = dir_ / name;
     std::ofstream(p) << text;
     return p;
   }
-  fs::path path(const std::string& name) const { return dir_ / name; }
   // Files in the temp dir, to see that nothing half-written is left behind.
   std::vector<std::string> files() const {
     std::vector<std::string> names;
@@ -112,8 +68,6 @@ class Cli : public ::testing::Test {
     std::sort(names.begin(), names.end());
     return names;
   }
-
-  fs::path dir_;
 };
 
 const char* kNanDiagram = R"xml(<diagram name="nan">
@@ -160,7 +114,7 @@ TEST_F(Cli, SimulationOptionsOverrideTheDiagram) {
   Csv csv = read_csv(path("o.csv"));
   ASSERT_EQ(csv.rows.size(), 11u);
   EXPECT_DOUBLE_EQ(csv.column("time").back(), 1.0);
-  nlohmann::json j = nlohmann::json::parse(read_file(path("o.json")));
+  nlohmann::json j = nlohmann::json::parse(slurp(path("o.json")));
   EXPECT_EQ(j["solver"]["name"], "rk4");
   EXPECT_EQ(j["solver"]["steps"], 1000);
 }
@@ -175,7 +129,7 @@ TEST_F(Cli, OutputTimesGiveExactlyThoseRows) {
 TEST_F(Cli, JsonSummaryHasParametersSolverStatsAndWallTimes) {
   Result r = run({"run", kLag, "--set", "K=4", "--out", path("lag.csv").string(), "--json", path("lag.json").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  nlohmann::json j = nlohmann::json::parse(read_file(path("lag.json")));
+  nlohmann::json j = nlohmann::json::parse(slurp(path("lag.json")));
   EXPECT_EQ(j["diagram"], "first_order_lag");
   EXPECT_EQ(j["status"], "ok");
   EXPECT_EQ(j["parameters"]["K"]["value"], 4.0);
@@ -208,7 +162,7 @@ TEST_F(Cli, StepMetricsInTheJsonMatchTheLagByHand) {
                   path("m.csv").string(), "--json", path("m.json").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("metrics (step, y vs u):"));
-  nlohmann::json m = nlohmann::json::parse(read_file(path("m.json")))["metrics"];
+  nlohmann::json m = nlohmann::json::parse(slurp(path("m.json")))["metrics"];
   EXPECT_EQ(m["kind"], "step");
   EXPECT_NEAR(m["rise_time_s"].get<double>(), 0.5 * std::log(9.0), 2e-3);  // 10 ms grid, linear interpolation
   EXPECT_NEAR(m["settling_time_s"].get<double>(), 0.5 + 0.5 * std::log(50.0), 2e-3);
@@ -245,7 +199,7 @@ TEST_F(Cli, PiLoopExampleIsTheFirstOrderLoopItSaysItIs) {
   std::vector<double> t = csv.column("time"), x = csv.column("x");
   for (size_t i = 0; i < t.size(); ++i)
     EXPECT_NEAR(x[i], t[i] < 0.5 ? 0.0 : 1 - std::exp(-4 * (t[i] - 0.5)), 2e-5) << t[i];
-  nlohmann::json m = nlohmann::json::parse(read_file(path("pi.json")))["metrics"];
+  nlohmann::json m = nlohmann::json::parse(slurp(path("pi.json")))["metrics"];
   EXPECT_NEAR(m["rise_time_s"].get<double>(), std::log(9.0) / 4, 2e-3);
   EXPECT_NEAR(m["settling_time_s"].get<double>(), 0.5 + std::log(50.0) / 4, 2e-3);
   EXPECT_NEAR(m["overshoot_percent"].get<double>(), 0.0, 1e-6);
@@ -264,7 +218,7 @@ TEST_F(Cli, UnknownSetNameExits2AndWritesNothing) {
 // says where it is and which instances there are.
 TEST_F(Cli, UnknownSetNameSuggestsTheSubsystemParameter) {
   const std::string cascade = BLOCKSIM_SOURCE_DIR "/diagrams/closed_loop_cascade.xml";
-  for (const std::string& name : {"Cf", "plnt/Cf"}) {
+  for (const std::string name : {"Cf", "plnt/Cf"}) {
     Result r = run({"run", cascade, "--set", name + "=0.5", "--out", path("x.csv").string()});
     EXPECT_EQ(r.code, 2) << name;
     EXPECT_THAT(r.err, ::testing::StartsWith(cascade + ": error: --set " + name + ": ")) << name;
@@ -317,7 +271,7 @@ TEST_F(Cli, SolverFailureExits3AndKeepsTheRowsUpToIt) {
   Csv csv = read_csv(path("nan.csv"));
   ASSERT_EQ(csv.rows.size(), 51u);
   EXPECT_DOUBLE_EQ(csv.column("time").back(), 0.05);
-  nlohmann::json j = nlohmann::json::parse(read_file(path("nan.json")));
+  nlohmann::json j = nlohmann::json::parse(slurp(path("nan.json")));
   EXPECT_EQ(j["status"], "failed");
   EXPECT_NEAR(j["failure"]["time"].get<double>(), 0.05, 1e-6);
   EXPECT_THAT(j["failure"]["message"].get<std::string>(), HasSubstr("root.y"));
@@ -400,7 +354,7 @@ TEST_F(Cli, RunSolvesALoopWithIda) {
   Csv csv = read_csv(path("loop.csv"));
   ASSERT_EQ(csv.rows.size(), 3u);
   for (double v : csv.column("s")) EXPECT_NEAR(v, 0.5, 1e-12);
-  nlohmann::json j = nlohmann::json::parse(read_file(path("loop.json")));
+  nlohmann::json j = nlohmann::json::parse(slurp(path("loop.json")));
   EXPECT_EQ(j["solver"]["name"], "ida");
 }
 
@@ -451,3 +405,4 @@ TEST_F(Cli, BlocksListsEveryTypeWithPortsAndParameters) {
 }
 
 }  // namespace
+}  // namespace blocksim

@@ -2,8 +2,6 @@
 // user runs them: a subprocess, its exit code, output and files.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -13,26 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.h"
+
+namespace blocksim {
 namespace {
 
 namespace fs = std::filesystem;
+using cli_testing::slurp;
 using ::testing::HasSubstr;
 
-const std::string kBinary = BLOCKSIM_BINARY_DIR "/bin/blocksim";
 const std::string kExamples = BLOCKSIM_SOURCE_DIR "/diagrams/examples/";
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -41,40 +29,7 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
-class EventsCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    ASSERT_TRUE(fs::exists(kBinary)) << kBinary << " is missing: build the blocksim target";
-    std::string pattern = (fs::temp_directory_path() / "blocksim_events_XXXXXX").string();
-    dir_ = ::mkdtemp(pattern.data());
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  struct Result {
-    int code = -1;
-    std::string out, err;
-  };
-  Result run(const std::vector<std::string>& args) const {
-    fs::path err = dir_ / "stderr.txt";
-    std::string cmd = quote(kBinary);
-    for (const auto& a : args) cmd += " " + quote(a);
-    cmd += " 2> " + quote(err.string());
-    Result r;
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    if (!pipe) return r;
-    char buffer[4096];
-    size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-    int status = ::pclose(pipe);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = slurp(err);
-    fs::remove(err);
-    return r;
-  }
-
-  fs::path dir_;
-};
+using EventsCli = cli_testing::CliTest;
 
 TEST_F(EventsCli, EventsFileListsEveryCrossing) {
   const std::string events = path("relay_events.csv"), json = path("relay.json");
@@ -147,3 +102,4 @@ TEST_F(EventsCli, CheckListsSurfacesAndRates) {
 }
 
 }  // namespace
+}  // namespace blocksim

@@ -2,6 +2,7 @@
 // tables agree with metrics computed independently from the runs' own signals, the
 // JSON has the documented shape, and --out-dir gives every CSV and the nine figures.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -91,8 +92,11 @@ TEST(ReproducePaper, JsonHasTheDocumentedShape) {
 }
 
 TEST(ReproducePaper, OutDirHoldsEveryCsvAndNineFigures) {
-  fs::path dir = fs::temp_directory_path() / "blocksim_paper_test";
-  fs::remove_all(dir);
+  // A directory of this test's own: a fixed name was shared with every other build
+  // of the project running its tests at the same time, which removed it midway.
+  std::string pattern = (fs::temp_directory_path() / "blocksim_paper_XXXXXX").string();
+  ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+  const fs::path dir = pattern;
   auto figures = write_outputs(study(), dir.string());
   EXPECT_EQ(figures.size(), 9u);
   for (const auto& f : figures) {

@@ -5,8 +5,6 @@
 // Also the shipped tuned gains and reproduce-paper's side-by-side tables.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -19,14 +17,15 @@
 #include "framework/diagram_template.h"
 #include "framework/parameter_file.h"
 #include "tools/paper/paper_experiments.h"
+#include "cli_support.h"
 
+namespace blocksim {
 namespace {
 
 namespace fs = std::filesystem;
+using cli_testing::slurp;
 using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
-
-const std::string kBinary = BLOCKSIM_BINARY_DIR "/bin/blocksim";
 
 // x' = K (0 - x), x(0) = 1; "e" is the error weighted by sqrt(1 + K^2): its ISE is
 // (1 + K^2) / (2 K), minimal (1) at K = 1.
@@ -53,54 +52,14 @@ const char* kLoop = R"xml(<?xml version="1.0"?>
 </diagram>
 )xml";
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class TuneSweepCli : public ::testing::Test {
+class TuneSweepCli : public cli_testing::CliTest {
  protected:
   void SetUp() override {
-    ASSERT_TRUE(fs::exists(kBinary)) << kBinary << " is missing: build the blocksim target";
-    std::string pattern = (fs::temp_directory_path() / "blocksim_tune_XXXXXX").string();
-    dir_ = ::mkdtemp(pattern.data());
-    loop_ = (dir_ / "loop.xml").string();
+    CliTest::SetUp();
+    loop_ = path("loop.xml").string();
     std::ofstream(loop_) << kLoop;
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
-  struct Result {
-    int code = -1;
-    std::string out, err;
-  };
-  Result run(const std::vector<std::string>& args) const {
-    fs::path err = dir_ / "stderr.txt";
-    std::string cmd = quote(kBinary);
-    for (const auto& a : args) cmd += " " + quote(a);
-    cmd += " 2> " + quote(err.string());
-    Result r;
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    if (!pipe) return r;
-    char buffer[4096];
-    size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-    int status = ::pclose(pipe);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = slurp(err);
-    fs::remove(err);
-    return r;
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  fs::path dir_;
   std::string loop_;
 };
 
@@ -309,3 +268,4 @@ TEST(TunedGains, ComparisonPrintsBothGainsSideBySide) {
 }
 
 }  // namespace
+}  // namespace blocksim
