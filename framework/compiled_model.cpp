@@ -8,6 +8,7 @@
 namespace blocksim {
 
 std::vector<double> CompiledModel::initial_states(double t0) {
+  forget_outputs();
   std::vector<double> x = state_initial_;
   HybridLayout& h = hybrid_;
   h.modes = h.mode_initial;
@@ -50,6 +51,9 @@ namespace {
 // object a few blocks ahead hides much of that (bench_scaling, 1000 actuators: a
 // third to a half less CPU time).
 constexpr size_t kPrefetchAhead = 4;
+// A small model stays in the cache: there the prefetches are only extra work (a
+// tenth of the evaluation loop's instructions for the 17 blocks of one actuator).
+constexpr size_t kPrefetchFrom = 256;
 inline void prefetch_block(const Block* b) {
   const char* p = reinterpret_cast<const char*>(b);
   __builtin_prefetch(p);
@@ -83,11 +87,20 @@ bool CompiledModel::check_outputs(double t) {
 }
 
 bool CompiledModel::compute_outputs(double t, const double* x) {
+  const size_t n = memo_.x.size();
+  if (memo_.valid && t == memo_.t && std::equal(x, x + n, memo_.x.data())) return true;
   evaluate_outputs(t, x, hybrid_.continuous_order);
-  return check_outputs(t);
+  if (!check_outputs(t)) return false;
+  if (!hybrid_.any_follow && loops_.guess.empty()) {
+    memo_.valid = true;
+    memo_.t = t;
+    std::copy(x, x + n, memo_.x.data());
+  }
+  return true;
 }
 
 void CompiledModel::evaluate_outputs(double t, const double* x, const std::vector<int>& order) {
+  forget_outputs();  // a partial order, or one run for the modes, leaves other values
   // The tables are read once per evaluation, not once per block: the compiler must
   // assume each (virtual) block call could have changed the vectors' members.
   const Slot* slots = slots_.data();
@@ -98,8 +111,9 @@ void CompiledModel::evaluate_outputs(double t, const double* x, const std::vecto
   const HybridView* const* views = hybrid_.view_of.data();
   const char* follow = hybrid_.follow.data();
   const char* skip = hybrid_.skip.data();
+  const bool prefetch = order.size() >= kPrefetchFrom;
   for (const int* b = order.data(), *end = b + order.size(); b != end; ++b) {
-    if (static_cast<size_t>(end - b) > kPrefetchAhead) prefetch_block(slots[b[kPrefetchAhead]].block);
+    if (prefetch && static_cast<size_t>(end - b) > kPrefetchAhead) prefetch_block(slots[b[kPrefetchAhead]].block);
     if (skip[*b]) continue;
     const Slot& s = slots[*b];
     if (follow[*b])
@@ -121,8 +135,9 @@ bool CompiledModel::compute_derivatives(double t, const double* x, double* dx) {
   double* const* out = out_ptr_.data();
   const int* out_w = out_width_.data();
   const HybridView* const* views = hybrid_.view_of.data();
+  const bool prefetch = state_blocks_.size() >= kPrefetchFrom;
   for (const int* b = state_blocks_.data(), *end = b + state_blocks_.size(); b != end; ++b) {
-    if (static_cast<size_t>(end - b) > kPrefetchAhead) prefetch_block(slots[b[kPrefetchAhead]].block);
+    if (prefetch && static_cast<size_t>(end - b) > kPrefetchAhead) prefetch_block(slots[b[kPrefetchAhead]].block);
     const Slot& s = slots[*b];
     s.block->derivatives(Context(t, in + s.in_first, in_w + s.in_first, out + s.out_first,
                                  out_w + s.out_first, x + s.x_offset, dx + s.x_offset, nullptr,

@@ -143,6 +143,9 @@ class CompiledModel {
                    hybrid_.view_of[static_cast<size_t>(&s - slots_.data())], access);
   }
   bool check_outputs(double t);
+  // Invalidates the outputs memo: anything but (t, x) that outputs depend on changed
+  // (modes, hits, crossings, discrete states, detection).
+  void forget_outputs() { memo_.valid = false; }
   // Evaluates the blocks of `order` (skipping discrete blocks not at a hit).
   void evaluate_outputs(double t, const double* x, const std::vector<int>& order);
   // One update_modes over every block with modes; true if some mode changed.
@@ -173,6 +176,19 @@ class CompiledModel {
   std::vector<std::string> log_units_;
   std::vector<int> log_offsets_;      // per log column: offset into signals_
   std::optional<NonFinite> non_finite_;
+  // The point (t, x) at which compute_outputs last computed every output, all finite,
+  // with the modes, hits and discrete states as they still are: compute_outputs
+  // there again returns at once. With zero crossings, CVODE evaluates the surfaces
+  // (so every output) at each output time before returning to simulate(), which then
+  // records the row at the same point: without the memo every row cost two full
+  // evaluations. Off while modes follow their signals (an evaluation may change them)
+  // and with algebraic loops (the unknowns live in the signal buffer).
+  struct OutputsMemo {
+    bool valid = false;
+    double t = 0;
+    std::vector<double> x;  // sized at compile time
+  };
+  OutputsMemo memo_;
   struct Loops {
     std::vector<AlgebraicLoop> loops;
     std::vector<int> computed;  // per unknown: offset of the torn signal element in signals_

@@ -181,14 +181,26 @@ void CompiledModel::link_hybrid(std::vector<int> input_source) {
   });
   for (size_t r = 0; r < h.rates.size(); ++r)
     for (int b : h.rates[r].blocks) h.rate_index[static_cast<size_t>(b)] = static_cast<int>(r);
-  for (int b : output_order_)
-    if (h.rate_index[static_cast<size_t>(b)] < 0) h.continuous_order.push_back(b);
+  // A block of constant sample time (Constant) is left out of the evaluations: its
+  // outputs are computed here, once, and nothing writes them again (initial_states
+  // and settle_instant run the whole order, which gives the same values).
+  for (int b : output_order_) {
+    if (h.rate_index[static_cast<size_t>(b)] >= 0) continue;
+    const Slot& s = slots_[static_cast<size_t>(b)];
+    if (s.block->sample_time().is_constant() && s.block->inputs().empty() && s.block->num_states() == 0)
+      s.block->outputs(Context(0.0, in_ptr_.data() + s.in_first, in_width_.data() + s.in_first,
+                               out_ptr_.data() + s.out_first, out_width_.data() + s.out_first, nullptr, nullptr,
+                               nullptr, h.view_of[static_cast<size_t>(b)]));
+    else
+      h.continuous_order.push_back(b);
+  }
   for (int b : h.discrete_blocks) h.skip[static_cast<size_t>(b)] = 1;
   // Until a simulation loop takes charge of the events, modes follow their signals:
   // a caller that evaluates the model directly (a Jacobian pattern, a test) sees the
   // blocks as they would be without modes.
   h.detection = false;
   for (int b : h.mode_blocks) h.follow[static_cast<size_t>(b)] = 1;
+  h.any_follow = !h.mode_blocks.empty();
   hybrid_ = std::move(h);
 }
 
@@ -216,9 +228,13 @@ bool CompiledModel::compute_zero_crossings(double t, const double* x, double* g)
 }
 
 void CompiledModel::set_zero_crossing_detection(bool on) {
+  forget_outputs();
   hybrid_.detection = on;
-  for (int b : hybrid_.mode_blocks)
+  hybrid_.any_follow = false;
+  for (int b : hybrid_.mode_blocks) {
     hybrid_.follow[static_cast<size_t>(b)] = !on || hybrid_.suspended[static_cast<size_t>(b)];
+    hybrid_.any_follow = hybrid_.any_follow || hybrid_.follow[static_cast<size_t>(b)];
+  }
 }
 
 void CompiledModel::suspend_zero_crossings(int block) {
@@ -227,21 +243,28 @@ void CompiledModel::suspend_zero_crossings(int block) {
 }
 
 void CompiledModel::set_hits(const std::vector<char>& hit) {
+  forget_outputs();
   for (int b : hybrid_.discrete_blocks)
     hybrid_.skip[static_cast<size_t>(b)] = !hit[static_cast<size_t>(hybrid_.rate_index[static_cast<size_t>(b)])];
 }
 
 void CompiledModel::clear_hits() {
+  forget_outputs();
   for (int b : hybrid_.discrete_blocks) hybrid_.skip[static_cast<size_t>(b)] = 1;
 }
 
 void CompiledModel::set_crossings(const std::vector<int>& directions) {
+  forget_outputs();
   for (size_t i = 0; i < hybrid_.crossed.size(); ++i) hybrid_.crossed[i] = static_cast<signed char>(directions[i]);
 }
 
-void CompiledModel::clear_crossings() { std::fill(hybrid_.crossed.begin(), hybrid_.crossed.end(), 0); }
+void CompiledModel::clear_crossings() {
+  forget_outputs();
+  std::fill(hybrid_.crossed.begin(), hybrid_.crossed.end(), 0);
+}
 
 bool CompiledModel::update_modes(double t, const double* x) {
+  forget_outputs();
   bool changed = false;
   std::vector<int>& modes = hybrid_.modes;
   for (int b : hybrid_.mode_blocks) {
@@ -273,6 +296,7 @@ bool CompiledModel::settle_instant(double t, const double* x, int max_sweeps) {
 }
 
 bool CompiledModel::apply_crossings(double t, double* x) {
+  forget_outputs();
   const std::vector<double> before(x, x + num_states());
   for (int b : hybrid_.zc_blocks) {
     const Slot& s = slots_[static_cast<size_t>(b)];
@@ -296,6 +320,7 @@ bool CompiledModel::modes_stale(double t, const double* x) {
 }
 
 void CompiledModel::update_discrete(double t, const double* x) {
+  forget_outputs();
   HybridLayout& h = hybrid_;
   std::copy(h.xd.begin(), h.xd.end(), h.xd_next.begin());
   bool any = false;

@@ -24,6 +24,7 @@ void CompiledModel::get_algebraic(double* z) const {
 }
 
 void CompiledModel::set_algebraic(const double* z) {
+  forget_outputs();
   double* signals = signals_.data();
   for (size_t k = 0; k < loops_.guess.size(); ++k) signals[loops_.guess[k]] = z[k];
 }

@@ -314,6 +314,7 @@ std::unique_ptr<CompiledModel> compile(Diagram diagram) {
     }
   }
   m->link_hybrid(g.input_sources());
+  m->memo_.x.assign(m->state_initial_.size(), 0.0);
   return m;
 }
 

@@ -46,6 +46,7 @@ struct HybridLayout {
   std::vector<int> continuous_order;  // the outputs order without the discrete blocks
   std::vector<int> input_source;      // per global input: the global output feeding it
   std::vector<char> follow;           // per block: update its modes before every evaluation
+  bool any_follow = false;            // some block's follow is set
   std::vector<char> skip;             // per block: a discrete block not at a hit now
   std::vector<char> suspended;        // per block: zero-crossing detection suspended
   bool detection = false;             // zero-crossing detection on (set by simulate)
