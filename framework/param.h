@@ -45,7 +45,7 @@ struct ParamSpec {
   ParamCheck check;                   // may be empty
   std::string doc;
   bool allow_infinite = false;        // +-inf accepted (an absent limit); NaN never
-  OwnNames own_names;                 // set: a Text that is an expression over its scope
+  OwnNames own_names = {};            // set: a Text that is an expression over its scope
 };
 
 // What a block type declares in its static `declare_params(ParamSchema&)`.
