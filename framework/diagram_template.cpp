@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "framework/expression.h"
+#include "framework/override_check.h"
 #include "framework/param_binding.h"
 #include "framework/parameter_scope.h"
 #include "framework/registry.h"
@@ -127,15 +128,18 @@ void DiagramTemplate::find_dependencies() {
         if (r.scopes[s].entries[k].name == name) return d->first[s] + static_cast<int>(k);
     return -1;
   };
-  // The entries a text refers to; false when it cannot tell.
+  // The entries the `names` of a text refer to; false when it cannot tell.
+  auto refers_by = [&](int s, const std::vector<std::string>& names, std::vector<int>& out) {
+    for (const auto& name : names) {
+      int e = resolve(s, name);
+      if (e >= 0) out.push_back(e);
+      else if (!builtin_constant(name)) return false;  // pi, e, inf: no entry to depend on
+    }
+    return true;
+  };
   auto refers = [&](int s, const std::string& text, std::vector<int>& out) {
     try {
-      for (const auto& name : expression_names(text)) {
-        int e = resolve(s, name);
-        if (e < 0) return false;
-        out.push_back(e);
-      }
-      return true;
+      return refers_by(s, expression_names(text), out);
     } catch (const ParamError&) {
       return false;
     }
@@ -156,9 +160,15 @@ void DiagramTemplate::find_dependencies() {
     std::vector<Dependencies::Text> texts;
     for (const auto& [name, text] : rb.given) {
       const ParamSpec* spec = t.schema.find(name);
-      if (spec && (spec->kind == ParamKind::Scalar || spec->kind == ParamKind::Integer || spec->kind == ParamKind::Vector)) {
+      // Numeric expressions and expression Texts (Fcn's expr) read the scope.
+      if (spec && (spec->kind == ParamKind::Scalar || spec->kind == ParamKind::Integer ||
+                   spec->kind == ParamKind::Vector || spec->own_names)) {
         Dependencies::Text x{name, {}, false};
-        x.always = !refers(rb.scope, text, x.refers);
+        try {
+          x.always = !refers_by(rb.scope, scope_names(*spec, text), x.refers);
+        } catch (const ParamError&) {
+          x.always = true;
+        }
         texts.push_back(std::move(x));
       }
     }
@@ -197,17 +207,11 @@ bool defines(const DiagramRecipe::Scope& s, const std::string& name) {
 std::unique_ptr<DiagramTemplate::Scopes> DiagramTemplate::evaluate_scopes(const Overrides& overrides,
                                                                         std::vector<int>* overridden) const {
   const DiagramRecipe& r = *recipe_;
+  check_overrides(r, file_, overrides);
   std::vector<std::map<std::string, std::string>> by_scope(r.scopes.size());
   for (const auto& [full, value] : overrides) {
     auto [path, name] = split_name(full);
     const DiagramRecipe::Scope* s = find_scope(r, path);
-    if (!s) throw InputError({file_, 0}, "--set " + full + ": no subsystem instance '" + path + "'");
-    if (!defines(*s, name)) {
-      std::string list;
-      for (const auto& e : s->entries) list += (list.empty() ? "" : ", ") + e.name;
-      throw InputError({file_, 0}, "--set " + full + ": " + s->label + " has no parameter '" + name +
-                                       "' (parameters: " + (list.empty() ? "none" : list) + ")");
-    }
     by_scope[static_cast<size_t>(s - r.scopes.data())][name] = value;
   }
   auto out = std::make_unique<Scopes>();
@@ -332,7 +336,7 @@ bool DiagramTemplate::has_parameter(const std::string& name) const {
 }
 
 double DiagramTemplate::parameter_value(const std::string& name, const Overrides& overrides) const {
-  if (!has_parameter(name)) throw InputError({file_, 0}, "no parameter '" + name + "'");
+  if (std::string why = unknown_parameter(*recipe_, name); !why.empty()) throw InputError({file_, 0}, why);
   auto [path, param] = split_name(name);
   std::unique_ptr<Scopes> scopes = evaluate_scopes(overrides);
   const DiagramRecipe::Scope* s = find_scope(*recipe_, path);

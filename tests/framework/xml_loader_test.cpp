@@ -375,14 +375,30 @@ TEST(XmlSet, SubsystemOverrideByPath) {
 
 TEST(XmlSet, UnknownNameIsAnErrorListingTheParameters) {
   LoadOptions o;
-  o.overrides = {{"Kp", "1"}};
+  o.overrides = {{"Q", "1"}};
   EXPECT_EQ(error_of(kSetDiagram, o),
-            "t.xml: error: --set Kp: diagram 'd' has no parameter 'Kp' (parameters: K, K2)");
+            "t.xml: error: --set Q: diagram 'd' has no parameter 'Q' (parameters: K, K2; subsystem instances, "
+            "for PATH/NAME: s)");
   o.overrides = {{"s/kk", "1"}};
   EXPECT_EQ(error_of(kSetDiagram, o),
-            "t.xml: error: --set s/kk: subsystem 's' (Scale) has no parameter 'kk' (parameters: k)");
+            "t.xml: error: --set s/kk: subsystem 's' (Scale) has no parameter 'kk'; did you mean 's/k'? "
+            "(parameters: k)");
   o.overrides = {{"nosuch/k", "1"}};
-  EXPECT_EQ(error_of(kSetDiagram, o), "t.xml: error: --set nosuch/k: no subsystem instance 'nosuch'");
+  EXPECT_EQ(error_of(kSetDiagram, o),
+            "t.xml: error: --set nosuch/k: no subsystem instance 'nosuch'; did you mean 's/k'? (instances: s)");
+}
+
+// The nearest names come from every scope, closest first: a wrong case, a typo, a
+// subsystem's parameter set without its path (tests/tools/cli_test.cpp).
+TEST(XmlSet, UnknownNameSuggestsTheNearestParametersAnywhere) {
+  LoadOptions o;
+  o.overrides = {{"k", "1"}};
+  EXPECT_EQ(error_of(kSetDiagram, o),
+            "t.xml: error: --set k: diagram 'd' has no parameter 'k'; did you mean 'K'? "
+            "(parameters: K, K2; subsystem instances, for PATH/NAME: s)");
+  o.overrides = {{"K", "2"}, {"s/K2", "1"}};
+  EXPECT_THAT(error_of(kSetDiagram, o), HasSubstr("--set s/K2: subsystem 's' (Scale) has no parameter 'K2'; "
+                                                  "did you mean 's/k'?"));
 }
 
 TEST(XmlSet, BadOverrideValueSaysItCameFromSet) {
@@ -422,6 +438,83 @@ TEST(XmlParameters, ConstantsAndVectors) {
   EXPECT_DOUBLE_EQ(r.column("a[2]")[0], M_E);
   EXPECT_DOUBLE_EQ(r.column("a[3]")[0], 4.0);
   EXPECT_DOUBLE_EQ(r.column("b[2]")[0], 4.0);
+}
+
+// A diagram parameter named like a built-in constant is that parameter wherever it
+// is used: in other parameters, in block parameters, in subsystem instances.
+TEST(XmlParameters, ParametersShadowPiAndE) {
+  LoadedDiagram loaded = load_diagram_text(R"(<diagram>
+  <parameters>
+    <param name="e" value="0.8" unit="-"/>
+    <param name="pi" value="3"/>
+    <param name="twice_e" value="2*e"/>
+  </parameters>
+  <define name="Scale">
+    <parameters><param name="k" value="e"/></parameters>
+    <inport name="u"/>
+    <block type="Gain" name="g" K="k*pi"/>
+    <connect from="u" to="g"/>
+    <outport name="y" from="g"/>
+  </define>
+  <block type="Constant" name="c" value="e"/>
+  <block type="Constant" name="d" value="e, pi, -e"/>
+  <subsystem type="Scale" name="s"/>
+  <connect from="c" to="s"/>
+  <log signal="s" as="y"/>
+  <log signal="d" as="d"/>
+</diagram>)", "t.xml");
+  ASSERT_EQ(loaded.parameters.size(), 3u);
+  EXPECT_EQ(loaded.parameters[0].value, 0.8);
+  EXPECT_EQ(loaded.parameters[1].value, 3.0);
+  EXPECT_EQ(loaded.parameters[2].value, 1.6);
+  auto model = compile(std::move(loaded.diagram));
+  SimulationOptions o;
+  o.t_end = 0.002;
+  SimulationResult r = simulate(*model, o);
+  EXPECT_DOUBLE_EQ(r.column("y")[0], 0.8 * 0.8 * 3.0);
+  EXPECT_EQ(r.column("d[1]")[0], 0.8);
+  EXPECT_EQ(r.column("d[2]")[0], 3.0);
+  EXPECT_EQ(r.column("d[3]")[0], -0.8);
+}
+
+// Fcn's expression reads the parameters of its scope: the subsystem's, then the
+// diagram's; an unknown name names the file, line, block and parameter.
+TEST(XmlParameters, FcnExpressionsReadTheParametersInScope) {
+  const char* xml = R"(<diagram name="d">
+  <parameters>
+    <param name="K" value="2"/>
+    <param name="x0" value="0.5"/>
+  </parameters>
+  <define name="Shift">
+    <parameters><param name="offset" value="10*x0"/></parameters>
+    <inport name="u"/>
+    <block type="Fcn" name="f" expr="u + offset + K"/>
+    <connect from="u" to="f"/>
+    <outport name="y" from="f"/>
+  </define>
+  <block type="Constant" name="c" value="3"/>
+  <block type="Fcn" name="f" expr="K*u^2 + x0"/>
+  <subsystem type="Shift" name="s" offset="K*100"/>
+  <connect from="c" to="f, s"/>
+  <log signal="f" as="y"/>
+  <log signal="s" as="z"/>
+</diagram>)";
+  LoadedDiagram loaded = load_diagram_text(xml, "t.xml");
+  auto model = compile(std::move(loaded.diagram));
+  SimulationOptions o;
+  o.t_end = 0.002;
+  SimulationResult r = simulate(*model, o);
+  EXPECT_DOUBLE_EQ(r.column("y")[0], 2 * 9 + 0.5);
+  EXPECT_DOUBLE_EQ(r.column("z")[0], 3 + 200 + 2);
+  LoadOptions set;
+  set.overrides = {{"K", "1"}, {"s/offset", "x0"}};
+  EXPECT_DOUBLE_EQ(final_value(load_diagram_text(xml, "t.xml", set), "z"), 3 + 0.5 + 1);
+  expect_error(R"(<diagram name="d">
+  <parameters><param name="K" value="2"/></parameters>
+  <block type="Constant" name="c" value="3"/>
+  <block type="Fcn" name="f" expr="K*u + Kx"/>
+  <connect from="c" to="f"/>
+</diagram>)", 4, "block 'f' (Fcn): parameter 'expr': cannot compile 'K*u + Kx': unknown name 'Kx'");
 }
 
 TEST(XmlParameters, ParametersMayBeUsedBeforeTheyAreDefined) {
