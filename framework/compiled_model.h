@@ -3,6 +3,7 @@
 // name; per-block pointer tables are built once, at compile time.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -75,6 +76,10 @@ class CompiledModel {
   // Outputs at (t, x), then every surface into g (num_zero_crossings() values); the
   // surfaces of a block whose detection is suspended read 1, so they never cross.
   bool compute_zero_crossings(double t, const double* x, double* g);
+  // The next output time: surfaces evaluated there compute every output, which the
+  // row recorded there then reuses (CVODE evaluates the surfaces at each output time
+  // before it returns). Elsewhere they compute only what they read.
+  void expect_output_at(double t) { full_outputs_at_ = t; }
   // Detection on (simulate() sets it): modes change only at event instants. Off (the
   // default, and what simulate() leaves), and for a suspended block, modes follow the
   // signals at every evaluation.
@@ -190,6 +195,7 @@ class CompiledModel {
     std::vector<double> x;  // sized at compile time
   };
   OutputsMemo memo_;
+  double full_outputs_at_ = std::numeric_limits<double>::quiet_NaN();  // expect_output_at
   struct Loops {
     std::vector<AlgebraicLoop> loops;
     std::vector<int> computed;  // per unknown: offset of the torn signal element in signals_

@@ -195,6 +195,32 @@ void CompiledModel::link_hybrid(std::vector<int> input_source) {
       h.continuous_order.push_back(b);
   }
   for (int b : h.discrete_blocks) h.skip[static_cast<size_t>(b)] = 1;
+  {
+    // Backwards from the blocks with surfaces: all of their inputs, then the
+    // feedthrough inputs of every block found (its outputs are what is read).
+    std::vector<char> needed(nb, 0);
+    std::vector<int> stack;
+    auto need_sources_of = [&](int b, bool all_inputs) {
+      const Block& block = *blocks[static_cast<size_t>(b)].block;
+      for (size_t i = 0; i < block.inputs().size(); ++i) {
+        bool read = all_inputs;
+        for (size_t o = 0; o < block.outputs_decl().size() && !read; ++o)
+          read = block.feeds_through(static_cast<int>(o), static_cast<int>(i));
+        if (!read) continue;
+        const int src = source_block(slots_[static_cast<size_t>(b)].in_first + static_cast<int>(i));
+        if (!needed[static_cast<size_t>(src)]) needed[static_cast<size_t>(src)] = 1, stack.push_back(src);
+      }
+    };
+    for (int b : h.zc_blocks) needed[static_cast<size_t>(b)] = 1;
+    for (int b : h.zc_blocks) need_sources_of(b, true);
+    while (!stack.empty()) {
+      const int b = stack.back();
+      stack.pop_back();
+      need_sources_of(b, false);
+    }
+    for (int b : h.continuous_order)
+      if (needed[static_cast<size_t>(b)]) h.zc_order.push_back(b);
+  }
   // Until a simulation loop takes charge of the events, modes follow their signals:
   // a caller that evaluates the model directly (a Jacobian pattern, a test) sees the
   // blocks as they would be without modes.
@@ -216,7 +242,17 @@ PortRef CompiledModel::output_port_of(int global_output) const {
 }
 
 bool CompiledModel::compute_zero_crossings(double t, const double* x, double* g) {
-  const bool ok = compute_outputs(t, x);
+  // Only the outputs the surfaces read, unless every output is wanted here anyway
+  // (the memo holds this point, or it is an output time, where the row is recorded
+  // next) or the loops' unknowns tie the signals together.
+  bool ok = true;
+  const bool at_memo = memo_.valid && t == memo_.t && std::equal(x, x + memo_.x.size(), memo_.x.data());
+  if (at_memo || t == full_outputs_at_ || !loops_.guess.empty()) {
+    ok = compute_outputs(t, x);
+  } else {
+    evaluate_outputs(t, x, hybrid_.zc_order);
+    ok = check_outputs(t);
+  }
   for (int b : hybrid_.zc_blocks) {
     const Slot& s = slots_[static_cast<size_t>(b)];
     s.block->zero_crossings(context(s, t, x, nullptr, nullptr, Access::ZeroCrossings));

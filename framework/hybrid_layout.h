@@ -44,6 +44,12 @@ struct HybridLayout {
   std::vector<SampleRate> rates;
   std::vector<int> rate_index;        // per block: index into rates, -1 if not discrete
   std::vector<int> continuous_order;  // the outputs order without the discrete blocks
+  // The part of continuous_order the surfaces need: the blocks with surfaces and,
+  // backwards along the signals, every block whose outputs reach their inputs
+  // through direct feedthrough. Most of a physical model (flows, chambers, friction)
+  // lies downstream of a valve's voltage or a saturation's input, and CVODE
+  // evaluates the surfaces after every step.
+  std::vector<int> zc_order;
   std::vector<int> input_source;      // per global input: the global output feeding it
   std::vector<char> follow;           // per block: update its modes before every evaluation
   bool any_follow = false;            // some block's follow is set

@@ -323,6 +323,7 @@ SimulationResult simulate(CompiledModel& model, const SimulationOptions& o) {
         const bool inside = t_out < stop - eps;
         const double target = inside ? t_out : stop;
         if (target > t) {
+          model.expect_output_at(target);
           solver->advance(target, stop, x.data());
           model.clear_non_finite();
           if (solver->at_root()) {
