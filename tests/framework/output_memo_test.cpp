@@ -10,27 +10,12 @@
 #include "framework/block.h"
 #include "framework/compiled_model.h"
 #include "framework/diagram.h"
+#include "tests/framework/counting_block.h"
 
 namespace blocksim {
 namespace {
 
-// y = 2 u, counting its evaluations.
-class Counting : public Block {
- public:
-  explicit Counting(int* calls) : calls_(calls) {
-    u_ = declare_input("u");
-    y_ = declare_output("y", 1, Depends::all_inputs());
-  }
-  void outputs(const Context& c) const override {
-    ++*calls_;
-    c.out(y_) = 2 * c.in(u_);
-  }
-
- private:
-  int* calls_;
-  InputPort u_;
-  OutputPort y_;
-};
+using testing::Counting;
 
 // c = 3 (Constant) -> x (Integrator, x0 = 1) -> k (Counting); k's output logged.
 std::unique_ptr<CompiledModel> model(int* calls) {

@@ -12,28 +12,13 @@
 #include "framework/block.h"
 #include "framework/compiled_model.h"
 #include "framework/diagram.h"
+#include "tests/framework/counting_block.h"
 #include "framework/simulation.h"
 
 namespace blocksim {
 namespace {
 
-// y = 2 u, counting its evaluations.
-class Counting : public Block {
- public:
-  explicit Counting(int* calls) : calls_(calls) {
-    u_ = declare_input("u");
-    y_ = declare_output("y", 1, Depends::all_inputs());
-  }
-  void outputs(const Context& c) const override {
-    ++*calls_;
-    c.out(y_) = 2 * c.in(u_);
-  }
-
- private:
-  int* calls_;
-  InputPort u_;
-  OutputPort y_;
-};
+using testing::Counting;
 
 // x (Integrator of 1, so x = t) -> up (Counting) -> sat [-1, 1] -> area (Integrator)
 //                               -> beside (Counting) -> other (Integrator)
