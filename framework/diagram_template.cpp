@@ -335,6 +335,10 @@ bool DiagramTemplate::has_parameter(const std::string& name) const {
   return s && defines(*s, param);
 }
 
+std::string DiagramTemplate::unknown_parameter_reason(const std::string& name) const {
+  return unknown_parameter(*recipe_, name);
+}
+
 double DiagramTemplate::parameter_value(const std::string& name, const Overrides& overrides) const {
   if (std::string why = unknown_parameter(*recipe_, name); !why.empty()) throw InputError({file_, 0}, why);
   auto [path, param] = split_name(name);

@@ -103,6 +103,9 @@ class DiagramTemplate {
 
   // NAME (diagram parameter) or PATH/NAME (parameter of a subsystem instance).
   bool has_parameter(const std::string& name) const;
+  // Why `name` names no parameter, with what exists and the nearest names ("did you
+  // mean 'plant/ML'?"); empty when it names one.
+  std::string unknown_parameter_reason(const std::string& name) const;
   // Its value with the base overrides and `overrides`; InputError when unknown.
   double parameter_value(const std::string& name, const Overrides& overrides = {}) const;
   // The logged columns every instance has (without "time").

@@ -167,11 +167,8 @@ ExperimentSpec parse_experiment(const std::string& text) {
 
 void require_parameter(const DiagramTemplate& diagram, const std::string& name, const std::string& option,
                        const std::string& text) {
-  if (diagram.has_parameter(name)) return;
-  std::string list;
-  for (const auto& n : diagram.top_level_parameters()) list += (list.empty() ? "" : ", ") + n;
-  throw bad(option, text, diagram.file() + " has no parameter '" + name + "' (parameters: " +
-                              (list.empty() ? "none" : list) + "; PATH/NAME for a subsystem's)");
+  if (std::string why = diagram.unknown_parameter_reason(name); !why.empty())
+    throw bad(option, text, diagram.file() + ": " + why);
 }
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) != 0; }
