@@ -15,6 +15,7 @@
 // clamped (clamping), (Ki, 0, 0) (none).
 #pragma once
 
+#include "blocks/control/pid_settings.h"
 #include "framework/block.h"
 
 namespace blocksim::blocks {
@@ -29,13 +30,11 @@ class Pid : public Block {
   void initialize(const Context& c) const override;
 
  private:
-  enum class AntiWindup { BackCalculation, Clamping, None };
   // The error as outputs() and initialize() may read it: when neither Kp nor Kd is set
   // the outputs do not depend on e, so e may not be computed yet and must not be read.
   double error(const Context& c) const { return feeds_through_ ? c.in(e_) : 0.0; }
 
-  double kp_, ki_, kd_, n_, kb_, umin_, umax_;
-  AntiWindup anti_windup_;
+  PidSettings pid_;
   bool feeds_through_;
   InputPort e_;
   OutputPort u_;

@@ -17,6 +17,7 @@
 // Kd [s], N [rad/s], Kb [1/s], umin, umax, anti_windup), derivative (text), Ts [s], offset [s].
 #pragma once
 
+#include "blocks/control/pid_settings.h"
 #include "framework/block.h"
 
 namespace blocksim::blocks {
@@ -30,15 +31,14 @@ class DiscretePid : public Block {
   void initialize(const Context& c) const override;
 
  private:
-  enum class AntiWindup { BackCalculation, Clamping, None };
   struct Step {
     double e, f, u_pre, u;
   };
   Step step(const Context& c) const;
   double error(const Context& c) const { return feeds_through_ ? c.in(e_) : 0.0; }
 
-  double kp_, ki_, kd_, n_, kb_, umin_, umax_, ts_;
-  AntiWindup anti_windup_;
+  PidSettings pid_;
+  double ts_;
   bool tustin_;
   bool feeds_through_;
   InputPort e_;
