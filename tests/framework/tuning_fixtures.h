@@ -29,9 +29,10 @@ inline std::string write_file(const std::string& name, const std::string& text) 
 // x' = u, u = K (0 - x), x(0) = 1: x = exp(-K t). The logged "e" is the error weighted
 // by sqrt(1 + K^2), so its ISE is the LQR cost integral of x^2 + u^2 dt
 // = (1 + K^2) / (2 K) (1 - exp(-2 K t_end)): minimal at K = 1, where it is 1.
-inline std::string first_order_loop() {
-  return write_file("first_order_loop.xml", R"xml(<?xml version="1.0"?>
-<diagram name="first_order_loop" version="1">
+// Its XML, named `name`, simulated to `t_end` on an output grid of `dt` (as texts).
+inline std::string first_order_loop_xml(const std::string& name, const std::string& t_end, const std::string& dt) {
+  return R"xml(<?xml version="1.0"?>
+<diagram name=")xml" + name + R"xml(" version="1">
   <parameters>
     <param name="K" value="3" unit="1/s"/>
     <param name="x0" value="1"/>
@@ -49,9 +50,13 @@ inline std::string first_order_loop() {
   <log signal="plant" as="x"/>
   <log signal="ref" as="x_ref"/>
   <log signal="weighted" as="e"/>
-  <simulation t_end="20" rtol="1e-9" output_interval="1e-3"/>
+  <simulation t_end=")xml" + t_end + R"xml(" rtol="1e-9" output_interval=")xml" + dt + R"xml("/>
 </diagram>
-)xml");
+)xml";
+}
+
+inline std::string first_order_loop() {
+  return write_file("first_order_loop.xml", first_order_loop_xml("first_order_loop", "20", "1e-3"));
 }
 
 // y = 1/sqrt(1 - a) * exp(-t): not finite for a >= 1, so the solver fails there.

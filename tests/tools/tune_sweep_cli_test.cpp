@@ -18,6 +18,7 @@
 #include "framework/parameter_file.h"
 #include "tools/paper/paper_experiments.h"
 #include "cli_support.h"
+#include "tests/framework/tuning_fixtures.h"
 
 namespace blocksim {
 namespace {
@@ -27,30 +28,9 @@ using cli_testing::slurp;
 using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
 
-// x' = K (0 - x), x(0) = 1; "e" is the error weighted by sqrt(1 + K^2): its ISE is
+// tuning_fixtures.h's first-order loop, "loop", over 10 s: the ISE of "e" is
 // (1 + K^2) / (2 K), minimal (1) at K = 1.
-const char* kLoop = R"xml(<?xml version="1.0"?>
-<diagram name="loop" version="1">
-  <parameters>
-    <param name="K" value="3" unit="1/s"/>
-    <param name="x0" value="1"/>
-  </parameters>
-  <block type="Constant" name="ref" value="0"/>
-  <block type="Sum" name="err" signs="+-"/>
-  <block type="Gain" name="ctrl" K="K"/>
-  <block type="Integrator" name="plant" x0="x0"/>
-  <block type="Gain" name="weighted" K="sqrt(1 + K^2)"/>
-  <connect from="ref" to="err.in1"/>
-  <connect from="plant" to="err.in2"/>
-  <connect from="err" to="ctrl"/>
-  <connect from="ctrl" to="plant"/>
-  <connect from="err" to="weighted"/>
-  <log signal="plant" as="x"/>
-  <log signal="ref" as="x_ref"/>
-  <log signal="weighted" as="e"/>
-  <simulation t_end="10" rtol="1e-9" output_interval="1e-2"/>
-</diagram>
-)xml";
+const std::string kLoop = testing::first_order_loop_xml("loop", "10", "1e-2");
 
 class TuneSweepCli : public cli_testing::CliTest {
  protected:
