@@ -87,14 +87,13 @@ bool CompiledModel::check_outputs(double t) {
 }
 
 bool CompiledModel::compute_outputs(double t, const double* x) {
-  const size_t n = memo_.x.size();
-  if (memo_.valid && t == memo_.t && std::equal(x, x + n, memo_.x.data())) return true;
+  if (outputs_memo_holds(t, x)) return true;
   evaluate_outputs(t, x, hybrid_.continuous_order);
   if (!check_outputs(t)) return false;
   if (!hybrid_.any_follow && loops_.guess.empty()) {
     memo_.valid = true;
     memo_.t = t;
-    std::copy(x, x + n, memo_.x.data());
+    std::copy(x, x + memo_.x.size(), memo_.x.data());
   }
   return true;
 }

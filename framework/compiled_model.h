@@ -3,6 +3,7 @@
 // name; per-block pointer tables are built once, at compile time.
 #pragma once
 
+#include <algorithm>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -152,6 +153,10 @@ class CompiledModel {
   // Invalidates the outputs memo: anything but (t, x) that outputs depend on changed
   // (modes, hits, crossings, discrete states, detection).
   void forget_outputs() { memo_.valid = false; }
+  // True when every output was last computed at (t, x) and nothing else changed since.
+  bool outputs_memo_holds(double t, const double* x) const {
+    return memo_.valid && t == memo_.t && std::equal(x, x + memo_.x.size(), memo_.x.data());
+  }
   // Evaluates the blocks of `order` (skipping discrete blocks not at a hit).
   void evaluate_outputs(double t, const double* x, const std::vector<int>& order);
   // One update_modes over every block with modes; true if some mode changed.

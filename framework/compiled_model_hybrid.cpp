@@ -246,8 +246,7 @@ bool CompiledModel::compute_zero_crossings(double t, const double* x, double* g)
   // (the memo holds this point, or it is an output time, where the row is recorded
   // next) or the loops' unknowns tie the signals together.
   bool ok = true;
-  const bool at_memo = memo_.valid && t == memo_.t && std::equal(x, x + memo_.x.size(), memo_.x.data());
-  if (at_memo || t == full_outputs_at_ || !loops_.guess.empty()) {
+  if (outputs_memo_holds(t, x) || t == full_outputs_at_ || !loops_.guess.empty()) {
     ok = compute_outputs(t, x);
   } else {
     evaluate_outputs(t, x, hybrid_.zc_order);
