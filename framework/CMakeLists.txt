@@ -1,20 +1,57 @@
-file(GLOB framework_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(blocksim_framework STATIC ${framework_sources})
-add_library(blocksim::framework ALIAS blocksim_framework)
-target_include_directories(blocksim_framework PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(blocksim_framework
-  PUBLIC Eigen3::Eigen
-  PRIVATE blocksim::warnings Boost::graph tinyxml2::tinyxml2 PkgConfig::MUPARSER
-          SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
-          SUNDIALS::sunlinsoldense_shared nlohmann_json::nlohmann_json Threads::Threads NLopt::nlopt)
+# The framework is one library per layer (framework/README.md). Each links only the
+# layers below it, so an include that goes up the stack fails to link; the
+# LayeringCheck test also rejects such an include where the linker would not see it.
+#
+#   api (this folder): the block-authoring API
+#   model      -> api
+#   solvers    -> api
+#   jacobian   -> model, solvers
+#   simulation -> model, jacobian, solvers
+#   loader     -> model, simulation
+#   io         -> simulation
+#   studies    -> loader, io, simulation
+#
+# blocksim_framework_layer(NAME DIR [PUBLIC deps...] [PRIVATE deps...]): every .cpp
+# in DIR is compiled into blocksim_NAME (alias blocksim::NAME).
+function(blocksim_framework_layer name dir)
+  cmake_parse_arguments(PARSE_ARGV 2 layer "" "" "PUBLIC;PRIVATE")
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  add_library(blocksim_${name} STATIC ${sources})
+  add_library(blocksim::${name} ALIAS blocksim_${name})
+  target_include_directories(blocksim_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(blocksim_${name} PUBLIC ${layer_PUBLIC} PRIVATE blocksim::warnings ${layer_PRIVATE})
+endfunction()
 
-# The band and sparse (KLU, from libsuitesparse-dev) linear solvers of cvode_solver.cpp.
-target_link_libraries(blocksim_framework
-  PRIVATE SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared
+blocksim_framework_layer(api .
+  PRIVATE PkgConfig::MUPARSER)
+blocksim_framework_layer(model model
+  PUBLIC blocksim::api
+  PRIVATE Boost::graph)
+blocksim_framework_layer(solvers solvers
+  PUBLIC blocksim::api
+  # CVODE (dense, band and KLU linear solvers, libsuitesparse-dev) and IDA.
+  PRIVATE SUNDIALS::cvode_shared SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
+          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
+          SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared
           SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunlinsolklu_shared)
+blocksim_framework_layer(jacobian jacobian
+  PUBLIC blocksim::model blocksim::solvers)
+blocksim_framework_layer(simulation simulation
+  PUBLIC blocksim::model blocksim::jacobian blocksim::solvers)
+blocksim_framework_layer(loader loader
+  PUBLIC blocksim::model blocksim::simulation
+  PRIVATE tinyxml2::tinyxml2)
+blocksim_framework_layer(io io
+  PUBLIC blocksim::simulation
+  PRIVATE tinyxml2::tinyxml2)
+blocksim_framework_layer(studies studies
+  PUBLIC blocksim::loader blocksim::io blocksim::simulation
+  PRIVATE Threads::Threads NLopt::nlopt)
 
-# IDA for diagrams with algebraic loops (ida_solver.cpp).
-target_link_libraries(blocksim_framework PRIVATE SUNDIALS::ida_shared)
+# Everything above, for programs that use the whole framework.
+add_library(blocksim_framework INTERFACE)
+add_library(blocksim::framework ALIAS blocksim_framework)
+target_link_libraries(blocksim_framework INTERFACE blocksim::studies)
 
 # Test support: runs one block alone (framework/testing/).
 add_library(blocksim_testing STATIC testing/block_harness.cpp testing/partials_check.cpp)

@@ -39,7 +39,7 @@
 // Analytic partial derivatives are opt-in too (see `Partials` below): a block that
 // calls `declare_partials()` in its constructor and overrides `partials` lets the
 // solver assemble the model's Jacobian by the chain rule instead of by finite
-// differences (framework/analytic_jacobian.h).
+// differences (framework/jacobian/analytic_jacobian.h).
 #pragma once
 
 #include <cmath>

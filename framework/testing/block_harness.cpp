@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "framework/param_binding.h"
+#include "framework/model/param_binding.h"
 #include "framework/registry.h"
 
 namespace blocksim::testing {

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "framework/runner.h"
+#include "framework/studies/runner.h"
 
 namespace blocksim {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "framework/runner.h"
+#include "framework/studies/runner.h"
 
 namespace blocksim {
 namespace {

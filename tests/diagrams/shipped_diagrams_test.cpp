@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "framework/error.h"
-#include "framework/runner.h"
+#include "framework/studies/runner.h"
 
 namespace blocksim {
 namespace {

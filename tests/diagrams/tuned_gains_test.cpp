@@ -8,8 +8,8 @@
 
 #include <string>
 
-#include "framework/objective.h"
-#include "framework/parameter_file.h"
+#include "framework/studies/objective.h"
+#include "framework/io/parameter_file.h"
 
 namespace blocksim {
 namespace {

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <string>
 
-#include "framework/compiled_model.h"
-#include "framework/diagram.h"
+#include "framework/model/compiled_model.h"
+#include "framework/model/diagram.h"
 #include "framework/error.h"
-#include "framework/simulation.h"
-#include "framework/xml_loader.h"
+#include "framework/simulation/simulation.h"
+#include "framework/loader/xml_loader.h"
 
 namespace blocksim {
 namespace {

@@ -1,4 +1,4 @@
-// The analytic Jacobian (framework/analytic_jacobian.h): exact on a linear diagram,
+// The analytic Jacobian (framework/jacobian/analytic_jacobian.h): exact on a linear diagram,
 // equal to an independent central difference of the whole right-hand side on the
 // nonlinear actuator, fewer right-hand sides for the same trajectory in simulation,
 // and `auto`'s fallback to finite differences when a block that matters has no
@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "framework/analytic_jacobian.h"
-#include "framework/compiled_model.h"
-#include "framework/diagram.h"
+#include "framework/jacobian/analytic_jacobian.h"
+#include "framework/model/compiled_model.h"
+#include "framework/model/diagram.h"
 #include "framework/error.h"
-#include "framework/jacobian_sparsity.h"
-#include "framework/simulation.h"
-#include "framework/xml_loader.h"
+#include "framework/jacobian/jacobian_sparsity.h"
+#include "framework/simulation/simulation.h"
+#include "framework/loader/xml_loader.h"
 
 namespace blocksim {
 namespace {

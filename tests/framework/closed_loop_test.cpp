@@ -17,10 +17,10 @@
 #include <numbers>
 #include <string>
 
-#include "framework/compiled_model.h"
-#include "framework/diagram.h"
-#include "framework/metrics.h"
-#include "framework/simulation.h"
+#include "framework/model/compiled_model.h"
+#include "framework/model/diagram.h"
+#include "framework/studies/metrics.h"
+#include "framework/simulation/simulation.h"
 
 namespace blocksim {
 namespace {

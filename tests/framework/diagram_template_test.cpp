@@ -1,15 +1,15 @@
-// DiagramTemplate (framework/diagram_template.h): a run from the template is the run
+// DiagramTemplate (framework/studies/diagram_template.h): a run from the template is the run
 // run_diagram gives for the same overrides, bit for bit, with the file read once;
 // overrides reach subsystem instances; unknown names are errors; instances are
 // independent of each other and of the threads they run on.
-#include "framework/diagram_template.h"
+#include "framework/studies/diagram_template.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <thread>
 
-#include "framework/batch.h"
+#include "framework/studies/batch.h"
 #include "tests/framework/tuning_fixtures.h"
 
 namespace blocksim {

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <string>
 
-#include "framework/compiled_model.h"
-#include "framework/diagram.h"
+#include "framework/model/compiled_model.h"
+#include "framework/model/diagram.h"
 #include "framework/error.h"
-#include "framework/simulation.h"
+#include "framework/simulation/simulation.h"
 
 namespace blocksim {
 namespace {

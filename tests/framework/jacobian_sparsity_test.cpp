@@ -12,10 +12,10 @@
 #include <utility>
 #include <vector>
 
-#include "framework/compiled_model.h"
-#include "framework/diagram.h"
-#include "framework/jacobian_sparsity.h"
-#include "framework/xml_loader.h"
+#include "framework/model/compiled_model.h"
+#include "framework/model/diagram.h"
+#include "framework/jacobian/jacobian_sparsity.h"
+#include "framework/loader/xml_loader.h"
 #include "tests/framework/mass_chain_fixture.h"
 #include "tools/bench/scaling_diagram.h"
 

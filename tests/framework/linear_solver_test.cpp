@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "framework/compiled_model.h"
-#include "framework/diagram.h"
+#include "framework/model/compiled_model.h"
+#include "framework/model/diagram.h"
 #include "framework/error.h"
-#include "framework/simulation.h"
-#include "framework/xml_loader.h"
+#include "framework/simulation/simulation.h"
+#include "framework/loader/xml_loader.h"
 #include "tests/framework/mass_chain_fixture.h"
 #include "tools/bench/scaling_diagram.h"
 

@@ -8,7 +8,7 @@
 #include <functional>
 #include <string>
 
-#include "framework/diagram.h"
+#include "framework/model/diagram.h"
 
 namespace blocksim::testing {
 

@@ -1,4 +1,4 @@
-#include "framework/metrics.h"
+#include "framework/studies/metrics.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,15 +1,15 @@
-// Objectives (framework/objective.h): the integral measures are those of
-// framework/metrics.h over the logged error, the step-spec penalty is zero inside
+// Objectives (framework/studies/objective.h): the integral measures are those of
+// framework/studies/metrics.h over the logged error, the step-spec penalty is zero inside
 // the limits and grows with the excess, and an experiment objective turns failed
 // runs into infeasible scores instead of errors.
-#include "framework/objective.h"
+#include "framework/studies/objective.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "framework/metrics.h"
+#include "framework/studies/metrics.h"
 #include "tests/framework/tuning_fixtures.h"
 
 namespace blocksim {

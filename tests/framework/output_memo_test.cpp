@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "framework/block.h"
-#include "framework/compiled_model.h"
-#include "framework/diagram.h"
+#include "framework/model/compiled_model.h"
+#include "framework/model/diagram.h"
 #include "tests/framework/counting_block.h"
 
 namespace blocksim {

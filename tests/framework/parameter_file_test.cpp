@@ -1,6 +1,6 @@
-// Parameter files (framework/parameter_file.h): what `tune --out` writes reads back
+// Parameter files (framework/io/parameter_file.h): what `tune --out` writes reads back
 // exactly, bad files are FILE:LINE errors, and numbers round-trip bit for bit.
-#include "framework/parameter_file.h"
+#include "framework/io/parameter_file.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

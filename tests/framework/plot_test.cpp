@@ -1,4 +1,4 @@
-#include "framework/plot.h"
+#include "framework/io/plot.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "framework/block.h"
-#include "framework/compiled_model.h"
-#include "framework/diagram.h"
+#include "framework/model/compiled_model.h"
+#include "framework/model/diagram.h"
 #include "tests/framework/counting_block.h"
-#include "framework/simulation.h"
+#include "framework/simulation/simulation.h"
 
 namespace blocksim {
 namespace {

@@ -1,7 +1,7 @@
-// Sweeps (framework/sweep.h): the plan is the grid in order times the samples,
+// Sweeps (framework/studies/sweep.h): the plan is the grid in order times the samples,
 // results are identical for one and two threads, Monte Carlo with a seed repeats,
 // samples follow their distributions, and failed runs are rows, not crashes.
-#include "framework/sweep.h"
+#include "framework/studies/sweep.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "framework/objective.h"
+#include "framework/studies/objective.h"
 #include "tests/framework/tuning_fixtures.h"
 
 namespace blocksim {

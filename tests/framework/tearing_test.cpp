@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <random>
 
-#include "framework/tearing.h"
+#include "framework/model/tearing.h"
 
 namespace blocksim {
 namespace {

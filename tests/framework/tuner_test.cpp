@@ -1,8 +1,8 @@
-// The tuner (framework/tuner.h): finds known optima, of plain functions and of a
+// The tuner (framework/studies/tuner.h): finds known optima, of plain functions and of a
 // diagram whose objective is known in closed form; a global stage escapes a local
 // minimum; infeasible points do not stop it; and tuning the canonical cascade beats
 // the paper's gains.
-#include "framework/tuner.h"
+#include "framework/studies/tuner.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "framework/objective.h"
+#include "framework/studies/objective.h"
 #include "tests/framework/tuning_fixtures.h"
 
 namespace blocksim {

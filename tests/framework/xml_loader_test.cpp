@@ -1,6 +1,6 @@
 // The XML loader: every error class by message and line, parameters and their
 // scopes, subsystems, includes, --set overrides, logging and <simulation>.
-#include "framework/xml_loader.h"
+#include "framework/loader/xml_loader.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,9 +12,9 @@
 #include <regex>
 #include <string>
 
-#include "framework/compiled_model.h"
+#include "framework/model/compiled_model.h"
 #include "framework/error.h"
-#include "framework/simulation.h"
+#include "framework/simulation/simulation.h"
 
 namespace blocksim {
 namespace {

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "framework/runner.h"
+#include "framework/studies/runner.h"
 #include "tools/bench/baseline_actuator.h"
 
 namespace blocksim {

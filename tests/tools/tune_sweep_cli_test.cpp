@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "framework/diagram_template.h"
-#include "framework/parameter_file.h"
+#include "framework/studies/diagram_template.h"
+#include "framework/io/parameter_file.h"
 #include "tools/paper/paper_experiments.h"
 #include "cli_support.h"
 #include "tests/framework/tuning_fixtures.h"

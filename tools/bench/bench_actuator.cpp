@@ -28,9 +28,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "framework/compiled_model.h"
-#include "framework/simulation.h"
-#include "framework/xml_loader.h"
+#include "framework/model/compiled_model.h"
+#include "framework/simulation/simulation.h"
+#include "framework/loader/xml_loader.h"
 #include "tools/bench/baseline_actuator.h"
 
 namespace {

@@ -11,7 +11,7 @@
 //
 // --jacobian (default both) runs each N with the finite-difference Jacobian (fd:
 // CVODE's own difference quotients for dense, the coloured ones for KLU), the
-// analytic one (framework/analytic_jacobian.h), or both, one after the other, so
+// analytic one (framework/jacobian/analytic_jacobian.h), or both, one after the other, so
 // that one run compares them: right-hand sides, Jacobians, and the time spent
 // computing Jacobians ("jac s"; not measured for CVODE's internal dense quotients).
 //
@@ -42,10 +42,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "framework/compiled_model.h"
-#include "framework/jacobian_sparsity.h"
-#include "framework/simulation.h"
-#include "framework/xml_loader.h"
+#include "framework/model/compiled_model.h"
+#include "framework/jacobian/jacobian_sparsity.h"
+#include "framework/simulation/simulation.h"
+#include "framework/loader/xml_loader.h"
 #include "tools/bench/scaling_diagram.h"
 
 namespace {

@@ -1,4 +1,4 @@
-// bench_sweep: throughput of `blocksim sweep` (framework/sweep.h) on the cascade E2
+// bench_sweep: throughput of `blocksim sweep` (framework/studies/sweep.h) on the cascade E2
 // diagram, --runs runs (default 16, ML from 2.5 to 8 kg) with one thread and with two,
 // best of --reps sweeps each, and the ratio (target: >= 1.6 on two cores). Checks
 // that both give identical rows. Then the cost per run of what a run needs before it
@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
-#include "framework/compiled_model.h"
-#include "framework/diagram_template.h"
-#include "framework/parameter_file.h"
-#include "framework/sweep.h"
-#include "framework/xml_loader.h"
+#include "framework/model/compiled_model.h"
+#include "framework/studies/diagram_template.h"
+#include "framework/io/parameter_file.h"
+#include "framework/studies/sweep.h"
+#include "framework/loader/xml_loader.h"
 
 namespace {
 

@@ -3,7 +3,7 @@
 #include <iostream>
 #include <memory>
 
-#include "framework/param_binding.h"
+#include "framework/model/param_binding.h"
 #include "framework/registry.h"
 #include "tools/cli/commands.h"
 

@@ -2,11 +2,11 @@
 #include <iostream>
 #include <sstream>
 
-#include "framework/analytic_jacobian.h"
-#include "framework/compiled_model.h"
+#include "framework/jacobian/analytic_jacobian.h"
+#include "framework/model/compiled_model.h"
 #include "framework/error.h"
-#include "framework/model_dae.h"
-#include "framework/xml_loader.h"
+#include "framework/simulation/model_dae.h"
+#include "framework/loader/xml_loader.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/run_support.h"
 #include "tools/cli/tuning_options.h"

@@ -4,7 +4,7 @@
 // diagrams/tuned_gains_{cascade,pid}.xml, or both side by side.
 #include <iostream>
 
-#include "framework/output_files.h"
+#include "framework/io/output_files.h"
 #include "tools/cli/commands.h"
 #include "tools/paper/paper_experiments.h"
 

@@ -8,10 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "framework/error.h"
-#include "framework/metrics.h"
-#include "framework/output_files.h"
-#include "framework/plot.h"
-#include "framework/runner.h"
+#include "framework/studies/metrics.h"
+#include "framework/io/output_files.h"
+#include "framework/io/plot.h"
+#include "framework/studies/runner.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/run_support.h"
 #include "tools/cli/tuning_options.h"

@@ -8,8 +8,8 @@
 
 #include "framework/error.h"
 #include "framework/expression.h"
-#include "framework/metrics.h"
-#include "framework/solver.h"
+#include "framework/studies/metrics.h"
+#include "framework/solvers/solver.h"
 
 namespace blocksim::cli {
 

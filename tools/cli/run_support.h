@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "framework/runner.h"
+#include "framework/studies/runner.h"
 
 namespace blocksim::cli {
 

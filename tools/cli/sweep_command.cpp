@@ -10,10 +10,10 @@
 #include <mutex>
 #include <set>
 
-#include "framework/batch.h"
+#include "framework/studies/batch.h"
 #include "framework/error.h"
-#include "framework/objective.h"
-#include "framework/sweep.h"
+#include "framework/studies/objective.h"
+#include "framework/studies/sweep.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/run_support.h"
 #include "tools/cli/tuning_options.h"

@@ -14,10 +14,10 @@
 #include <sstream>
 
 #include "framework/error.h"
-#include "framework/objective.h"
-#include "framework/output_files.h"
-#include "framework/parameter_file.h"
-#include "framework/tuner.h"
+#include "framework/studies/objective.h"
+#include "framework/io/output_files.h"
+#include "framework/io/parameter_file.h"
+#include "framework/studies/tuner.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/run_support.h"
 #include "tools/cli/tuning_options.h"

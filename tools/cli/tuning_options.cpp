@@ -7,7 +7,7 @@
 
 #include "framework/error.h"
 #include "framework/expression.h"
-#include "framework/parameter_file.h"
+#include "framework/io/parameter_file.h"
 #include "tools/cli/run_support.h"
 
 namespace blocksim::cli {

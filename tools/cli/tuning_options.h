@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "framework/diagram_template.h"
-#include "framework/sweep.h"
+#include "framework/studies/diagram_template.h"
+#include "framework/studies/sweep.h"
 
 namespace blocksim::cli {
 

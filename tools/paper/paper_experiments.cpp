@@ -6,9 +6,9 @@
 #include <iomanip>
 #include <sstream>
 
-#include "framework/batch.h"
+#include "framework/studies/batch.h"
 #include "framework/error.h"
-#include "framework/parameter_file.h"
+#include "framework/io/parameter_file.h"
 
 namespace blocksim::paper {
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "framework/metrics.h"
-#include "framework/runner.h"
+#include "framework/studies/metrics.h"
+#include "framework/studies/runner.h"
 
 namespace blocksim::paper {
 

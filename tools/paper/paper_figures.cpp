@@ -2,8 +2,8 @@
 // drawn by gnuplot from the CSVs of the runs.
 #include <filesystem>
 
-#include "framework/output_files.h"
-#include "framework/plot.h"
+#include "framework/io/output_files.h"
+#include "framework/io/plot.h"
 #include "tools/paper/paper_experiments.h"
 
 namespace blocksim::paper {

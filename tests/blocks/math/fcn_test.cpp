@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "framework/param_binding.h"
+#include "framework/model/param_binding.h"
 #include "framework/registry.h"
 #include "framework/testing/block_harness.h"
 #include "tests/blocks/rejects_param.h"

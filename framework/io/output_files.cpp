@@ -1,0 +1,85 @@
+#include "framework/io/output_files.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+namespace blocksim {
+
+namespace fs = std::filesystem;
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  fs::path p(path_);
+  if (p.has_parent_path()) fs::create_directories(p.parent_path());
+  temp_ = path_ + ".tmp." + std::to_string(::getpid());
+  out_.open(temp_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw std::runtime_error("cannot write '" + path_ + "'");
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    out_.close();
+    std::error_code ignored;
+    fs::remove(temp_, ignored);
+  }
+}
+
+void AtomicFile::commit() {
+  out_.flush();
+  bool ok = static_cast<bool>(out_);
+  out_.close();
+  if (!ok) throw std::runtime_error("error while writing '" + path_ + "'");
+  std::error_code ec;
+  fs::rename(temp_, path_, ec);
+  if (ec) throw std::runtime_error("cannot rename onto '" + path_ + "': " + ec.message());
+  committed_ = true;
+}
+
+void write_csv(const std::string& path, const SimulationResult& result) {
+  AtomicFile file(path);
+  std::ostream& out = file.stream();
+  for (size_t c = 0; c < result.columns.size(); ++c) out << (c ? "," : "") << result.columns[c];
+  out << '\n';
+  const size_t width = result.columns.size();
+  char buffer[32];
+  std::string line;
+  for (size_t r = 0; r < result.rows(); ++r) {
+    line.clear();
+    for (size_t c = 0; c < width; ++c) {
+      // %.10g keeps the solver's precision (rtol 1e-6..1e-10) and reads back exactly
+      // enough for plots and metrics.
+      int n = std::snprintf(buffer, sizeof buffer, c ? ",%.10g" : "%.10g", result.values[r * width + c]);
+      line.append(buffer, static_cast<size_t>(n));
+    }
+    line += '\n';
+    out << line;
+  }
+  file.commit();
+}
+
+namespace {
+// A CSV field: quoted when it holds a comma or a quote (block names come from XML).
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+}  // namespace
+
+void write_events_csv(const std::string& path, const SimulationResult& result) {
+  AtomicFile file(path);
+  std::ostream& out = file.stream();
+  out << "time,block,surface,direction\n";
+  char buffer[32];
+  for (const auto& e : result.events) {
+    std::snprintf(buffer, sizeof buffer, "%.17g", e.time);
+    out << buffer << ',' << csv_field(e.block) << ',' << csv_field(e.surface) << ','
+        << (e.direction > 0 ? "rising" : "falling") << '\n';
+  }
+  file.commit();
+}
+
+}  // namespace blocksim

@@ -1,0 +1,61 @@
+#include "framework/loader/override_check.h"
+
+#include "framework/loader/recipe.h"
+#include "framework/error.h"
+#include "framework/near_names.h"
+
+namespace blocksim {
+namespace {
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? "none" : out;
+}
+
+std::string did_you_mean(const DiagramRecipe& recipe, const std::string& full) {
+  std::vector<std::string> near = near_names(full, parameter_paths(recipe));
+  return near.empty() ? "" : "; did you mean " + quoted_list(near) + "?";
+}
+
+}  // namespace
+
+std::vector<std::string> parameter_paths(const DiagramRecipe& recipe) {
+  std::vector<std::string> out;
+  for (const auto& s : recipe.scopes)
+    for (const auto& e : s.entries) out.push_back(s.path.empty() ? e.name : s.path + "/" + e.name);
+  return out;
+}
+
+std::string unknown_parameter(const DiagramRecipe& recipe, const std::string& full) {
+  const auto slash = full.rfind('/');
+  const std::string path = slash == std::string::npos ? "" : full.substr(0, slash);
+  const std::string name = slash == std::string::npos ? full : full.substr(slash + 1);
+  const DiagramRecipe::Scope* scope = nullptr;
+  std::vector<std::string> instances;
+  for (const auto& s : recipe.scopes) {
+    if (s.path == path) scope = &s;
+    if (!s.path.empty()) instances.push_back(s.path);
+  }
+  if (!scope)
+    return "no subsystem instance '" + path + "'" + did_you_mean(recipe, full) +
+           " (instances: " + joined(instances) + ")";
+  std::vector<std::string> names;
+  for (const auto& e : scope->entries) {
+    if (e.name == name) return "";
+    names.push_back(e.name);
+  }
+  std::string have = "parameters: " + joined(names);
+  // At the top, say where the others are: PATH/NAME reaches a subsystem's.
+  if (path.empty() && !instances.empty()) have += "; subsystem instances, for PATH/NAME: " + joined(instances);
+  return scope->label + " has no parameter '" + name + "'" + did_you_mean(recipe, full) + " (" + have + ")";
+}
+
+void check_overrides(const DiagramRecipe& recipe, const std::string& file,
+                     const std::vector<std::pair<std::string, std::string>>& overrides) {
+  for (const auto& [full, value] : overrides)
+    if (std::string why = unknown_parameter(recipe, full); !why.empty())
+      throw InputError({file, 0}, "--set " + full + ": " + why);
+}
+
+}  // namespace blocksim

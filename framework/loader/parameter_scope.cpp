@@ -1,0 +1,74 @@
+#include "framework/loader/parameter_scope.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace blocksim {
+
+void ParameterScope::define(const std::string& name, std::string text, std::string unit,
+                            SourceLocation where, const ParameterScope* eval_scope) {
+  if (auto it = entries_.find(name); it != entries_.end())
+    throw InputError(where, "parameter '" + name + "' is defined twice in " + label_ +
+                                " (first at line " + std::to_string(it->second.where.line) + ")");
+  order_.push_back(name);
+  entries_[name] = Entry{name, std::move(text), std::move(unit), std::move(where), eval_scope};
+}
+
+void ParameterScope::override_value(const std::string& name, std::string text) {
+  Entry& e = entries_.at(name);
+  e.text = std::move(text);
+  e.eval_scope = nullptr;
+  e.from_set = true;
+  cache_.clear();
+}
+
+std::optional<double> ParameterScope::lookup(const std::string& name) const {
+  if (entries_.count(name)) return value_of(name);
+  if (parent_) return parent_->lookup(name);
+  return std::nullopt;
+}
+
+double ParameterScope::value_of(const std::string& name) const {
+  if (auto c = cache_.find(name); c != cache_.end()) return c->second;
+  const Entry& e = entries_.at(name);
+  if (std::find(evaluating_.begin(), evaluating_.end(), name) != evaluating_.end()) {
+    std::string cycle;
+    auto start = std::find(evaluating_.begin(), evaluating_.end(), name);
+    for (auto it = start; it != evaluating_.end(); ++it) cycle += *it + " -> ";
+    evaluating_.clear();
+    throw InputError(e.where, "parameters form a cycle: " + cycle + name);
+  }
+  evaluating_.push_back(name);
+  double v = 0;
+  const ParameterScope* scope = e.eval_scope ? e.eval_scope : this;
+  try {
+    v = evaluate_expression(e.text, scope->lookup_function());
+  } catch (const ParamError& err) {
+    evaluating_.clear();
+    throw InputError(e.where, "parameter '" + name + "' in " + label_ + (e.from_set ? " (set by --set)" : "") +
+                                  ": " + err.what());
+  }
+  evaluating_.pop_back();
+  if (!std::isfinite(v)) {
+    std::ostringstream s;
+    s << "parameter '" << name << "' in " << label_ << (e.from_set ? " (set by --set)" : "")
+      << " is not finite: '" << e.text
+      << "' evaluates to " << v;
+    throw InputError(e.where, s.str());
+  }
+  cache_[name] = v;
+  return v;
+}
+
+double ParameterScope::evaluate(const std::string& text) const {
+  return evaluate_expression(text, lookup_function());
+}
+
+std::vector<std::pair<ParameterScope::Entry, double>> ParameterScope::evaluated() const {
+  std::vector<std::pair<Entry, double>> out;
+  for (const auto& n : order_) out.emplace_back(entries_.at(n), value_of(n));
+  return out;
+}
+
+}  // namespace blocksim

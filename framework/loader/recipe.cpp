@@ -1,0 +1,46 @@
+#include "framework/loader/recipe.h"
+
+#include "framework/expression.h"
+#include "framework/loader/parameter_scope.h"
+
+namespace blocksim {
+
+void apply_simulation_attributes(const DiagramRecipe& recipe, const ParameterScope& scope, SimulationOptions& sim) {
+  const SourceLocation& where = recipe.simulation_where;
+  auto text = [&](const char* attr) -> const std::string* {
+    for (const auto& [name, value] : recipe.simulation)
+      if (name == attr) return &value;
+    return nullptr;
+  };
+  auto number = [&](const char* attr, double& target) {
+    const std::string* v = text(attr);
+    if (!v) return;
+    try {
+      target = scope.evaluate(*v);
+    } catch (const ParamError& e) {
+      throw InputError(where, std::string("<simulation> ") + attr + ": " + e.what());
+    }
+  };
+  number("t_start", sim.t0);
+  number("t_end", sim.t_end);
+  number("rtol", sim.solver.rtol);
+  number("atol", sim.solver.atol);
+  number("output_interval", sim.output_interval);
+  number("max_step", sim.solver.max_step);
+  number("fixed_step", sim.solver.fixed_step);
+  double max_steps = static_cast<double>(sim.solver.max_steps);
+  number("max_steps", max_steps);
+  sim.solver.max_steps = static_cast<long>(max_steps);
+  if (const std::string* v = text("solver")) sim.solver.method = *v;
+  if (const std::string* v = text("linear_solver")) sim.solver.linear_solver = *v;  // checked by the loader
+  if (const std::string* v = text("jacobian")) sim.solver.jacobian = *v;            // likewise
+  if (const std::string* v = text("output_times")) {
+    try {
+      sim.output_times = evaluate_expressions(*v, scope.lookup_function());
+    } catch (const ParamError& e) {
+      throw InputError(where, std::string("<simulation> output_times: ") + e.what());
+    }
+  }
+}
+
+}  // namespace blocksim

@@ -1,0 +1,48 @@
+// Reads a diagram from XML (format: diagrams/README.md): parameters as expressions,
+// blocks, subsystem definitions inline or from included files, instances of them
+// (parameterised like masked subsystems, nested to any depth), connections, logged
+// signals and simulation settings. Subsystems are flattened into one Diagram with
+// hierarchical names ("plant/chamberA"). Every error is an InputError
+// "FILE:LINE: error: ..." naming the block path, port or parameter.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "framework/model/diagram.h"
+#include "framework/simulation/options.h"
+
+namespace blocksim {
+
+struct DiagramRecipe;  // framework/loader/recipe.h
+
+struct LoadOptions {
+  // --set NAME=VALUE (a top-level parameter) or PATH/NAME=VALUE (a parameter of the
+  // subsystem instance at PATH). An unknown name is an error.
+  std::vector<std::pair<std::string, std::string>> overrides;
+};
+
+struct ParameterRecord {
+  std::string name;
+  std::string text;  // the expression as given (after --set)
+  std::string unit;
+  double value = 0;
+};
+
+struct LoadedDiagram {
+  Diagram diagram;
+  SimulationOptions simulation;  // <simulation> settings over the defaults
+  std::vector<ParameterRecord> parameters;  // top-level, in definition order
+  std::string file;
+  // What DiagramTemplate needs to rebuild the blocks with other parameter values.
+  std::shared_ptr<const DiagramRecipe> recipe;
+};
+
+LoadedDiagram load_diagram(const std::string& path, const LoadOptions& options = {});
+// The same from a string; `path` names it in messages and anchors relative includes.
+LoadedDiagram load_diagram_text(const std::string& xml, const std::string& path,
+                                const LoadOptions& options = {});
+
+}  // namespace blocksim

@@ -1,0 +1,321 @@
+// compile(): checks a flat diagram, resolves port widths, orders the blocks along the
+// feedthrough graph and lays out the signal buffer and state vector.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "framework/model/compiled_model.h"
+#include "framework/model/feedthrough_graph.h"
+#include "framework/model/tearing.h"
+
+namespace blocksim {
+namespace {
+
+std::string describe_block(const BlockInstance& b) { return "'" + b.path + "' (" + b.type + ")"; }
+
+// Every input connected exactly once.
+void check_connections(const Diagram& d, const FeedthroughGraph& g) {
+  std::vector<const Connection*> seen(g.num_inputs(), nullptr);
+  for (const auto& c : d.connections()) {
+    int gi = g.global_input(c.to);
+    if (seen[gi]) {
+      const Connection& first = *seen[gi];
+      throw InputError(c.where, "input '" + d.input_name(c.to) + "' is connected twice: from '" +
+                                    d.output_name(first.from) + "'" +
+                                    (first.where.line ? " (line " + std::to_string(first.where.line) + ")" : "") +
+                                    " and from '" + d.output_name(c.from) + "'");
+    }
+    seen[gi] = &c;
+  }
+  const auto& blocks = d.blocks();
+  for (size_t b = 0; b < blocks.size(); ++b)
+    for (size_t p = 0; p < blocks[b].block->inputs().size(); ++p)
+      if (!seen[g.input_first(static_cast<int>(b)) + p])
+        throw InputError(blocks[b].where,
+                         "input '" + d.input_name({static_cast<int>(b), static_cast<int>(p)}) +
+                             "' of block " + describe_block(blocks[b]) +
+                             " is not connected; connect it or feed it a Constant");
+}
+
+struct Widths {
+  std::vector<int> in, out;
+};
+
+// Propagates widths along connections to a fixed point; an inherited width nothing
+// determines (a loop of inherited ports) becomes 1, as in Simulink.
+Widths resolve_widths(const Diagram& d, const FeedthroughGraph& g) {
+  Widths w{std::vector<int>(g.num_inputs(), 0), std::vector<int>(g.num_outputs(), 0)};
+  const auto& blocks = d.blocks();
+  auto sweep = [&]() {
+    bool changed = false;
+    for (size_t b = 0; b < blocks.size(); ++b) {
+      const Block& block = *blocks[b].block;
+      int i0 = g.input_first(static_cast<int>(b)), o0 = g.output_first(static_cast<int>(b));
+      for (size_t i = 0; i < block.inputs().size(); ++i) {
+        int& wi = w.in[i0 + i];
+        if (wi) continue;
+        const Width& spec = block.inputs()[i].width;
+        int src = g.input_sources()[i0 + i];
+        if (!spec.inherit) wi = spec.fixed;
+        else if (src >= 0 && w.out[src]) wi = w.out[src];
+        changed |= wi != 0;
+      }
+      for (size_t o = 0; o < block.outputs_decl().size(); ++o) {
+        int& wo = w.out[o0 + o];
+        if (wo) continue;
+        const Width& spec = block.outputs_decl()[o].width;
+        if (spec.sum_of_inputs) {
+          int total = 0;
+          bool known = true;
+          for (size_t i = 0; i < block.inputs().size(); ++i) {
+            known &= w.in[i0 + i] != 0;
+            total += w.in[i0 + i];
+          }
+          if (known) wo = total;
+        } else if (spec.same_as_input >= 0) {
+          wo = w.in[i0 + spec.same_as_input];
+        } else {
+          wo = spec.fixed;
+        }
+        changed |= wo != 0;
+      }
+    }
+    return changed;
+  };
+  for (;;) {
+    while (sweep()) {
+    }
+    auto unresolved = std::find(w.in.begin(), w.in.end(), 0);
+    if (unresolved == w.in.end()) break;
+    *unresolved = 1;
+  }
+  for (int& wo : w.out)
+    if (wo == 0) wo = 1;
+  return w;
+}
+
+void check_widths(const Diagram& d, const FeedthroughGraph& g, const Widths& w) {
+  for (const auto& c : d.connections()) {
+    int src = g.global_output(c.from), dst = g.global_input(c.to);
+    if (w.out[src] != w.in[dst])
+      throw InputError(c.where, "width mismatch: '" + d.output_name(c.from) + "' has width " +
+                                    std::to_string(w.out[src]) + " but input '" +
+                                    d.input_name(c.to) + "' takes width " +
+                                    std::to_string(w.in[dst]));
+  }
+  const auto& blocks = d.blocks();
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    int i0 = g.input_first(static_cast<int>(b));
+    std::span<const int> widths(w.in.data() + i0, blocks[b].block->inputs().size());
+    if (std::string why = blocks[b].block->check_widths(widths); !why.empty())
+      throw InputError(blocks[b].where, "block " + describe_block(blocks[b]) + ": " + why);
+  }
+}
+
+// Each loop with its tearing (framework/model/tearing.h): the torn outputs, as global outputs.
+struct TornLoop {
+  std::vector<int> ports, torn;
+};
+
+std::vector<TornLoop> tear_loops(const FeedthroughGraph& g, const Widths& w) {
+  std::vector<TornLoop> loops;
+  for (auto& l : g.loops()) {
+    std::vector<int> torn = choose_tearing(g.successors(), l, w.out);
+    loops.push_back({std::move(l), std::move(torn)});
+  }
+  return loops;
+}
+
+AlgebraicLoop describe_loop(const Diagram& d, const FeedthroughGraph& g, const Widths& w, const TornLoop& l) {
+  AlgebraicLoop loop;
+  for (int o : l.ports) loop.ports.push_back(d.output_name(g.output_port(o)));
+  for (int o : l.torn) {
+    loop.tearing.push_back(d.output_name(g.output_port(o)));
+    loop.unknowns += w.out[o];
+  }
+  loop.where = d.blocks()[g.output_port(l.ports.front()).block].where;
+  return loop;
+}
+
+// Block evaluations for the outputs pass. A block whose outputs sit at different
+// depths of the graph (a Chamber's pressure comes from its state, its volume from
+// its input) is evaluated where each is needed; evaluations that nothing reads
+// before the block's next one are merged away.
+std::vector<int> evaluation_order(const FeedthroughGraph& g) {
+  struct Eval {
+    int block;
+    std::vector<int> outputs;
+  };
+  std::vector<Eval> evals;
+  for (int o : g.topological_order()) {
+    int b = g.output_port(o).block;
+    if (evals.empty() || evals.back().block != b) evals.push_back({b, {}});
+    evals.back().outputs.push_back(o);
+  }
+  // Which evaluation computes (last writes) each output before position p: merging
+  // evaluation j into the block's next one k is safe when no evaluation between j and
+  // k reads an output of j.
+  std::vector<int> eval_of_output(g.num_outputs(), -1);
+  for (size_t j = 0; j < evals.size(); ++j)
+    for (int o : evals[j].outputs) eval_of_output[o] = static_cast<int>(j);
+  std::vector<bool> removed(evals.size(), false);
+  // The block's next evaluation after each, from one backward sweep (a scan per
+  // evaluation made compiling quadratic in the number of blocks). None after j is
+  // removed yet when j's turn comes.
+  int num_blocks = 0;
+  for (const Eval& e : evals) num_blocks = std::max(num_blocks, e.block + 1);
+  std::vector<size_t> next_of_block(evals.size());
+  {
+    std::vector<size_t> seen(num_blocks, evals.size());
+    for (size_t j = evals.size(); j-- > 0;) {
+      next_of_block[j] = seen[evals[j].block];
+      seen[evals[j].block] = j;
+    }
+  }
+  for (size_t j = 0; j < evals.size(); ++j) {
+    const size_t k = next_of_block[j];
+    if (k == evals.size()) continue;
+    bool read_between = false;
+    for (int o : evals[j].outputs)
+      for (int consumer : g.successors()[o]) {
+        int e = eval_of_output[consumer];
+        if (e > static_cast<int>(j) && e < static_cast<int>(k)) read_between = true;
+      }
+    if (!read_between) {
+      removed[j] = true;
+      for (int o : evals[j].outputs) eval_of_output[o] = static_cast<int>(k);
+      evals[k].outputs.insert(evals[k].outputs.end(), evals[j].outputs.begin(),
+                              evals[j].outputs.end());
+    }
+  }
+  // Then the other way: a later evaluation whose outputs depend only on what is
+  // computed before the block's previous evaluation joins that one (a PID's u and
+  // u_unsat placed apart by the sort).
+  std::vector<std::vector<int>> preds(g.num_outputs());
+  for (int o = 0; o < g.num_outputs(); ++o)
+    for (int s : g.successors()[o]) preds[s].push_back(o);
+  // The block's latest kept evaluation before k (those before k are final by then).
+  std::vector<int> last_kept(num_blocks, -1);
+  for (size_t k = 0; k < evals.size(); ++k) {
+    if (removed[k]) continue;
+    const int j = last_kept[evals[k].block];
+    bool ready = j >= 0;
+    if (ready)
+      for (int o : evals[k].outputs)
+        for (int p : preds[o]) ready &= eval_of_output[p] < j;
+    if (!ready) last_kept[evals[k].block] = static_cast<int>(k);
+    if (ready) {
+      removed[k] = true;
+      for (int o : evals[k].outputs) eval_of_output[o] = j;
+      evals[j].outputs.insert(evals[j].outputs.end(), evals[k].outputs.begin(), evals[k].outputs.end());
+    }
+  }
+  std::vector<int> order;
+  for (size_t j = 0; j < evals.size(); ++j)
+    if (!removed[j]) order.push_back(evals[j].block);
+  return order;
+}
+
+}  // namespace
+
+std::vector<AlgebraicLoop> find_algebraic_loops(const Diagram& diagram) {
+  FeedthroughGraph g(diagram);
+  Widths w = resolve_widths(diagram, g);
+  std::vector<AlgebraicLoop> loops;
+  for (const auto& l : tear_loops(g, w)) loops.push_back(describe_loop(diagram, g, w, l));
+  return loops;
+}
+
+std::unique_ptr<CompiledModel> compile(Diagram diagram) {
+  FeedthroughGraph g(diagram);
+  check_connections(diagram, g);
+  Widths w = resolve_widths(diagram, g);
+  check_widths(diagram, g, w);
+  // Algebraic loops: the consumers of each torn output read its guess slot, so the
+  // graph without the edges out of torn outputs is acyclic and gives the order.
+  const std::vector<TornLoop> loops = tear_loops(g, w);
+  for (const auto& l : loops) g.cut(l.torn);
+
+  std::unique_ptr<CompiledModel> m(new CompiledModel(std::move(diagram)));
+  const Diagram& d = m->diagram_;
+  const auto& blocks = d.blocks();
+
+  // Signal buffer: every output port, contiguous, in global-output order.
+  m->out_offset_.resize(g.num_outputs());
+  int total = 0;
+  for (int o = 0; o < g.num_outputs(); ++o) {
+    m->out_offset_[o] = total;
+    total += w.out[o];
+  }
+  m->signal_names_.resize(total);
+  for (int o = 0; o < g.num_outputs(); ++o) {
+    std::string name = d.output_name(g.output_port(o));
+    for (int e = 0; e < w.out[o]; ++e)
+      m->signal_names_[m->out_offset_[o] + e] =
+          w.out[o] == 1 ? name : name + "[" + std::to_string(e + 1) + "]";
+  }
+  // Then one guess slot per element of each torn output: the algebraic unknowns.
+  std::vector<int> guess_offset(g.num_outputs(), -1);
+  auto& L = m->loops_;
+  for (size_t k = 0; k < loops.size(); ++k) {
+    L.loops.push_back(describe_loop(d, g, w, loops[k]));
+    for (int o : loops[k].torn) {
+      guess_offset[o] = total;
+      for (int e = 0; e < w.out[o]; ++e) {
+        const std::string element = m->signal_names_[m->out_offset_[o] + e];
+        L.names.push_back(element);
+        m->signal_names_.push_back(element + " (algebraic loop unknown)");
+        L.computed.push_back(m->out_offset_[o] + e);
+        L.guess.push_back(total++);
+        L.loop_of.push_back(static_cast<int>(k));
+      }
+    }
+  }
+  const int n_unknowns = static_cast<int>(L.guess.size());
+  L.scratch.assign(static_cast<size_t>(n_unknowns) * (n_unknowns + 6), 0.0);  // settle_loops
+  m->signals_.assign(total, 0.0);
+  m->out_ptr_.resize(g.num_outputs());
+  m->out_width_ = w.out;
+  for (int o = 0; o < g.num_outputs(); ++o) m->out_ptr_[o] = m->signals_.data() + m->out_offset_[o];
+  m->in_ptr_.resize(g.num_inputs());
+  m->in_width_ = w.in;
+  for (int i = 0; i < g.num_inputs(); ++i) {
+    const int src = g.input_sources()[i];
+    m->in_ptr_[i] = m->signals_.data() + (guess_offset[src] >= 0 ? guess_offset[src] : m->out_offset_[src]);
+  }
+
+  // States: one vector, block by block.
+  int x = 0;
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    const Block& block = *blocks[b].block;
+    m->slots_.push_back({&block, g.input_first(static_cast<int>(b)),
+                         g.output_first(static_cast<int>(b)), x});
+    m->out_global_first_.push_back(g.output_first(static_cast<int>(b)));
+    for (const auto& s : block.states())
+      for (int e = 0; e < s.width; ++e) {
+        m->state_names_.push_back(blocks[b].path + "." + s.name +
+                                  (s.width == 1 ? "" : "[" + std::to_string(e + 1) + "]"));
+        m->state_nominal_.push_back(s.nominal);
+        m->state_initial_.push_back(s.initial);
+      }
+    if (block.num_states() > 0) m->state_blocks_.push_back(static_cast<int>(b));
+    x += block.num_states();
+  }
+
+  m->output_order_ = evaluation_order(g);
+  for (int b : m->output_order_) m->order_names_.push_back(blocks[b].path);
+
+  for (const auto& l : d.logs()) {
+    int o = g.global_output(l.signal);
+    for (int e = 0; e < w.out[o]; ++e) {
+      m->log_columns_.push_back(w.out[o] == 1 ? l.column : l.column + "[" + std::to_string(e + 1) + "]");
+      m->log_offsets_.push_back(m->out_offset_[o] + e);
+      m->log_units_.push_back(!l.unit.empty() ? l.unit : blocks[l.signal.block].block->outputs_decl()[l.signal.port].unit);
+    }
+  }
+  m->link_hybrid(g.input_sources());
+  m->memo_.x.assign(m->state_initial_.size(), 0.0);
+  return m;
+}
+
+}  // namespace blocksim

@@ -1,0 +1,162 @@
+// Classical fourth-order Runge-Kutta with a fixed step. Each advance splits the
+// interval to the next output time into equal steps no longer than `fixed_step`,
+// so output and stop times are hit exactly. A step that ends on a stop time (a
+// source's edge) evaluates its last stage just before it, as CVODE does: the
+// segment sees the left limit, the next one starts from the right limit.
+// Events: with zero-crossing functions, each step compares their signs at its two
+// ends; a sign change (in a function's declared direction) is located by bisection
+// on the length of a single RK4 step from the step's start, down to a few ulps of t,
+// and the advance ends there, at the side past the root, as CVODE's does. A function
+// that is zero at a restart counts only once it has left zero (CVODE does the same).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "framework/error.h"
+#include "framework/solvers/backends.h"
+
+namespace blocksim {
+namespace {
+
+class Rk4Solver : public Solver {
+ public:
+  Rk4Solver(const SolverOptions& o, OdeProblem& p)
+      : problem_(p), h_max_(o.fixed_step), n_(p.size()), nr_(p.num_roots()), x_(n_), k1_(n_), k2_(n_),
+        k3_(n_), k4_(n_), tmp_(n_), x0_(n_), g_lo_(nr_), g_(nr_), found_(nr_) {
+    if (!(h_max_ > 0)) throw InputError("rk4 needs a fixed step > 0");
+    directions_ = p.root_directions();
+    directions_.resize(static_cast<size_t>(nr_), 0);
+  }
+
+  void reset(double t, const double* x) override {
+    t_ = t;
+    x_.assign(x, x + n_);
+    if (started_) ++stats_.restarts;
+    started_ = true;
+    t_left_ = t;
+    if (nr_ > 0) eval_roots(t, x_, g_lo_);
+  }
+
+  void advance(double t_out, double t_stop, double* x) override {
+    t_left_ = std::nextafter(t_stop, -std::numeric_limits<double>::infinity());
+    at_root_ = false;
+    double span = t_out - t_;
+    if (span > 0) {
+      long steps = static_cast<long>(std::ceil(span / h_max_ - 1e-9));
+      double h = span / static_cast<double>(steps);
+      const double t_start = t_;
+      for (long s = 0; s < steps && !at_root_; ++s) {
+        const double ts = t_start + h * static_cast<double>(s);
+        if (nr_ > 0) {
+          x0_ = x_;
+          step(ts, h);
+          if (!check_roots(ts, h)) continue;
+        } else {
+          step(ts, h);
+        }
+      }
+      if (!at_root_) t_ = t_out;
+    }
+    std::copy(x_.begin(), x_.end(), x);
+  }
+
+  SolverStats stats() const override { return stats_; }
+  std::string name() const override { return "rk4"; }
+  bool locates_roots() const override { return true; }
+  bool at_root() const override { return at_root_; }
+  double root_time() const override { return t_; }
+  const std::vector<int>& roots_found() const override { return found_; }
+
+ private:
+  void eval_roots(double t, const std::vector<double>& x, std::vector<double>& g) {
+    ++stats_.root_evals;
+    if (problem_.roots(std::min(t, t_left_), x.data(), g.data()) != 0) {
+      std::ostringstream s;
+      s << "rk4: the zero-crossing functions failed at t = " << t;
+      throw SolverError(t, s.str());
+    }
+  }
+
+  // Direction of a crossing of function i between values a (earlier) and b, or 0.
+  int crossing(size_t i, double a, double b) const {
+    const int dir = a < 0 && b >= 0 ? 1 : a > 0 && b <= 0 ? -1 : 0;
+    return dir != 0 && (directions_[i] == 0 || directions_[i] == dir) ? dir : 0;
+  }
+  bool any_crossing(const std::vector<double>& g) const {
+    for (size_t i = 0; i < g.size(); ++i)
+      if (crossing(i, g_lo_[i], g[i]) != 0) return true;
+    return false;
+  }
+
+  // After the step (ts, h) from x0_ to x_: locate the first crossing, if any. Returns
+  // true (x_, t_ at the root, found_ set) when there is one; else moves g_lo_ on.
+  bool check_roots(double ts, double h) {
+    eval_roots(ts + h, x_, g_);
+    if (!any_crossing(g_)) {
+      // A function leaving zero starts counting from its first nonzero value.
+      g_lo_ = g_;
+      return false;
+    }
+    double lo = 0, hi = 1;
+    std::vector<double> x_hi = x_, g_hi = g_;
+    const double resolution = 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(ts + h));
+    for (int k = 0; k < 200 && (hi - lo) * h > resolution; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      x_ = x0_;
+      step(ts, mid * h);
+      --stats_.steps;  // the trial steps of the search are not steps of the solution
+      eval_roots(ts + mid * h, x_, g_);
+      if (any_crossing(g_)) hi = mid, x_hi = x_, g_hi = g_;
+      else lo = mid;
+    }
+    x_ = x_hi;
+    t_ = hi == 1 ? ts + h : ts + hi * h;
+    for (size_t i = 0; i < found_.size(); ++i) found_[i] = crossing(i, g_lo_[i], g_hi[i]);
+    at_root_ = true;
+    return true;
+  }
+
+  void eval(double t, const std::vector<double>& x, std::vector<double>& k) {
+    ++stats_.rhs_evals;
+    // t + h may also round past the stop: either way the edge is not crossed here.
+    if (problem_.rhs(std::min(t, t_left_), x.data(), k.data()) != 0) {
+      std::ostringstream s;
+      s << "rk4: the right-hand side failed at t = " << t;
+      throw SolverError(t, s.str());
+    }
+  }
+
+  void step(double t, double h) {
+    eval(t, x_, k1_);
+    for (int i = 0; i < n_; ++i) tmp_[i] = x_[i] + 0.5 * h * k1_[i];
+    eval(t + 0.5 * h, tmp_, k2_);
+    for (int i = 0; i < n_; ++i) tmp_[i] = x_[i] + 0.5 * h * k2_[i];
+    eval(t + 0.5 * h, tmp_, k3_);
+    for (int i = 0; i < n_; ++i) tmp_[i] = x_[i] + h * k3_[i];
+    eval(t + h, tmp_, k4_);
+    for (int i = 0; i < n_; ++i) x_[i] += h / 6.0 * (k1_[i] + 2 * k2_[i] + 2 * k3_[i] + k4_[i]);
+    ++stats_.steps;
+  }
+
+  OdeProblem& problem_;
+  double h_max_;
+  int n_;
+  int nr_;
+  double t_ = 0;
+  double t_left_ = 0;  // largest time this segment may evaluate: just before its stop
+  bool started_ = false;
+  std::vector<double> x_, k1_, k2_, k3_, k4_, tmp_;
+  std::vector<double> x0_, g_lo_, g_;  // step start, functions at it and at the step end
+  std::vector<int> directions_, found_;
+  bool at_root_ = false;
+  SolverStats stats_;
+};
+
+}  // namespace
+
+std::unique_ptr<Solver> make_rk4_solver(const SolverOptions& options, OdeProblem& problem) {
+  return std::make_unique<Rk4Solver>(options, problem);
+}
+
+}  // namespace blocksim

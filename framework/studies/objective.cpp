@@ -1,0 +1,127 @@
+#include "framework/studies/objective.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "framework/studies/batch.h"
+#include "framework/studies/metrics.h"
+#include "framework/io/parameter_file.h"
+
+namespace blocksim {
+
+namespace {
+
+std::vector<double> column(const SimulationResult& r, const std::string& name, const std::string& why) {
+  try {
+    return r.column(name);
+  } catch (const std::out_of_range&) {
+    std::string list;
+    for (const auto& c : r.columns) list += (list.empty() ? "" : ", ") + c;
+    throw InputError(why + " needs a logged column '" + name + "' (columns: " + list + ")");
+  }
+}
+
+}  // namespace
+
+ObjectiveKind parse_objective_kind(const std::string& text, const std::string& option) {
+  if (text == "ise") return ObjectiveKind::Ise;
+  if (text == "iae") return ObjectiveKind::Iae;
+  if (text == "itae") return ObjectiveKind::Itae;
+  if (text == "rmse") return ObjectiveKind::Rmse;
+  if (text == "step-spec") return ObjectiveKind::StepSpec;
+  throw InputError(option + ": unknown objective '" + text + "' (ise, iae, itae, rmse, step-spec)");
+}
+
+const char* to_string(ObjectiveKind kind) {
+  switch (kind) {
+    case ObjectiveKind::Ise: return "ise";
+    case ObjectiveKind::Iae: return "iae";
+    case ObjectiveKind::Itae: return "itae";
+    case ObjectiveKind::Rmse: return "rmse";
+    case ObjectiveKind::StepSpec: return "step-spec";
+  }
+  return "?";
+}
+
+std::vector<std::string> objective_columns(const ObjectiveSpec& spec) {
+  if (spec.kind == ObjectiveKind::StepSpec) return {spec.signal, spec.reference};
+  return {spec.error};
+}
+
+double objective_value(const ObjectiveSpec& spec, const SimulationResult& r) {
+  std::string why = std::string("objective ") + to_string(spec.kind);
+  std::vector<double> t = column(r, "time", why);
+  if (spec.kind == ObjectiveKind::StepSpec) {
+    std::vector<double> x = column(r, spec.signal, why), xr = column(r, spec.reference, why);
+    metrics::StepMetrics m = metrics::step_metrics(t, x, xr.back(), x.front());
+    const StepSpecLimits& l = spec.limits;
+    double length = t.back() - t.front();
+    double settling = m.settling_time ? *m.settling_time : 2 * length;
+    auto excess = [](double value, double limit) { return std::max(0.0, value / limit - 1.0); };
+    return excess(m.overshoot_percent, l.overshoot_percent) + excess(settling, l.settling_time) +
+           excess(m.steady_state_error, l.steady_state_error) + (m.rise_time ? 0.0 : 1.0);
+  }
+  std::vector<double> e = column(r, spec.error, why);
+  switch (spec.kind) {
+    case ObjectiveKind::Ise: return metrics::ise(t, e);
+    case ObjectiveKind::Iae: return metrics::iae(t, e);
+    case ObjectiveKind::Itae: return metrics::itae(t, e);
+    default: return metrics::rmse(t, e);
+  }
+}
+
+std::vector<std::string> metric_names(const std::string& kind) {
+  if (kind == "step") return {"rise_time", "settling_time", "overshoot_percent", "steady_state_error", "peak_time"};
+  if (kind == "tracking") return {"rmse", "ise", "iae", "itae"};
+  throw InputError("--metrics must be 'step' or 'tracking', got '" + kind + "'");
+}
+
+std::vector<std::optional<double>> metric_values(const std::string& kind, const SimulationResult& r,
+                                                 const std::string& signal, const std::string& reference) {
+  std::string why = "--metrics " + kind;
+  std::vector<double> t = column(r, "time", why), x = column(r, signal, why), xr = column(r, reference, why);
+  if (kind == "step") {
+    metrics::StepMetrics m = metrics::step_metrics(t, x, xr.back(), x.front());
+    return {m.rise_time, m.settling_time, m.overshoot_percent, m.steady_state_error, m.peak_time};
+  }
+  metric_names(kind);  // checks the kind
+  std::vector<double> e(t.size());
+  for (size_t i = 0; i < t.size(); ++i) e[i] = xr[i] - x[i];
+  return {metrics::rmse(t, e), metrics::ise(t, e), metrics::iae(t, e), metrics::itae(t, e)};
+}
+
+ExperimentObjective::ExperimentObjective(std::vector<Experiment> experiments, std::vector<std::string> names,
+                                         Combine combine, int jobs)
+    : experiments_(std::move(experiments)), names_(std::move(names)), combine_(combine), jobs_(jobs) {}
+
+Score ExperimentObjective::evaluate(const std::vector<double>& values) const {
+  Score s;
+  s.experiments.resize(experiments_.size());
+  parallel_for(experiments_.size(), jobs_, [&](size_t i) {
+    const Experiment& x = experiments_[i];
+    ExperimentScore& out = s.experiments[i];
+    try {
+      Overrides overrides = x.overrides;
+      for (size_t k = 0; k < names_.size(); ++k) overrides.emplace_back(names_[k], format_number(values[k]));
+      RunOutcome run = x.diagram->run(overrides, x.simulation);
+      if (run.result.failure) {
+        out.error = "solver failed at t = " + format_number(run.result.failure_time) + ": " + *run.result.failure;
+        return;
+      }
+      out.value = objective_value(x.objective, run.result);
+      out.ok = std::isfinite(out.value);
+      if (!out.ok) out.error = "objective is not finite";
+    } catch (const std::exception& e) {
+      out.error = e.what();
+    }
+  });
+  s.feasible = std::all_of(s.experiments.begin(), s.experiments.end(), [](const auto& e) { return e.ok; });
+  if (s.feasible)
+    for (size_t i = 0; i < experiments_.size(); ++i) {
+      double v = experiments_[i].weight * s.experiments[i].value;
+      s.total = combine_ == Combine::Sum ? s.total + v : (i == 0 ? v : std::max(s.total, v));
+    }
+  return s;
+}
+
+}  // namespace blocksim

@@ -1,0 +1,43 @@
+#include "framework/studies/runner.h"
+
+#include <chrono>
+
+namespace blocksim {
+
+void SimulationOverrides::apply(SimulationOptions& o) const {
+  if (t_end) o.t_end = *t_end;
+  if (rtol) o.solver.rtol = *rtol;
+  if (atol) o.solver.atol = *atol;
+  if (output_interval) o.output_interval = *output_interval;
+  if (max_step) o.solver.max_step = *max_step;
+  if (fixed_step) o.solver.fixed_step = *fixed_step;
+  if (solver) o.solver.method = *solver;
+  if (linear_solver) o.solver.linear_solver = *linear_solver;
+  if (jacobian) o.solver.jacobian = *jacobian;
+  if (output_times) o.output_times = *output_times;
+  o.progress = progress;
+  if (no_zero_crossing) o.zero_crossing = false;
+  if (max_consecutive_crossings) o.max_consecutive_crossings = *max_consecutive_crossings;
+}
+
+RunOutcome run_diagram(const RunRequest& request) {
+  using Clock = std::chrono::steady_clock;
+  auto start = Clock::now();
+  LoadedDiagram loaded = load_diagram(request.diagram, request.load);
+  RunOutcome out;
+  out.diagram_name = loaded.diagram.name();
+  out.file = loaded.file;
+  out.parameters = std::move(loaded.parameters);
+  out.options = loaded.simulation;
+  request.simulation.apply(out.options);
+  std::unique_ptr<CompiledModel> model = compile(std::move(loaded.diagram));
+  out.load_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  out.num_blocks = model->num_blocks();
+  out.num_states = model->num_states();
+  out.units.push_back("s");
+  for (const auto& u : model->log_units()) out.units.push_back(u);
+  out.result = simulate(*model, out.options);
+  return out;
+}
+
+}  // namespace blocksim

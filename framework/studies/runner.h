@@ -1,0 +1,49 @@
+// Load, compile and simulate one diagram file: what `blocksim run`, `reproduce-paper`
+// and the tests share. Bad input throws InputError; a solver failure does not throw
+// (the result says so and keeps the rows computed up to it).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/model/compiled_model.h"
+#include "framework/simulation/simulation.h"
+#include "framework/loader/xml_loader.h"
+
+namespace blocksim {
+
+// Command-line settings that take precedence over the diagram's <simulation>.
+struct SimulationOverrides {
+  std::optional<double> t_end, rtol, atol, output_interval, max_step, fixed_step;
+  std::optional<std::string> solver, linear_solver, jacobian;
+  std::optional<std::vector<double>> output_times;
+  bool progress = false;
+  bool no_zero_crossing = false;  // --no-zero-crossing
+  std::optional<int> max_consecutive_crossings;
+
+  void apply(SimulationOptions& options) const;
+};
+
+struct RunRequest {
+  std::string diagram;  // path
+  LoadOptions load;
+  SimulationOverrides simulation;
+};
+
+struct RunOutcome {
+  std::string diagram_name;
+  std::string file;
+  std::vector<ParameterRecord> parameters;
+  SimulationOptions options;  // as used
+  std::vector<std::string> units;  // per result column ("s" for time)
+  SimulationResult result;
+  double load_seconds = 0;  // parse, flatten and compile
+  int num_blocks = 0;
+  int num_states = 0;
+};
+
+RunOutcome run_diagram(const RunRequest& request);
+
+}  // namespace blocksim

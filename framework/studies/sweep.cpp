@@ -1,0 +1,131 @@
+#include "framework/studies/sweep.h"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+#include "framework/studies/batch.h"
+#include "framework/studies/objective.h"
+#include "framework/io/output_files.h"
+#include "framework/io/parameter_file.h"
+
+namespace blocksim {
+
+namespace {
+
+// Uniform in [0, 1) with 53 random bits.
+double unit(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
+
+double draw(const Distribution& d, std::mt19937_64& g) {
+  if (d.kind == Distribution::Kind::Uniform) return d.a + (d.b - d.a) * unit(g);
+  double u1 = 1.0 - unit(g), u2 = unit(g);  // u1 in (0, 1]
+  return d.a + d.b * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+}  // namespace
+
+std::vector<SweepRun> plan_sweep(const SweepSpec& spec) {
+  std::vector<Overrides> samples{{}};
+  if (spec.monte_carlo > 0) {
+    samples.clear();
+    std::mt19937_64 g(spec.seed);
+    for (int j = 0; j < spec.monte_carlo; ++j) {
+      Overrides s;
+      for (const auto& d : spec.distributions) s.emplace_back(d.name, format_number(draw(d, g)));
+      samples.push_back(std::move(s));
+    }
+  }
+  std::vector<Overrides> points{{}};
+  for (const auto& axis : spec.grid) {
+    std::vector<Overrides> next;
+    for (const auto& p : points)
+      for (const auto& v : axis.values) {
+        Overrides q = p;
+        q.emplace_back(axis.name, v);
+        next.push_back(std::move(q));
+      }
+    points = std::move(next);
+  }
+  std::vector<SweepRun> runs;
+  for (const auto& p : points)
+    for (const auto& s : samples) {
+      SweepRun r;
+      r.index = runs.size();
+      r.values = p;
+      r.values.insert(r.values.end(), s.begin(), s.end());
+      runs.push_back(std::move(r));
+    }
+  return runs;
+}
+
+std::vector<SweepRow> run_sweep(const DiagramTemplate& diagram, const SweepSpec& spec,
+                                const std::function<void(size_t, size_t)>& done) {
+  std::vector<SweepRun> runs = plan_sweep(spec);
+  std::vector<SweepRow> rows(runs.size());
+  size_t n_metrics = spec.metrics.empty() ? 0 : metric_names(spec.metrics).size();
+  std::atomic<size_t> finished{0};
+  parallel_for(runs.size(), spec.jobs, [&](size_t i) {
+    SweepRow& row = rows[i];
+    row.run = runs[i];
+    row.metrics.assign(n_metrics, std::nullopt);
+    try {
+      RunOutcome o = diagram.run(row.run.values, spec.simulation);
+      row.stats = o.result.stats;
+      row.solve_seconds = o.result.solve_seconds;
+      row.load_seconds = o.load_seconds;
+      if (o.result.failure) {
+        row.status = "failed";
+        row.message = "solver failed at t = " + format_number(o.result.failure_time) + ": " + *o.result.failure;
+      } else {
+        row.status = "ok";
+        if (n_metrics) row.metrics = metric_values(spec.metrics, o.result, spec.signal, spec.reference);
+      }
+    } catch (const std::exception& e) {
+      row.status = "error";
+      row.message = e.what();
+    }
+    if (done) done(++finished, runs.size());
+  });
+  return rows;
+}
+
+void write_sweep_csv(const std::string& path, const SweepSpec& spec, const std::vector<SweepRow>& rows) {
+  AtomicFile file(path);
+  std::ostream& out = file.stream();
+  std::vector<std::string> names;
+  for (const auto& a : spec.grid) names.push_back(a.name);
+  for (const auto& d : spec.distributions) names.push_back(d.name);
+  out << "run";
+  for (const auto& n : names) out << "," << csv_field(n);
+  out << ",status,error";
+  if (!spec.metrics.empty())
+    for (const auto& m : metric_names(spec.metrics)) out << "," << m;
+  out << ",steps,rhs_evals,jac_evals,error_test_failures,nonlinear_failures,restarts\n";
+  for (const auto& r : rows) {
+    out << r.run.index;
+    for (const auto& [name, value] : r.run.values) out << "," << csv_field(value);
+    out << "," << r.status << "," << csv_field(r.message);
+    for (const auto& m : r.metrics) out << "," << (m ? number(*m) : "");
+    const SolverStats& s = r.stats;
+    out << "," << s.steps << "," << s.rhs_evals << "," << s.jac_evals << "," << s.error_test_failures << ","
+        << s.nonlinear_failures << "," << s.restarts << "\n";
+  }
+  file.commit();
+}
+
+}  // namespace blocksim

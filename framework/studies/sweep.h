@@ -1,0 +1,75 @@
+// Parameter sweeps: a grid (every combination of listed values) and/or Monte Carlo
+// samples (values drawn from distributions with a fixed seed), each run an
+// independent instance of one DiagramTemplate, run on a pool of threads.
+//
+// Determinism: the list of runs and every sampled value are fixed before any run
+// starts (from the seed alone), each run owns its blocks, compiled model and solver,
+// and rows are stored by run index, so the results are the same for any number of
+// threads. Sampling uses std::mt19937_64, whose sequence the C++ standard fixes, and
+// its own uniform/normal transforms (Box-Muller), not the library's unspecified
+// distributions, so a seed gives the same values on every platform.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/studies/diagram_template.h"
+#include "framework/solvers/solver.h"
+
+namespace blocksim {
+
+struct GridAxis {
+  std::string name;
+  std::vector<std::string> values;  // expression texts, as --set takes them
+};
+
+struct Distribution {
+  enum class Kind { Normal, Uniform };
+  std::string name;
+  Kind kind = Kind::Normal;
+  double a = 0, b = 1;  // normal: mean, standard deviation; uniform: low, high
+};
+
+struct SweepSpec {
+  std::vector<GridAxis> grid;  // first axis varies slowest
+  int monte_carlo = 0;         // samples per grid point; 0: none
+  std::vector<Distribution> distributions;
+  std::uint64_t seed = 1;
+  SimulationOverrides simulation;
+  std::string metrics;  // "", "step" or "tracking" (see metric_values)
+  std::string signal = "x", reference = "x_ref";
+  int jobs = 0;  // 0: one per core
+};
+
+// One planned run: its index and the values it sets (grid axes, then distributions).
+struct SweepRun {
+  size_t index = 0;
+  Overrides values;
+};
+
+struct SweepRow {
+  SweepRun run;
+  std::string status;  // "ok", "failed" (solver), "error" (the run could not start)
+  std::string message;
+  std::vector<std::optional<double>> metrics;  // per metric_names(spec.metrics)
+  SolverStats stats;
+  double solve_seconds = 0, load_seconds = 0;
+};
+
+// Grid points x Monte Carlo samples: sample j is the same for every grid point
+// (common random numbers). A spec with neither gives one run.
+std::vector<SweepRun> plan_sweep(const SweepSpec& spec);
+
+// Runs the plan; never throws for a failing run (it becomes a row saying why).
+// `done` is called after each run with the number finished so far (from any thread).
+std::vector<SweepRow> run_sweep(const DiagramTemplate& diagram, const SweepSpec& spec,
+                                const std::function<void(size_t done, size_t total)>& done = {});
+
+// CSV: run, the swept parameters, status, error, the metrics, then the solver
+// statistics. Wall times are left out so the file depends only on the inputs.
+void write_sweep_csv(const std::string& path, const SweepSpec& spec, const std::vector<SweepRow>& rows);
+
+}  // namespace blocksim
