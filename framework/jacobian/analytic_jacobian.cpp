@@ -11,17 +11,18 @@ namespace blocksim {
 std::vector<char> AnalyticJacobian::needs_partials(const CompiledModel& m) {
   const auto& blocks = m.diagram_.blocks();
   const size_t nb = blocks.size();
-  const auto& h = m.hybrid_;
+  const ModelLayout& L = *m.L_;
+  const HybridLayout& h = L.hybrid;
   // Backwards from the blocks with states, through the blocks feeding their inputs.
   std::vector<char> reaches(nb, 0);
   std::vector<int> stack;
-  for (int b : m.state_blocks_) reaches[b] = 1, stack.push_back(b);
+  for (int b : L.state_blocks) reaches[b] = 1, stack.push_back(b);
   while (!stack.empty()) {
     const int b = stack.back();
     stack.pop_back();
     const int i0 = m.slots_[b].in_first;
     for (size_t i = 0; i < blocks[b].block->inputs().size(); ++i) {
-      const int src = m.diagram_block_of_output(h.input_source[i0 + i]);
+      const int src = L.diagram_block_of_output(h.input_source[i0 + i]);
       if (!reaches[src]) reaches[src] = 1, stack.push_back(src);
     }
   }
@@ -58,19 +59,20 @@ AnalyticJacobian::AnalyticJacobian(CompiledModel& m, SparsityPattern pattern)
   cols_.assign(nb, 0);
   ny_.assign(nb, 0);
   nu_.assign(nb, 0);
-  out_row_.assign(m.out_width_.size(), 0);
-  in_col_.assign(m.in_width_.size(), 0);
+  const ModelLayout& L = *m.L_;
+  out_row_.assign(L.out_width.size(), 0);
+  in_col_.assign(L.in_width.size(), 0);
   size_t total = 0;
   for (size_t b = 0; b < nb; ++b) {
     const Block& block = *blocks[b].block;
     const auto& slot = m.slots_[b];
     for (size_t o = 0; o < block.outputs_decl().size(); ++o) {
       out_row_[slot.out_first + o] = ny_[b];
-      ny_[b] += m.out_width_[slot.out_first + o];
+      ny_[b] += L.out_width[slot.out_first + o];
     }
     for (size_t i = 0; i < block.inputs().size(); ++i) {
       in_col_[slot.in_first + i] = nu_[b];
-      nu_[b] += m.in_width_[slot.in_first + i];
+      nu_[b] += L.in_width[slot.in_first + i];
     }
     if (!needs[b]) continue;
     active_[b] = 1;
@@ -79,14 +81,14 @@ AnalyticJacobian::AnalyticJacobian(CompiledModel& m, SparsityPattern pattern)
     total += static_cast<size_t>(ny_[b] + block.num_states()) * cols_[b];
   }
   mat_.assign(total, 0.0);
-  const int n_signals = static_cast<int>(m.signals_.size());
+  const int n_signals = L.num_signals;
   seed_at_ = n_signals;
   dx_at_ = n_signals + m.num_states();
   tangent_.assign(static_cast<size_t>(n_signals) + 2 * static_cast<size_t>(m.num_states()), 0.0);
 
   // Output rows in the outputs order: each reads the inputs it feeds through from.
   std::vector<int> inputs;
-  for (int b : m.hybrid_.continuous_order) {
+  for (int b : L.hybrid.continuous_order) {
     if (!active_[b]) continue;
     const Block& block = *blocks[b].block;
     const auto& slot = m.slots_[b];
@@ -95,12 +97,12 @@ AnalyticJacobian::AnalyticJacobian(CompiledModel& m, SparsityPattern pattern)
       for (int i = 0; i < static_cast<int>(block.inputs().size()); ++i)
         if (block.feeds_through(o, i)) inputs.push_back(i);
       const int go = slot.out_first + o;
-      for (int e = 0; e < m.out_width_[go]; ++e)
-        add_row(out_rows_, out_terms_, m.out_offset_[go] + e, b, out_row_[go] + e, inputs, slot.x_offset);
+      for (int e = 0; e < L.out_width[go]; ++e)
+        add_row(out_rows_, out_terms_, L.out_offset[go] + e, b, out_row_[go] + e, inputs, slot.x_offset);
     }
   }
   // State rows: every input and state of the block.
-  for (int b : m.state_blocks_) {
+  for (int b : L.state_blocks) {
     const Block& block = *blocks[b].block;
     const auto& slot = m.slots_[b];
     inputs.clear();
@@ -117,8 +119,8 @@ void AnalyticJacobian::add_row(std::vector<Row>& rows, std::vector<Term>& terms,
   const int base = mat_at_[b] + row * cols_[b];
   for (int i : inputs) {
     const int gi = slot.in_first + i;
-    const int src = static_cast<int>(m.in_ptr_[gi] - m.signals_.data());
-    for (int j = 0; j < m.in_width_[gi]; ++j) terms.push_back({base + in_col_[gi] + j, src + j});
+    const int src = m.L_->in_offset[gi];
+    for (int j = 0; j < m.L_->in_width[gi]; ++j) terms.push_back({base + in_col_[gi] + j, src + j});
   }
   for (int k = 0; k < slot.block->num_states(); ++k) terms.push_back({base + nu_[b] + k, seed_at_ + x_offset + k});
   rows.push_back({dst, static_cast<int>(terms.size())});

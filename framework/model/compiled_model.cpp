@@ -7,41 +7,79 @@
 
 namespace blocksim {
 
+CompiledModel::CompiledModel(std::shared_ptr<const ModelLayout> layout, Diagram diagram)
+    : layout_(std::move(layout)), L_(layout_.get()), diagram_(std::move(diagram)), ws_(*L_) {
+  const auto& blocks = diagram_.blocks();
+  slots_.reserve(blocks.size());
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    const Block& block = *blocks[b].block;
+    const ModelLayout::Slot& s = L_->slots[b];
+    slots_.push_back({&block, s.in_first, s.out_first, s.x_offset});
+    for (const auto& st : block.states())
+      for (int e = 0; e < st.width; ++e) {
+        start_.nominals.push_back(st.nominal);
+        start_.states.push_back(st.initial);
+      }
+    // Widths as laid out (framework/model/hybrid_layout.cpp).
+    const HybridLayout& h = L_->hybrid;
+    const HybridLayout::First& f = h.first[b];
+    for (size_t k = 0; k < block.modes_decl().size(); ++k)
+      start_.modes.insert(start_.modes.end(), static_cast<size_t>(h.mode_width[f.mode + k]),
+                          block.modes_decl()[k].initial);
+    for (size_t k = 0; k < block.discrete_states().size(); ++k)
+      start_.discrete_states.insert(start_.discrete_states.end(), static_cast<size_t>(h.xd_width[f.xd + k]),
+                                    block.discrete_states()[k].initial);
+  }
+  ws_.start(start_.modes, start_.discrete_states);
+  ws_.clear_hits();
+  evaluate_constant_blocks();
+}
+
+// A block of constant sample time (Constant) is left out of the evaluations: its
+// outputs are computed here, once, and nothing writes them again (initial_states
+// and settle_instant run the whole order, which gives the same values).
+void CompiledModel::evaluate_constant_blocks() {
+  ws_.blocks_write();
+  for (int b : L_->hybrid.constant_blocks) {
+    const Slot& s = slots_[static_cast<size_t>(b)];
+    s.block->outputs(Context(0.0, ws_.in_ptr_.data() + s.in_first, L_->in_width.data() + s.in_first,
+                             ws_.out_ptr_.data() + s.out_first, L_->out_width.data() + s.out_first, nullptr,
+                             nullptr, nullptr, ws_.view_of_[static_cast<size_t>(b)]));
+  }
+}
+
 std::vector<double> CompiledModel::initial_states(double t0) {
-  forget_outputs();
-  std::vector<double> x = state_initial_;
-  HybridLayout& h = hybrid_;
-  h.modes = h.mode_initial;
-  h.xd = h.xd_initial;
-  std::fill(h.crossed.begin(), h.crossed.end(), 0);
-  std::fill(h.suspended.begin(), h.suspended.end(), 0);
-  set_zero_crossing_detection(h.detection);
-  // Every discrete block is evaluated here: its outputs before its first hit.
-  for (int b : h.discrete_blocks) h.skip[b] = 0;
-  std::vector<bool> evaluated(slots_.size(), false);
+  std::vector<double> x = start_.states;
+  ws_.start(start_.modes, start_.discrete_states);
   // Two passes: a block initialised from an input that itself comes from a block
   // initialised later in the same pass sees the settled value on the second pass.
   for (int pass = 0; pass < 2; ++pass) {
-    std::fill(evaluated.begin(), evaluated.end(), false);
-    for (int b : output_order_) {
-      const Slot& s = slots_[b];
-      if (!evaluated[b]) {
-        // Inputs of this block that come before it in the order are computed; the
-        // initialise hook runs before its last-needed outputs.
-        s.block->initialize(context(s, t0, x.data(), nullptr, x.data(), Access::Initialize));
-      }
-      s.block->outputs(context(s, t0, x.data(), nullptr));
-      evaluated[b] = true;
-    }
-    for (int b : state_blocks_)
-      if (!evaluated[b])
-        slots_[b].block->initialize(context(slots_[b], t0, x.data(), nullptr, x.data(), Access::Initialize));
+    initialize_pass(t0, x.data());
     // Algebraic loops solved at these states, so that the next pass initialises from
     // consistent values (IDA's initial condition then starts there).
     if (num_algebraic() > 0) settle_loops(t0, x.data());
   }
-  clear_hits();
+  ws_.clear_hits();
   return x;
+}
+
+void CompiledModel::initialize_pass(double t0, double* x) {
+  ws_.blocks_write();
+  std::vector<bool> evaluated(slots_.size(), false);
+  for (int b : L_->output_order) {
+    const Slot& s = slots_[static_cast<size_t>(b)];
+    if (!evaluated[static_cast<size_t>(b)]) {
+      // Inputs of this block that come before it in the order are computed; the
+      // initialise hook runs before its last-needed outputs.
+      s.block->initialize(context(s, t0, x, nullptr, x, Access::Initialize));
+    }
+    s.block->outputs(context(s, t0, x, nullptr));
+    evaluated[static_cast<size_t>(b)] = true;
+  }
+  for (int b : L_->state_blocks)
+    if (!evaluated[static_cast<size_t>(b)])
+      slots_[static_cast<size_t>(b)].block->initialize(
+          context(slots_[static_cast<size_t>(b)], t0, x, nullptr, x, Access::Initialize));
 }
 
 namespace {
@@ -77,39 +115,36 @@ bool all_finite(const double* v, size_t n) {
 }  // namespace
 
 bool CompiledModel::check_outputs(double t) {
-  if (all_finite(signals_.data(), signals_.size())) return true;
-  for (size_t i = 0; i < signals_.size(); ++i)
-    if (!std::isfinite(signals_[i])) {
-      if (!non_finite_) non_finite_ = NonFinite{t, "output '" + signal_names_[i] + "'", signals_[i]};
+  const std::vector<double>& signals = ws_.signals_;
+  if (all_finite(signals.data(), signals.size())) return true;
+  for (size_t i = 0; i < signals.size(); ++i)
+    if (!std::isfinite(signals[i])) {
+      ws_.note_non_finite(NonFinite{t, "output '" + L_->signal_names[i] + "'", signals[i]});
       return false;
     }
   return true;
 }
 
 bool CompiledModel::compute_outputs(double t, const double* x) {
-  if (outputs_memo_holds(t, x)) return true;
-  evaluate_outputs(t, x, hybrid_.continuous_order);
+  if (ws_.outputs_hold(t, x)) return true;
+  evaluate_outputs(t, x, L_->hybrid.continuous_order);
   if (!check_outputs(t)) return false;
-  if (!hybrid_.any_follow && loops_.guess.empty()) {
-    memo_.valid = true;
-    memo_.t = t;
-    std::copy(x, x + memo_.x.size(), memo_.x.data());
-  }
+  ws_.outputs_computed(t, x);
   return true;
 }
 
 void CompiledModel::evaluate_outputs(double t, const double* x, const std::vector<int>& order) {
-  forget_outputs();  // a partial order, or one run for the modes, leaves other values
+  ws_.blocks_write();  // a partial order, or one run for the modes, leaves other values
   // The tables are read once per evaluation, not once per block: the compiler must
   // assume each (virtual) block call could have changed the vectors' members.
   const Slot* slots = slots_.data();
-  const double* const* in = in_ptr_.data();
-  const int* in_w = in_width_.data();
-  double* const* out = out_ptr_.data();
-  const int* out_w = out_width_.data();
-  const HybridView* const* views = hybrid_.view_of.data();
-  const char* follow = hybrid_.follow.data();
-  const char* skip = hybrid_.skip.data();
+  const double* const* in = ws_.in_ptr_.data();
+  const int* in_w = L_->in_width.data();
+  double* const* out = ws_.out_ptr_.data();
+  const int* out_w = L_->out_width.data();
+  const HybridView* const* views = ws_.view_of_.data();
+  const char* follow = ws_.follow_.data();
+  const char* skip = ws_.skip_.data();
   const bool prefetch = order.size() >= kPrefetchFrom;
   for (const int* b = order.data(), *end = b + order.size(); b != end; ++b) {
     if (prefetch && static_cast<size_t>(end - b) > kPrefetchAhead) prefetch_block(slots[b[kPrefetchAhead]].block);
@@ -129,25 +164,29 @@ bool CompiledModel::compute_derivatives(double t, const double* x, double* dx) {
   const int n = num_states();
   std::fill(dx, dx + n, 0.0);
   const Slot* slots = slots_.data();
-  const double* const* in = in_ptr_.data();
-  const int* in_w = in_width_.data();
-  double* const* out = out_ptr_.data();
-  const int* out_w = out_width_.data();
-  const HybridView* const* views = hybrid_.view_of.data();
-  const bool prefetch = state_blocks_.size() >= kPrefetchFrom;
-  for (const int* b = state_blocks_.data(), *end = b + state_blocks_.size(); b != end; ++b) {
+  const double* const* in = ws_.in_ptr_.data();
+  const int* in_w = L_->in_width.data();
+  double* const* out = ws_.out_ptr_.data();
+  const int* out_w = L_->out_width.data();
+  const HybridView* const* views = ws_.view_of_.data();
+  const std::vector<int>& state_blocks = L_->state_blocks;
+  const bool prefetch = state_blocks.size() >= kPrefetchFrom;
+  for (const int* b = state_blocks.data(), *end = b + state_blocks.size(); b != end; ++b) {
     if (prefetch && static_cast<size_t>(end - b) > kPrefetchAhead) prefetch_block(slots[b[kPrefetchAhead]].block);
     const Slot& s = slots[*b];
     s.block->derivatives(Context(t, in + s.in_first, in_w + s.in_first, out + s.out_first,
                                  out_w + s.out_first, x + s.x_offset, dx + s.x_offset, nullptr,
                                  views[*b]));
   }
-  if (!ok) return false;
+  return ok && check_derivatives(t, dx);
+}
+
+bool CompiledModel::check_derivatives(double t, const double* dx) {
+  const int n = num_states();
   if (all_finite(dx, static_cast<size_t>(n))) return true;
   for (int i = 0; i < n; ++i)
     if (!std::isfinite(dx[i])) {
-      if (!non_finite_)
-        non_finite_ = NonFinite{t, "derivative of state '" + state_names_[i] + "'", dx[i]};
+      ws_.note_non_finite(NonFinite{t, "derivative of state '" + L_->state_names[static_cast<size_t>(i)] + "'", dx[i]});
       return false;
     }
   return true;
@@ -167,17 +206,17 @@ std::vector<double> CompiledModel::discontinuities(double t0, double t_end) cons
 }
 
 const double* CompiledModel::signal(PortRef output) const {
-  return out_ptr_[out_global_first_[output.block] + output.port];
+  return ws_.out_ptr_[static_cast<size_t>(L_->out_global_first[output.block] + output.port)];
 }
 
 int CompiledModel::signal_width(PortRef output) const {
-  return out_width_[out_global_first_[output.block] + output.port];
+  return L_->out_width[static_cast<size_t>(L_->out_global_first[output.block] + output.port)];
 }
 
 void CompiledModel::read_logs(double* row) const {
-  const double* signals = signals_.data();
-  const int* offsets = log_offsets_.data();
-  for (size_t i = 0, n = log_offsets_.size(); i < n; ++i) row[i] = signals[offsets[i]];
+  const double* signals = ws_.signals_.data();
+  const int* offsets = L_->log_offsets.data();
+  for (size_t i = 0, n = L_->log_offsets.size(); i < n; ++i) row[i] = signals[offsets[i]];
 }
 
 }  // namespace blocksim

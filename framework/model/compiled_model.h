@@ -1,6 +1,10 @@
-// The executable form of a diagram: execution order, one contiguous signal buffer,
-// one state vector layout. Evaluating it allocates nothing and looks nothing up by
-// name; per-block pointer tables are built once, at compile time.
+// The executable form of a diagram, in three parts: the description (the diagram's
+// blocks, const: their parameters are baked in), the compiled layout
+// (framework/model/model_layout.h: execution order, buffer offsets, immutable and
+// shared by every run compiled from the same structure) and the workspace
+// (framework/model/workspace.h: signals, modes, discrete states, memo; this run's
+// own). Evaluating allocates nothing and looks nothing up by name; the per-block
+// slots and pointer tables are built once, when the model is created.
 #pragma once
 
 #include <algorithm>
@@ -11,43 +15,32 @@
 #include <vector>
 
 #include "framework/model/diagram.h"
-#include "framework/model/hybrid_layout.h"
+#include "framework/model/model_layout.h"
+#include "framework/model/workspace.h"
 
 namespace blocksim {
-
-// Where a non-finite value appeared, for the solver's error message.
-struct NonFinite {
-  double time = 0;
-  std::string what;  // "output 'plant/valve.Av'" or "derivative of state 'plant/piston.v'"
-  double value = 0;
-};
-
-// One strong component of the direct-feedthrough graph.
-struct AlgebraicLoop {
-  std::vector<std::string> ports;    // "block.port" of every output in the loop
-  std::vector<std::string> tearing;  // the torn outputs (framework/model/tearing.h)
-  int unknowns = 0;                  // their total width: IDA's algebraic unknowns
-  SourceLocation where;              // a block of the loop, for messages
-  // "algebraic loop through s.y, g1.y, g2.y (tearing s.y)"
-  std::string describe() const;
-};
 
 class CompiledModel {
  public:
   CompiledModel(const CompiledModel&) = delete;
   CompiledModel& operator=(const CompiledModel&) = delete;
 
-  int num_states() const { return static_cast<int>(state_names_.size()); }
-  const std::vector<std::string>& state_names() const { return state_names_; }
-  const std::vector<double>& state_nominals() const { return state_nominal_; }
-  const std::vector<std::string>& execution_order() const { return order_names_; }
+  int num_states() const { return L_->num_states; }
+  const std::vector<std::string>& state_names() const { return L_->state_names; }
+  const std::vector<double>& state_nominals() const { return start_.nominals; }
+  const std::vector<std::string>& execution_order() const { return L_->order_names; }
   const Diagram& diagram() const { return diagram_; }
   int num_blocks() const { return static_cast<int>(diagram_.blocks().size()); }
+  // The layout, to compile another diagram of the same structure without sorting
+  // and laying it out again (compile(Diagram, layout)).
+  const std::shared_ptr<const ModelLayout>& layout() const { return layout_; }
+  const Workspace& workspace() const { return ws_; }
 
   // Initial states at t0: declared values, then each block's `initialize` hook with
   // its inputs computed (twice over, so chains of initialising blocks settle). Also
-  // resets the modes and discrete states to their declared values first, and
-  // evaluates every discrete block once (its outputs before its first hit).
+  // starts the workspace (modes and discrete states to their declared values, no
+  // crossing, nothing suspended) and evaluates every discrete block once (its
+  // outputs before its first hit).
   std::vector<double> initial_states(double t0);
 
   // Computes every output at (t, x). Returns false when a value is not finite and
@@ -55,8 +48,8 @@ class CompiledModel {
   bool compute_outputs(double t, const double* x);
   // Outputs, then dx/dt. Returns false on a non-finite output or derivative.
   bool compute_derivatives(double t, const double* x, double* dx);
-  const std::optional<NonFinite>& non_finite() const { return non_finite_; }
-  void clear_non_finite() { non_finite_.reset(); }
+  const std::optional<NonFinite>& non_finite() const { return ws_.non_finite(); }
+  void clear_non_finite() { ws_.clear_non_finite(); }
 
   // Times in (t0, t_end) where some source jumps or kinks, sorted, unique.
   std::vector<double> discontinuities(double t0, double t_end) const;
@@ -68,31 +61,33 @@ class CompiledModel {
   // --- Events and discrete time (framework/model/compiled_model_hybrid.cpp) ---
   // Surface elements: owner block (diagram index), "name" or "name[i]", and the
   // declared direction (+1 rising only, -1 falling only, 0 either).
-  int num_zero_crossings() const { return static_cast<int>(hybrid_.zc.size()); }
-  int zero_crossing_block(int i) const { return hybrid_.zc_block[i]; }
-  const std::string& zero_crossing_name(int i) const { return hybrid_.zc_name[i]; }
-  const std::vector<int>& zero_crossing_directions() const { return hybrid_.zc_direction; }
+  int num_zero_crossings() const { return L_->hybrid.num_zc; }
+  int zero_crossing_block(int i) const { return L_->hybrid.zc_block[i]; }
+  const std::string& zero_crossing_name(int i) const { return L_->hybrid.zc_name[i]; }
+  const std::vector<int>& zero_crossing_directions() const { return L_->hybrid.zc_direction; }
   const std::string& block_path(int block) const { return diagram_.blocks()[block].path; }
-  const std::vector<SampleRate>& sample_rates() const { return hybrid_.rates; }
+  const std::vector<SampleRate>& sample_rates() const { return L_->hybrid.rates; }
   // Outputs at (t, x), then every surface into g (num_zero_crossings() values); the
   // surfaces of a block whose detection is suspended read 1, so they never cross.
   bool compute_zero_crossings(double t, const double* x, double* g);
   // The next output time: surfaces evaluated there compute every output, which the
   // row recorded there then reuses (CVODE evaluates the surfaces at each output time
   // before it returns). Elsewhere they compute only what they read.
-  void expect_output_at(double t) { full_outputs_at_ = t; }
-  // Detection on (simulate() sets it): modes change only at event instants. Off (the
-  // default, and what simulate() leaves), and for a suspended block, modes follow the
-  // signals at every evaluation.
-  void set_zero_crossing_detection(bool on);
-  void suspend_zero_crossings(int block);
+  void expect_output_at(double t) { ws_.expect_output_at(t); }
+  // Detection on (the Simulator sets it): modes change only at event instants. Off
+  // (the default, and what a simulation leaves), and for a suspended block, modes
+  // follow the signals at every evaluation.
+  void set_zero_crossing_detection(bool on) { ws_.set_detection(on); }
+  void suspend_zero_crossings(int block) { ws_.suspend(block); }
   // The discrete blocks that run at the next instant: those of the rates flagged in
   // `hit` (one flag per sample_rates() entry).
-  void set_hits(const std::vector<char>& hit);
-  void clear_hits();
+  void set_hits(const std::vector<char>& hit) { ws_.set_hits(hit); }
+  void clear_hits() { ws_.clear_hits(); }
   // Directions of the crossings at this instant, one per surface element (c.crossed()).
-  void set_crossings(const std::vector<int>& directions);
-  void clear_crossings();
+  void set_crossings(const std::vector<int>& directions) { ws_.set_crossings(directions); }
+  void clear_crossings() { ws_.clear_crossings(); }
+  // The end of a simulation: detection off, no hits, no crossings, nothing suspended.
+  void finish_run() { ws_.finish(); }
   // At an event instant: outputs (the discrete blocks at a hit included) and modes,
   // again until no mode changes, at most `max_sweeps` times; false if they never settle.
   bool settle_instant(double t, const double* x, int max_sweeps);
@@ -107,19 +102,19 @@ class CompiledModel {
   bool modes_stale(double t, const double* x);
 
   // Logged columns (expanded: a width-3 signal gives name[1..3]) and their values.
-  const std::vector<std::string>& log_columns() const { return log_columns_; }
-  const std::vector<std::string>& log_units() const { return log_units_; }  // per column
+  const std::vector<std::string>& log_columns() const { return L_->log_columns; }
+  const std::vector<std::string>& log_units() const { return L_->log_units; }  // per column
   void read_logs(double* row) const;
 
   // Algebraic loops (framework/model/compiled_model_loops.cpp). Each is torn: the
   // consumers of a torn signal read a guess slot, one unknown z per element, and
   // compute_outputs uses the unknowns as they are. IDA solves g(t, x, z) = z.
-  const std::vector<AlgebraicLoop>& algebraic_loops() const { return loops_.loops; }
-  int num_algebraic() const { return static_cast<int>(loops_.guess.size()); }
-  const std::vector<std::string>& algebraic_names() const { return loops_.names; }  // "s.y", "v.y[2]"
-  int loop_of_algebraic(int k) const { return loops_.loop_of[k]; }
-  void get_algebraic(double* z) const;
-  void set_algebraic(const double* z);
+  const std::vector<AlgebraicLoop>& algebraic_loops() const { return L_->loops.loops; }
+  int num_algebraic() const { return static_cast<int>(L_->loops.guess.size()); }
+  const std::vector<std::string>& algebraic_names() const { return L_->loops.names; }  // "s.y", "v.y[2]"
+  int loop_of_algebraic(int k) const { return L_->loops.loop_of[k]; }
+  void get_algebraic(double* z) const { ws_.get_algebraic(z); }
+  void set_algebraic(const double* z) { ws_.set_algebraic(z); }
   // The DAE residual, allocation-free: sets the unknowns to z, computes every output
   // and dx = f(t, x, z), and rz = g(t, x, z) - z (computed torn signals minus z).
   // Returns false on a non-finite value, as compute_derivatives.
@@ -132,91 +127,66 @@ class CompiledModel {
 
  private:
   friend std::unique_ptr<CompiledModel> compile(Diagram diagram);
+  friend std::unique_ptr<CompiledModel> compile(Diagram diagram, std::shared_ptr<const ModelLayout> layout);
   friend class AnalyticJacobian;  // reads the layout to propagate sensitivities
-  explicit CompiledModel(Diagram diagram) : diagram_(std::move(diagram)) {}
+  // The blocks of `diagram` on `layout`, which must have been compiled from a diagram
+  // of the same structure; a new workspace, the constant blocks evaluated into it.
+  CompiledModel(std::shared_ptr<const ModelLayout> layout, Diagram diagram);
 
+  // Per block, diagram order: the block object of this run and the layout's offsets,
+  // side by side so the evaluation loops read one table.
   struct Slot {
     const Block* block = nullptr;
     int in_first = 0;
     int out_first = 0;
     int x_offset = 0;
   };
+  // The values this run starts from, which the blocks' parameters decide.
+  struct Start {
+    std::vector<double> states, nominals;
+    std::vector<int> modes;
+    std::vector<double> discrete_states;
+  };
   Context context(const Slot& s, double t, const double* x, double* dx,
                   double* x_mut = nullptr, Access access = Access::None) const {
-    return Context(t, in_ptr_.data() + s.in_first, in_width_.data() + s.in_first,
-                   out_ptr_.data() + s.out_first, out_width_.data() + s.out_first,
+    return Context(t, ws_.in_ptr_.data() + s.in_first, L_->in_width.data() + s.in_first,
+                   ws_.out_ptr_.data() + s.out_first, L_->out_width.data() + s.out_first,
                    x + s.x_offset, dx ? dx + s.x_offset : nullptr,
                    x_mut ? x_mut + s.x_offset : nullptr,
-                   hybrid_.view_of[static_cast<size_t>(&s - slots_.data())], access);
+                   ws_.view_of_[static_cast<size_t>(&s - slots_.data())], access);
   }
   bool check_outputs(double t);
-  // Invalidates the outputs memo: anything but (t, x) that outputs depend on changed
-  // (modes, hits, crossings, discrete states, detection).
-  void forget_outputs() { memo_.valid = false; }
-  // True when every output was last computed at (t, x) and nothing else changed since.
-  bool outputs_memo_holds(double t, const double* x) const {
-    return memo_.valid && t == memo_.t && std::equal(x, x + memo_.x.size(), memo_.x.data());
-  }
+  bool check_derivatives(double t, const double* dx);
   // Evaluates the blocks of `order` (skipping discrete blocks not at a hit).
   void evaluate_outputs(double t, const double* x, const std::vector<int>& order);
   // One update_modes over every block with modes; true if some mode changed.
   bool update_modes(double t, const double* x);
-  // Lays out modes, surfaces, discrete states and rates (after slots, widths and the
-  // outputs order); checks the rate transitions. InputError naming the block otherwise.
-  void link_hybrid(std::vector<int> input_source);
-  int diagram_block_of_output(int global_output) const;
-  PortRef output_port_of(int global_output) const;
+  void evaluate_constant_blocks();
+  // initial_states: one pass of initialise hooks and outputs along the order.
+  void initialize_pass(double t0, double* x);
 
+  std::shared_ptr<const ModelLayout> layout_;
+  const ModelLayout* L_;  // layout_.get(), shared by every run of the same structure
   Diagram diagram_;
-  std::vector<Slot> slots_;           // one per block, diagram order
-  std::vector<int> output_order_;     // block evaluations for outputs, may repeat a block
-  std::vector<int> state_blocks_;     // blocks with states
-  std::vector<double> signals_;
-  std::vector<const double*> in_ptr_;
-  std::vector<int> in_width_;
-  std::vector<double*> out_ptr_;
-  std::vector<int> out_width_;
-  std::vector<int> out_offset_;       // per global output: offset in signals_
-  std::vector<int> out_global_first_; // per block: index of its first output in out_*
-  std::vector<std::string> signal_names_;  // per signal element, for messages
-  std::vector<std::string> state_names_;
-  std::vector<double> state_nominal_;
-  std::vector<double> state_initial_;
-  std::vector<std::string> order_names_;
-  std::vector<std::string> log_columns_;
-  std::vector<std::string> log_units_;
-  std::vector<int> log_offsets_;      // per log column: offset into signals_
-  std::optional<NonFinite> non_finite_;
-  // The point (t, x) at which compute_outputs last computed every output, all finite,
-  // with the modes, hits and discrete states as they still are: compute_outputs
-  // there again returns at once. With zero crossings, CVODE evaluates the surfaces
-  // (so every output) at each output time before returning to simulate(), which then
-  // records the row at the same point: without the memo every row cost two full
-  // evaluations. Off while modes follow their signals (an evaluation may change them)
-  // and with algebraic loops (the unknowns live in the signal buffer).
-  struct OutputsMemo {
-    bool valid = false;
-    double t = 0;
-    std::vector<double> x;  // sized at compile time
-  };
-  OutputsMemo memo_;
-  double full_outputs_at_ = std::numeric_limits<double>::quiet_NaN();  // expect_output_at
-  struct Loops {
-    std::vector<AlgebraicLoop> loops;
-    std::vector<int> computed;  // per unknown: offset of the torn signal element in signals_
-    std::vector<int> guess;     // per unknown: offset of its guess slot in signals_
-    std::vector<std::string> names;
-    std::vector<int> loop_of;
-    std::vector<double> scratch;  // settle_loops: n * (n + 6), sized at compile time
-  };
-  Loops loops_;
-  HybridLayout hybrid_;  // modes, surfaces, discrete states (framework/model/compiled_model_hybrid.cpp)
+  std::vector<Slot> slots_;
+  Start start_;
+  Workspace ws_;
 };
 
 // Checks and compiles a diagram; throws InputError naming the block and port for an
 // unconnected or doubly connected input or a width mismatch. Algebraic loops are
 // torn (framework/model/tearing.h); simulate() then solves the model with IDA.
 std::unique_ptr<CompiledModel> compile(Diagram diagram);
+// The same, on the layout of an earlier compile: nothing is sorted, torn or laid out
+// again, only this diagram's blocks checked (check_widths) and a workspace built.
+// The diagram must have the structure the layout was compiled from: the same blocks
+// in the same order with same_structure() interfaces, the same connections and logs.
+std::unique_ptr<CompiledModel> compile(Diagram diagram, std::shared_ptr<const ModelLayout> layout);
+
+// True when two blocks lay out alike: the same ports, widths, feedthrough, states,
+// modes, surfaces, discrete states and sample time. Everything else (parameter
+// values, initial values, nominals) a run may change without compiling again.
+bool same_structure(const Block& a, const Block& b);
 
 // The strong components of the feedthrough graph that form loops, with the tearing
 // compile() would choose.

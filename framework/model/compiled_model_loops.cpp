@@ -18,23 +18,12 @@ std::string AlgebraicLoop::describe() const {
   return s + ")";
 }
 
-void CompiledModel::get_algebraic(double* z) const {
-  const double* signals = signals_.data();
-  for (size_t k = 0; k < loops_.guess.size(); ++k) z[k] = signals[loops_.guess[k]];
-}
-
-void CompiledModel::set_algebraic(const double* z) {
-  forget_outputs();
-  double* signals = signals_.data();
-  for (size_t k = 0; k < loops_.guess.size(); ++k) signals[loops_.guess[k]] = z[k];
-}
-
 bool CompiledModel::compute_residual(double t, const double* x, const double* z, double* dx, double* rz) {
   set_algebraic(z);
   const bool ok = compute_derivatives(t, x, dx);
-  const double* signals = signals_.data();
-  const int* computed = loops_.computed.data();
-  for (size_t k = 0, n = loops_.guess.size(); k < n; ++k) rz[k] = signals[computed[k]] - z[k];
+  const double* signals = ws_.signals_.data();
+  const int* computed = L_->loops.computed.data();
+  for (size_t k = 0, n = L_->loops.guess.size(); k < n; ++k) rz[k] = signals[computed[k]] - z[k];
   return ok;
 }
 
@@ -78,16 +67,16 @@ bool CompiledModel::settle_loops(double t, const double* x) {
   // |g(z) - z| below this, relative to 1 + |z|: near rounding for the usual signals.
   constexpr double kTolerance = 1e-13;
   constexpr int kMaxIterations = 30;
-  double* J = loops_.scratch.data();  // row-major n x n
+  double* J = ws_.loop_scratch_.data();  // row-major n x n
   double* r = J + n * n;
   double* z0 = r + n;
   double* z = z0 + n;
   double* dz = z + n;
   double* zt = dz + n;
   double* rt = zt + n;  // scratch holds n * (n + 6)
-  const bool had_non_finite = non_finite_.has_value();
-  double* signals = signals_.data();
-  const int* computed = loops_.computed.data();
+  const bool had_non_finite = ws_.non_finite().has_value();
+  const double* signals = ws_.signals_.data();
+  const int* computed = L_->loops.computed.data();
 
   auto residual = [&](const double* zz, double* out) {
     set_algebraic(zz);
@@ -139,7 +128,7 @@ bool CompiledModel::settle_loops(double t, const double* x) {
   set_algebraic(z);
   const bool finite = compute_outputs(t, x);
   // A trial point's non-finite value is no failure when the point kept is finite.
-  if (!had_non_finite && finite) non_finite_.reset();
+  if (!had_non_finite && finite) ws_.clear_non_finite();
   return converged && finite;
 }
 

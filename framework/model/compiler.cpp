@@ -226,6 +226,82 @@ std::vector<AlgebraicLoop> find_algebraic_loops(const Diagram& diagram) {
   return loops;
 }
 
+namespace {
+
+// Signal buffer: every output port, contiguous, in global-output order; then one
+// guess slot per element of each torn output, the algebraic unknowns.
+void lay_out_signals(ModelLayout& L, const Diagram& d, const FeedthroughGraph& g, const Widths& w,
+                     const std::vector<TornLoop>& loops) {
+  L.out_offset.resize(g.num_outputs());
+  int total = 0;
+  for (int o = 0; o < g.num_outputs(); ++o) {
+    L.out_offset[o] = total;
+    total += w.out[o];
+  }
+  L.signal_names.resize(total);
+  for (int o = 0; o < g.num_outputs(); ++o) {
+    std::string name = d.output_name(g.output_port(o));
+    for (int e = 0; e < w.out[o]; ++e)
+      L.signal_names[L.out_offset[o] + e] = w.out[o] == 1 ? name : name + "[" + std::to_string(e + 1) + "]";
+  }
+  std::vector<int> guess_offset(g.num_outputs(), -1);
+  LoopLayout& loop = L.loops;
+  for (size_t k = 0; k < loops.size(); ++k) {
+    loop.loops.push_back(describe_loop(d, g, w, loops[k]));
+    for (int o : loops[k].torn) {
+      guess_offset[o] = total;
+      for (int e = 0; e < w.out[o]; ++e) {
+        const std::string element = L.signal_names[L.out_offset[o] + e];
+        loop.names.push_back(element);
+        L.signal_names.push_back(element + " (algebraic loop unknown)");
+        loop.computed.push_back(L.out_offset[o] + e);
+        loop.guess.push_back(total++);
+        loop.loop_of.push_back(static_cast<int>(k));
+      }
+    }
+  }
+  L.num_signals = total;
+  L.out_width = w.out;
+  L.in_width = w.in;
+  L.in_offset.resize(g.num_inputs());
+  for (int i = 0; i < g.num_inputs(); ++i) {
+    const int src = g.input_sources()[i];
+    L.in_offset[i] = guess_offset[src] >= 0 ? guess_offset[src] : L.out_offset[src];
+  }
+}
+
+// States: one vector, block by block.
+void lay_out_states(ModelLayout& L, const Diagram& d, const FeedthroughGraph& g) {
+  const auto& blocks = d.blocks();
+  int x = 0;
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    const Block& block = *blocks[b].block;
+    L.slots.push_back({g.input_first(static_cast<int>(b)), g.output_first(static_cast<int>(b)), x});
+    L.out_global_first.push_back(g.output_first(static_cast<int>(b)));
+    for (const auto& s : block.states())
+      for (int e = 0; e < s.width; ++e)
+        L.state_names.push_back(blocks[b].path + "." + s.name +
+                                (s.width == 1 ? "" : "[" + std::to_string(e + 1) + "]"));
+    if (block.num_states() > 0) L.state_blocks.push_back(static_cast<int>(b));
+    x += block.num_states();
+  }
+  L.num_states = x;
+}
+
+void lay_out_logs(ModelLayout& L, const Diagram& d, const FeedthroughGraph& g, const Widths& w) {
+  for (const auto& l : d.logs()) {
+    int o = g.global_output(l.signal);
+    for (int e = 0; e < w.out[o]; ++e) {
+      L.log_columns.push_back(w.out[o] == 1 ? l.column : l.column + "[" + std::to_string(e + 1) + "]");
+      L.log_offsets.push_back(L.out_offset[o] + e);
+      L.log_units.push_back(!l.unit.empty() ? l.unit
+                                            : d.blocks()[l.signal.block].block->outputs_decl()[l.signal.port].unit);
+    }
+  }
+}
+
+}  // namespace
+
 std::unique_ptr<CompiledModel> compile(Diagram diagram) {
   FeedthroughGraph g(diagram);
   check_connections(diagram, g);
@@ -236,86 +312,28 @@ std::unique_ptr<CompiledModel> compile(Diagram diagram) {
   const std::vector<TornLoop> loops = tear_loops(g, w);
   for (const auto& l : loops) g.cut(l.torn);
 
-  std::unique_ptr<CompiledModel> m(new CompiledModel(std::move(diagram)));
-  const Diagram& d = m->diagram_;
-  const auto& blocks = d.blocks();
+  auto layout = std::make_shared<ModelLayout>();
+  ModelLayout& L = *layout;
+  lay_out_signals(L, diagram, g, w, loops);
+  lay_out_states(L, diagram, g);
+  L.output_order = evaluation_order(g);
+  for (int b : L.output_order) L.order_names.push_back(diagram.blocks()[b].path);
+  lay_out_logs(L, diagram, g, w);
+  lay_out_hybrid(L, diagram, g.input_sources());
+  return std::unique_ptr<CompiledModel>(new CompiledModel(std::move(layout), std::move(diagram)));
+}
 
-  // Signal buffer: every output port, contiguous, in global-output order.
-  m->out_offset_.resize(g.num_outputs());
-  int total = 0;
-  for (int o = 0; o < g.num_outputs(); ++o) {
-    m->out_offset_[o] = total;
-    total += w.out[o];
-  }
-  m->signal_names_.resize(total);
-  for (int o = 0; o < g.num_outputs(); ++o) {
-    std::string name = d.output_name(g.output_port(o));
-    for (int e = 0; e < w.out[o]; ++e)
-      m->signal_names_[m->out_offset_[o] + e] =
-          w.out[o] == 1 ? name : name + "[" + std::to_string(e + 1) + "]";
-  }
-  // Then one guess slot per element of each torn output: the algebraic unknowns.
-  std::vector<int> guess_offset(g.num_outputs(), -1);
-  auto& L = m->loops_;
-  for (size_t k = 0; k < loops.size(); ++k) {
-    L.loops.push_back(describe_loop(d, g, w, loops[k]));
-    for (int o : loops[k].torn) {
-      guess_offset[o] = total;
-      for (int e = 0; e < w.out[o]; ++e) {
-        const std::string element = m->signal_names_[m->out_offset_[o] + e];
-        L.names.push_back(element);
-        m->signal_names_.push_back(element + " (algebraic loop unknown)");
-        L.computed.push_back(m->out_offset_[o] + e);
-        L.guess.push_back(total++);
-        L.loop_of.push_back(static_cast<int>(k));
-      }
-    }
-  }
-  const int n_unknowns = static_cast<int>(L.guess.size());
-  L.scratch.assign(static_cast<size_t>(n_unknowns) * (n_unknowns + 6), 0.0);  // settle_loops
-  m->signals_.assign(total, 0.0);
-  m->out_ptr_.resize(g.num_outputs());
-  m->out_width_ = w.out;
-  for (int o = 0; o < g.num_outputs(); ++o) m->out_ptr_[o] = m->signals_.data() + m->out_offset_[o];
-  m->in_ptr_.resize(g.num_inputs());
-  m->in_width_ = w.in;
-  for (int i = 0; i < g.num_inputs(); ++i) {
-    const int src = g.input_sources()[i];
-    m->in_ptr_[i] = m->signals_.data() + (guess_offset[src] >= 0 ? guess_offset[src] : m->out_offset_[src]);
-  }
-
-  // States: one vector, block by block.
-  int x = 0;
+std::unique_ptr<CompiledModel> compile(Diagram diagram, std::shared_ptr<const ModelLayout> layout) {
+  // The structure is the layout's; only what a block checks of its own parameters
+  // against the widths is left to check.
+  const auto& blocks = diagram.blocks();
   for (size_t b = 0; b < blocks.size(); ++b) {
-    const Block& block = *blocks[b].block;
-    m->slots_.push_back({&block, g.input_first(static_cast<int>(b)),
-                         g.output_first(static_cast<int>(b)), x});
-    m->out_global_first_.push_back(g.output_first(static_cast<int>(b)));
-    for (const auto& s : block.states())
-      for (int e = 0; e < s.width; ++e) {
-        m->state_names_.push_back(blocks[b].path + "." + s.name +
-                                  (s.width == 1 ? "" : "[" + std::to_string(e + 1) + "]"));
-        m->state_nominal_.push_back(s.nominal);
-        m->state_initial_.push_back(s.initial);
-      }
-    if (block.num_states() > 0) m->state_blocks_.push_back(static_cast<int>(b));
-    x += block.num_states();
+    std::span<const int> widths(layout->in_width.data() + layout->slots[b].in_first,
+                                blocks[b].block->inputs().size());
+    if (std::string why = blocks[b].block->check_widths(widths); !why.empty())
+      throw InputError(blocks[b].where, "block " + describe_block(blocks[b]) + ": " + why);
   }
-
-  m->output_order_ = evaluation_order(g);
-  for (int b : m->output_order_) m->order_names_.push_back(blocks[b].path);
-
-  for (const auto& l : d.logs()) {
-    int o = g.global_output(l.signal);
-    for (int e = 0; e < w.out[o]; ++e) {
-      m->log_columns_.push_back(w.out[o] == 1 ? l.column : l.column + "[" + std::to_string(e + 1) + "]");
-      m->log_offsets_.push_back(m->out_offset_[o] + e);
-      m->log_units_.push_back(!l.unit.empty() ? l.unit : blocks[l.signal.block].block->outputs_decl()[l.signal.port].unit);
-    }
-  }
-  m->link_hybrid(g.input_sources());
-  m->memo_.x.assign(m->state_initial_.size(), 0.0);
-  return m;
+  return std::unique_ptr<CompiledModel>(new CompiledModel(std::move(layout), std::move(diagram)));
 }
 
 }  // namespace blocksim

@@ -10,37 +10,6 @@
 
 namespace blocksim {
 
-namespace {
-
-bool same_width(const Width& a, const Width& b) {
-  return a.fixed == b.fixed && a.same_as_input == b.same_as_input && a.inherit == b.inherit &&
-         a.sum_of_inputs == b.sum_of_inputs;
-}
-
-// Everything compile() derives the layout from.
-bool same_interface(const Block& a, const Block& b) {
-  if (a.inputs().size() != b.inputs().size() || a.outputs_decl().size() != b.outputs_decl().size() ||
-      a.states().size() != b.states().size() || a.num_states() != b.num_states())
-    return false;
-  for (size_t i = 0; i < a.inputs().size(); ++i) {
-    const InputDecl &x = a.inputs()[i], &y = b.inputs()[i];
-    if (x.name != y.name || !same_width(x.width, y.width) || x.unit != y.unit) return false;
-  }
-  for (size_t o = 0; o < a.outputs_decl().size(); ++o) {
-    const OutputDecl &x = a.outputs_decl()[o], &y = b.outputs_decl()[o];
-    if (x.name != y.name || !same_width(x.width, y.width) || x.unit != y.unit || x.depends.all != y.depends.all ||
-        x.depends.inputs != y.depends.inputs)
-      return false;
-  }
-  for (size_t s = 0; s < a.states().size(); ++s) {
-    const StateDecl &x = a.states()[s], &y = b.states()[s];
-    if (x.name != y.name || x.offset != y.offset || x.width != y.width) return false;
-  }
-  return true;
-}
-
-}  // namespace
-
 struct DiagramTemplate::Scopes {
   std::vector<std::unique_ptr<ParameterScope>> scopes;  // as recipe_->scopes
 };
@@ -192,10 +161,8 @@ std::unique_ptr<DiagramTemplate::Scopes> DiagramTemplate::evaluate_scopes(const 
   return out;
 }
 
-DiagramInstance DiagramTemplate::instantiate(const Overrides& overrides) const {
-  std::vector<int> overridden;
-  std::unique_ptr<Scopes> scopes = evaluate_scopes(overrides, &overridden);
-  // The entries the overrides reach: theirs, and every one referring to a reached one.
+// The entries the overrides reach: theirs, and every one referring to a reached one.
+std::vector<char> DiagramTemplate::reached_by(const std::vector<int>& overridden) const {
   const Dependencies& deps = *deps_;
   std::vector<char> reached(deps.of_entry.size(), 0);
   for (int e : overridden) reached[e] = 1;
@@ -210,8 +177,13 @@ DiagramInstance DiagramTemplate::instantiate(const Overrides& overrides) const {
             break;
           }
   }
-  DiagramInstance inst;
-  const ParameterScope& top = *scopes->scopes.front();
+  return reached;
+}
+
+// The blocks with the kept values, the texts the overrides reach evaluated again;
+// not yet wired.
+Diagram DiagramTemplate::construct_blocks(const Scopes& scopes, const std::vector<char>& reached) const {
+  const Dependencies& deps = *deps_;
   const Diagram& layout = layout_->diagram();
   Diagram d(layout.name());
   for (size_t b = 0; b < layout.blocks().size(); ++b) {
@@ -219,14 +191,13 @@ DiagramInstance DiagramTemplate::instantiate(const Overrides& overrides) const {
     const DiagramRecipe::Block& rb = recipe_->blocks[b];
     const BlockType& t = Registry::instance().get(bi.type);
     try {
-      // The kept values, with the texts the overrides reach evaluated again.
       Params params = deps.params[b];
       for (const auto& text : deps.of_block[b]) {
         bool again = text.always;
         for (int on : text.refers) again = again || reached[on];
         if (again)
           params.set(text.param, parse_param_value(*t.schema.find(text.param), rb.given.at(text.param),
-                                                   scopes->scopes[rb.scope]->lookup_function()));
+                                                   scopes.scopes[rb.scope]->lookup_function()));
       }
       d.add_block(bi.path, bi.type, t.create(params), bi.where);
     } catch (const ParamError& e) {
@@ -236,6 +207,18 @@ DiagramInstance DiagramTemplate::instantiate(const Overrides& overrides) const {
       throw InputError(bi.where, "block '" + bi.path + "' (" + bi.type + "): " + e.message());
     }
   }
+  return d;
+}
+
+DiagramInstance DiagramTemplate::instantiate(const Overrides& overrides) const {
+  std::vector<int> overridden;
+  std::unique_ptr<Scopes> scopes = evaluate_scopes(overrides, &overridden);
+  const Dependencies& deps = *deps_;
+  const std::vector<char> reached = reached_by(overridden);
+  DiagramInstance inst;
+  const ParameterScope& top = *scopes->scopes.front();
+  const Diagram& layout = layout_->diagram();
+  Diagram d = construct_blocks(*scopes, reached);
   // The diagram's parameters and <simulation>: evaluated again only where reached.
   inst.parameters = deps.top;
   for (size_t k = 0; k < inst.parameters.size(); ++k)
@@ -251,16 +234,16 @@ DiagramInstance DiagramTemplate::instantiate(const Overrides& overrides) const {
   else inst.simulation = deps.simulation;
   bool same = true;
   for (size_t b = 0; b < layout.blocks().size() && same; ++b)
-    same = same_interface(*layout.blocks()[b].block, *d.blocks()[b].block);
+    same = same_structure(*layout.blocks()[b].block, *d.blocks()[b].block);
   if (same) {
     // The connections and logs name ports by index: valid for blocks with the same ports.
     for (const auto& c : layout.connections()) d.connect(c.from, c.to, c.where);
     for (const auto& l : layout.logs()) d.log(l.signal, l.column, l.where, l.unit);
-    inst.model = compile(std::move(d));
+    inst.model = compile(std::move(d), layout_->layout());
     inst.reused = true;
   } else {
-    // A parameter changed some block's ports or states: load and compile this run
-    // from the file, as run_diagram would.
+    // A parameter changed some block's structure (ports, states, sample time): load
+    // and compile this run from the file, as run_diagram would.
     LoadOptions options;
     options.overrides = base_;
     options.overrides.insert(options.overrides.end(), overrides.begin(), overrides.end());

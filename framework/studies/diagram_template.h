@@ -16,18 +16,21 @@
 // the entries its overrides reach (theirs, and every entry referring to a reached
 // one), evaluates again only the block parameters whose texts refer to a reached
 // entry, and takes the kept values for the rest: a run with ML changed evaluates a
-// handful of expressions instead of hundreds. Compiling (the feedthrough sort and
-// buffer layout) is a small part of a load and is done per instance; bench_sweep
-// measures reload against reuse.
+// handful of expressions instead of hundreds. The compiled layout (the feedthrough
+// sort, tearing and buffer layout, framework/model/model_layout.h) is computed once
+// and shared by every instance whose blocks have the same structure
+// (same_structure: ports, widths, states, modes, surfaces, sample times); an
+// instance constructs its blocks and a workspace only. bench_sweep measures reload
+// against reuse.
 //
-// When a parameter changes a block's ports or states (an `inputs` count given as an
-// expression, say), the instance is loaded from the file afresh, exactly as
-// run_diagram does.
+// When a parameter changes a block's structure (an `inputs` count given as an
+// expression, say, or a sample time), the instance is loaded from the file afresh
+// and compiled, exactly as run_diagram does.
 //
 // A template is immutable once loaded: instantiate() and run() are const and may be
-// called from many threads at once. Every instance owns its blocks, its compiled
-// model and (through simulate) its solver and SUNDIALS context, so runs never share
-// state and give the same numbers whatever the number of threads.
+// called from many threads at once. Every instance owns its blocks, its workspace
+// and (through simulate) its solver and SUNDIALS context; the layout they share is
+// immutable, so runs give the same numbers whatever the number of threads.
 #pragma once
 
 #include <map>
@@ -92,6 +95,8 @@ class DiagramTemplate {
   // Fresh scopes with the overrides; `overridden` gets their entries (flat indices).
   std::unique_ptr<Scopes> evaluate_scopes(const Overrides& overrides, std::vector<int>* overridden = nullptr) const;
   void find_dependencies();
+  std::vector<char> reached_by(const std::vector<int>& overridden) const;
+  Diagram construct_blocks(const Scopes& scopes, const std::vector<char>& reached) const;
 
   std::string path_, file_, name_;
   Overrides base_;

@@ -104,6 +104,9 @@ TEST(DiagramTemplate, EveryInstanceIsIndependent) {
   DiagramInstance b = t->instantiate({{"K", "2"}});
   EXPECT_TRUE(a.reused);
   EXPECT_NE(a.model.get(), b.model.get());
+  // One compiled layout for both; each its own blocks and workspace.
+  EXPECT_EQ(a.model->layout().get(), b.model->layout().get());
+  EXPECT_NE(&a.model->workspace(), &b.model->workspace());
   std::vector<double> xa(1), dxa(1), xb(1), dxb(1);
   xa[0] = xb[0] = 1.0;
   a.model->compute_derivatives(0, xa.data(), dxa.data());
@@ -186,6 +189,30 @@ TEST(DiagramTemplate, AParameterThatChangesAPortIsLoadedAfresh) {
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("width"));
   }
+}
+
+TEST(DiagramTemplate, AParameterThatChangesASampleTimeIsCompiledAfresh) {
+  std::string file = testing::write_file("rate.xml", R"xml(<?xml version="1.0"?>
+<diagram name="rate" version="1">
+  <parameters><param name="Ts" value="0.25"/></parameters>
+  <block type="Clock" name="t"/>
+  <block type="ZeroOrderHold" name="zoh" Ts="Ts"/>
+  <connect from="t" to="zoh"/>
+  <log signal="zoh" as="y"/>
+  <simulation t_end="1" output_interval="0.1"/>
+</diagram>
+)xml");
+  auto t = DiagramTemplate::load(file);
+  DiagramInstance same = t->instantiate({{"Ts", "0.25"}});
+  DiagramInstance other = t->instantiate({{"Ts", "0.5"}});
+  EXPECT_TRUE(same.reused);
+  EXPECT_FALSE(other.reused);
+  EXPECT_NE(same.model->layout().get(), other.model->layout().get());
+  // The hold's value at t = 0.7 is the clock at its last hit: 0.5 for both periods.
+  EXPECT_DOUBLE_EQ(t->run({{"Ts", "0.25"}}).result.column("y")[7], 0.5);
+  EXPECT_DOUBLE_EQ(t->run({{"Ts", "0.5"}}).result.column("y")[9], 0.5);
+  EXPECT_DOUBLE_EQ(t->run({{"Ts", "0.25"}}).result.column("y")[9], 0.75);
+  expect_same(t->run({{"Ts", "0.5"}}), reference(file, {{"Ts", "0.5"}}));
 }
 
 }  // namespace

@@ -1,0 +1,183 @@
+#include "framework/simulation/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "framework/error.h"
+#include "framework/jacobian/analytic_jacobian.h"
+#include "framework/simulation/progress.h"
+
+namespace blocksim {
+namespace {
+
+// A diagram without states needs no integration.
+class AlgebraicOnly : public Solver {
+ public:
+  void reset(double, const double*) override {}
+  void advance(double, double, double*) override {}
+  SolverStats stats() const override { return {}; }
+  std::string name() const override { return "none (no states)"; }
+};
+
+}  // namespace
+
+std::string Simulator::non_finite_message(const NonFinite& nf) {
+  std::ostringstream s;
+  s << "non-finite " << nf.what << " = " << nf.value << " at t = " << nf.time;
+  return s.str();
+}
+
+Simulator::Simulator(CompiledModel& model, const SimulationOptions& o)
+    : model_(model),
+      o_(o),
+      times_(output_times(o)),
+      ode_(model),
+      dae_(model),
+      discontinuities_(model.discontinuities(o.t0, o.t_end)),
+      eps_(1e-12 * std::max(1.0, std::abs(o.t_end))),
+      clock_(model.sample_rates(), o.t0, eps_),
+      nz_(model.num_zero_crossings()) {
+  r_.columns.push_back("time");
+  for (const auto& c : model.log_columns()) r_.columns.push_back(c);
+  width_ = r_.columns.size();
+  r_.values.reserve(times_.size() * width_);
+  ode_.enable_roots(o.zero_crossing);
+  dae_.enable_roots(o.zero_crossing);
+  solver_ = make_solver_for(o.solver);
+  // Events: the solver locates crossings only when detection is on and it can.
+  detect_ = o.zero_crossing && nz_ > 0;
+  if (detect_ && !solver_->locates_roots()) {
+    detect_ = false;
+    // Without states there is nothing to integrate, so nothing to locate: no warning.
+    if (model.num_states() > 0)
+      r_.warnings.push_back("solver " + r_.solver +
+                            " does not locate zero crossings: modes follow their signals and no event is detected");
+  }
+  const auto nz = static_cast<size_t>(nz_);
+  g_before_.resize(nz);
+  g_after_.resize(nz);
+  g_probe_.resize(nz);
+  directions_.resize(nz);
+  chatter_.resize(static_cast<size_t>(model.num_blocks()));
+  model_.set_zero_crossing_detection(detect_);
+}
+
+Simulator::~Simulator() { model_.finish_run(); }
+
+std::unique_ptr<Solver> Simulator::make_solver_for(const SolverOptions& requested) {
+  SolverOptions options = requested;
+  options.method = solver_method_for(model_, requested);
+  check_jacobian_kind(options.jacobian);
+  std::unique_ptr<Solver> solver = model_.num_algebraic() > 0 ? make_ida_solver(options, dae_)
+                                   : model_.num_states() > 0  ? make_solver(options, ode_)
+                                                              : std::make_unique<AlgebraicOnly>();
+  r_.solver = solver->name();
+  r_.linear_solver = solver->linear_solver();
+  r_.jacobian = solver->jacobian();
+  // CVODE refuses an analytic Jacobian it cannot have; IDA never has one.
+  if (options.jacobian == "analytic" && r_.jacobian == "fd") {
+    std::string why = AnalyticJacobian::unavailable_reason(model_);
+    if (why.empty()) why = "solver " + r_.solver + " uses its own finite differences";
+    throw InputError("jacobian 'analytic' is not available: " + why + " (use 'auto' or 'fd')");
+  }
+  return solver;
+}
+
+void Simulator::initialize() {
+  t_ = o_.t0;
+  x_ = model_.initial_states(o_.t0);
+  if (!model_.compute_outputs(o_.t0, x_.data())) throw SolverError(o_.t0, non_finite_message(*model_.non_finite()));
+  process_instant(o_.t0, false, true);
+  solver_->reset(o_.t0, x_.data());
+  stop_ = next_stop();
+}
+
+void Simulator::advance_to(double t_out) {
+  for (;;) {
+    // Integrate to this output time, or to the end of the segment before it.
+    const bool inside = t_out < stop_ - eps_;
+    const double target = inside ? t_out : stop_;
+    if (target > t_) {
+      model_.expect_output_at(target);
+      solver_->advance(target, stop_, x_.data());
+      model_.clear_non_finite();
+      if (solver_->at_root()) {
+        t_ = solver_->root_time();
+        process_instant(t_, true, false);
+        solver_->reset(t_, x_.data());
+        continue;
+      }
+    }
+    t_ = target;
+    if (inside) return;
+    // The segment ends here: a discontinuity, a sample hit or t_end.
+    while (next_discontinuity_ < discontinuities_.size() && discontinuities_[next_discontinuity_] <= t_ + eps_)
+      ++next_discontinuity_;
+    process_instant(t_, false, false);
+    if (t_ < o_.t_end - eps_) solver_->reset(t_, x_.data());
+    stop_ = next_stop();
+    if (t_out <= t_ + eps_) return;
+  }
+}
+
+SimulationResult Simulator::run() {
+  start_ = std::chrono::steady_clock::now();
+  Progress progress(o_.t0, o_.t_end, o_.progress);
+  try {
+    initialize();
+    for (double t_out : times_) {
+      if (t_out <= o_.t0 + eps_) {
+        record(o_.t0);
+        continue;
+      }
+      advance_to(t_out);
+      record(t_out);
+      repair_modes(t_out);
+      progress.update(t_out);
+    }
+  } catch (const SolverError& e) {
+    fail(e);
+  }
+  r_.stats = solver_->stats();
+  r_.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return std::move(r_);
+}
+
+void Simulator::fail(const SolverError& e) {
+  // A non-finite value the solver tripped over explains its failure; one found while
+  // recording already is the whole message.
+  std::string why = e.what();
+  if (model_.non_finite()) {
+    std::string nf = non_finite_message(*model_.non_finite());
+    why = why == nf ? nf : nf + " (" + why + ")";
+  }
+  r_.failure = why;
+  r_.failure_time = e.time();
+}
+
+void Simulator::record(double t) {
+  if (!model_.compute_outputs(t, x_.data())) throw SolverError(t, non_finite_message(*model_.non_finite()));
+  // Rows go straight into the result (its capacity was reserved).
+  const size_t at = r_.values.size();
+  r_.values.resize(at + width_);
+  r_.values[at] = t;
+  model_.read_logs(r_.values.data() + at + 1);
+}
+
+// A crossing the solver could not see (its surface was exactly zero when it
+// restarted, and turned back) leaves a mode behind its signal: switch it now.
+void Simulator::repair_modes(double t_out) {
+  if (!detect_ || !model_.modes_stale(t_out, x_.data()) || !(t_out < o_.t_end - eps_)) return;
+  ++r_.mode_repairs;
+  process_instant(t_out, false, false);
+  solver_->reset(t_out, x_.data());
+}
+
+double Simulator::next_stop() const {
+  double s = std::min(o_.t_end, clock_.next());
+  if (next_discontinuity_ < discontinuities_.size()) s = std::min(s, discontinuities_[next_discontinuity_]);
+  return s;
+}
+
+}  // namespace blocksim
