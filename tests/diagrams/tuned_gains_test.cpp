@@ -1,5 +1,5 @@
 // The shipped tuned gains (diagrams/tuned_gains_{cascade,pid}.xml, written by
-// tools/paper/tune_paper_gains.sh; README "With tuned gains"): evaluated on the
+// tools/paper/tune_paper_gains.sh; docs/paper.md "With tuned gains"): evaluated on the
 // paper's objective, as the script defines it, they
 // - reproduce the objective value the file records (so a change to the model or the
 //   solver that moves it shows up here, and the files get re-tuned), and

@@ -1,5 +1,5 @@
 #!/bin/bash
-# The paper's tuning procedure (README "Tuning"): the position PID gains Kp, Ki, Kd
+# The paper's tuning procedure (docs/studies.md "Tuning"): the position PID gains Kp, Ki, Kd
 # of the cascade and of the classical PID loop, each minimising over ML = 2.5, 5, 8 kg
 #   ITAE of the E2 step error over 10 s + 10 s^2 * RMSE of the E3 0.5 Hz tracking error,
 # from Table 1, with Sbplx (150 evaluations). Writes diagrams/tuned_gains_{cascade,pid}.xml,
