@@ -178,12 +178,12 @@ bool CompiledModel::compute_derivatives(double t, const double* x, double* dx) {
                                  out_w + s.out_first, x + s.x_offset, dx + s.x_offset, nullptr,
                                  views[*b]));
   }
-  return ok && check_derivatives(t, dx);
+  if (!ok) return false;
+  return all_finite(dx, static_cast<size_t>(n)) || report_derivatives(t, dx);
 }
 
-bool CompiledModel::check_derivatives(double t, const double* dx) {
+bool CompiledModel::report_derivatives(double t, const double* dx) {
   const int n = num_states();
-  if (all_finite(dx, static_cast<size_t>(n))) return true;
   for (int i = 0; i < n; ++i)
     if (!std::isfinite(dx[i])) {
       ws_.note_non_finite(NonFinite{t, "derivative of state '" + L_->state_names[static_cast<size_t>(i)] + "'", dx[i]});

@@ -156,7 +156,8 @@ class CompiledModel {
                    ws_.view_of_[static_cast<size_t>(&s - slots_.data())], access);
   }
   bool check_outputs(double t);
-  bool check_derivatives(double t, const double* dx);
+  // The first non-finite derivative into the workspace's record; false.
+  bool report_derivatives(double t, const double* dx);
   // Evaluates the blocks of `order` (skipping discrete blocks not at a hit).
   void evaluate_outputs(double t, const double* x, const std::vector<int>& order);
   // One update_modes over every block with modes; true if some mode changed.

@@ -25,7 +25,10 @@ bool CompiledModel::compute_zero_crossings(double t, const double* x, double* g)
     s.block->zero_crossings(context(s, t, x, nullptr, nullptr, Access::ZeroCrossings));
   }
   const size_t n = static_cast<size_t>(h.num_zc);
-  for (size_t i = 0; i < n; ++i) g[i] = ws_.suspended(h.zc_block[i]) ? 1.0 : ws_.zc_[i];
+  const char* suspended = ws_.suspended_.data();
+  const int* owner = h.zc_block.data();
+  const double* zc = ws_.zc_.data();
+  for (size_t i = 0; i < n; ++i) g[i] = suspended[owner[i]] ? 1.0 : zc[i];
   return ok;
 }
 

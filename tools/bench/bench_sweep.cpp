@@ -3,8 +3,8 @@
 // best of --reps sweeps each, and the ratio (target: >= 1.6 on two cores). Checks
 // that both give identical rows. Then the cost per run of what a run needs before it
 // can be solved: reading, flattening and compiling the file (run_diagram's way,
-// "reload") against re-creating the blocks of a DiagramTemplate and compiling them
-// ("reuse"), mean of --reps-setup repetitions, beside the mean solve time.
+// "reload") against re-creating the blocks of a DiagramTemplate and a workspace on
+// its shared layout ("reuse"), mean of --reps-setup repetitions, beside the mean solve time.
 //
 //   bench_sweep [--runs N] [--reps N] [--reps-setup N] [--diagram FILE]
 #include <algorithm>
@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
       reuse = seconds_since(start) / reps_setup;
     }
     for (const auto& row : rows[1]) solve += row.solve_seconds / static_cast<double>(rows[1].size());
-    std::printf("  setup per run: reload (read, flatten, compile) %.3f ms, reuse (re-create blocks, compile) %.3f ms: "
+    std::printf("  setup per run: reload (read, flatten, compile) %.3f ms, reuse (re-create blocks and a workspace on the shared layout) %.3f ms: "
                 "%.1fx less; mean solve %.1f ms, so reuse saves %.1f %% of a run\n",
                 1e3 * reload, 1e3 * reuse, reload / reuse, 1e3 * solve, 100 * (reload - reuse) / (reload + solve));
     return same ? 0 : 1;
