@@ -10,6 +10,7 @@
 #   loader     -> model, simulation
 #   io         -> simulation
 #   studies    -> loader, io, simulation
+#   analysis   -> studies (operating points, linearisation, frequency response)
 #
 # blocksim_framework_layer(NAME DIR [PUBLIC deps...] [PRIVATE deps...]): every .cpp
 # in DIR is compiled into blocksim_NAME (alias blocksim::NAME).
@@ -48,10 +49,13 @@ blocksim_framework_layer(studies studies
   PUBLIC blocksim::loader blocksim::io blocksim::simulation
   PRIVATE Threads::Threads NLopt::nlopt)
 
+blocksim_framework_layer(analysis analysis
+  PUBLIC blocksim::studies Eigen3::Eigen)
+
 # Everything above, for programs that use the whole framework.
 add_library(blocksim_framework INTERFACE)
 add_library(blocksim::framework ALIAS blocksim_framework)
-target_link_libraries(blocksim_framework INTERFACE blocksim::studies)
+target_link_libraries(blocksim_framework INTERFACE blocksim::analysis)
 
 # Test support: runs one block alone (framework/testing/).
 add_library(blocksim_testing STATIC testing/block_harness.cpp testing/partials_check.cpp)

@@ -1,6 +1,6 @@
 include(GoogleTest)
 # One test executable per source area; each file there is a suite.
-foreach(area framework blocks models diagrams tools)
+foreach(area framework analysis blocks models diagrams tools)
   file(GLOB_RECURSE area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
   if(area_tests)
     add_executable(${area}_tests ${area_tests})

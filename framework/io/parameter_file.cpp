@@ -24,6 +24,17 @@ void check_attributes(const XMLElement* el, const std::string& file, const std::
     }
 }
 
+StateValue read_state(const XMLElement* c, const std::string& path) {
+  check_attributes(c, path, {"name", "value", "unit"});
+  const SourceLocation where{path, c->GetLineNum()};
+  const char* name = c->Attribute("name");
+  if (!name || !*name) throw InputError(where, "<state> needs a 'name' attribute");
+  double value = 0;
+  if (c->QueryDoubleAttribute("value", &value) != tinyxml2::XML_SUCCESS)
+    throw InputError(where, "<state name=\"" + std::string(name) + "\"> needs a numeric 'value' attribute");
+  return {name, value, where};
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> ParameterFile::overrides() const {
@@ -50,8 +61,13 @@ ParameterFile read_parameter_file(const std::string& path) {
   std::set<std::string> seen;
   for (const XMLElement* c = root->FirstChildElement(); c; c = c->NextSiblingElement()) {
     std::string tag = c->Name();
-    if (tag == "tuning") {
-      for (const auto* a = c->FirstAttribute(); a; a = a->Next()) f.tuning.emplace_back(a->Name(), a->Value());
+    if (tag == "tuning" || tag == "operating_point") {
+      auto& into = tag == "tuning" ? f.tuning : f.operating_point;
+      for (const auto* a = c->FirstAttribute(); a; a = a->Next()) into.emplace_back(a->Name(), a->Value());
+      continue;
+    }
+    if (tag == "state") {
+      f.states.push_back(read_state(c, path));
       continue;
     }
     if (tag != "param")
@@ -87,6 +103,18 @@ void write_parameter_file(const std::string& path, const ParameterFile& f) {
   if (!f.tuning.empty()) {
     XMLElement* t = doc.NewElement("tuning");
     for (const auto& [k, v] : f.tuning) t->SetAttribute(k.c_str(), v.c_str());
+    root->InsertEndChild(t);
+  }
+  for (size_t i = 0; i < f.states.size(); ++i) {
+    XMLElement* e = doc.NewElement("state");
+    e->SetAttribute("name", f.states[i].name.c_str());
+    e->SetAttribute("value", format_number(f.states[i].value).c_str());
+    if (i < f.state_units.size() && !f.state_units[i].empty()) e->SetAttribute("unit", f.state_units[i].c_str());
+    root->InsertEndChild(e);
+  }
+  if (!f.operating_point.empty()) {
+    XMLElement* t = doc.NewElement("operating_point");
+    for (const auto& [k, v] : f.operating_point) t->SetAttribute(k.c_str(), v.c_str());
     root->InsertEndChild(t);
   }
   tinyxml2::XMLPrinter printer;

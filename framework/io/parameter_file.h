@@ -6,7 +6,13 @@
 //     <param name="Kp" value="153.2" unit="V/m" doc="..."/>
 //     <param name="plant/Cf" value="0.7"/>        <!-- a subsystem instance's parameter -->
 //     <tuning objective="..." value="..." .../>   <!-- optional: how they were found -->
+//     <state name="plant/piston.x" value="0.25" unit="m"/>  <!-- an initial state -->
+//     <operating_point time="0" method="trim" residual="1e-12"/>  <!-- optional -->
 //   </parameters>
+//
+// An operating point (`blocksim trim`) is such a file with <state> entries: `run
+// --initial FILE` sets those states (framework/simulation/state_values.h), `--params
+// FILE` its parameters, if any. State values are numbers, not expressions.
 //
 // Values are expressions, like --set values; they apply as --set overrides, in file
 // order, before any --set given on the command line.
@@ -17,6 +23,7 @@
 #include <vector>
 
 #include "framework/error.h"
+#include "framework/simulation/state_values.h"
 
 namespace blocksim {
 
@@ -33,6 +40,10 @@ struct ParameterFile {
   std::vector<ParameterFileEntry> entries;
   // <tuning> attributes (provenance), in order; written when not empty.
   std::vector<std::pair<std::string, std::string>> tuning;
+  std::vector<StateValue> states;  // <state>: initial states by name
+  std::vector<std::string> state_units;  // per state, "" when none (written only)
+  // <operating_point> attributes (provenance), in order; written when not empty.
+  std::vector<std::pair<std::string, std::string>> operating_point;
 
   // NAME=VALUE pairs in file order, for LoadOptions::overrides.
   std::vector<std::pair<std::string, std::string>> overrides() const;

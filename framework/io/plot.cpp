@@ -141,14 +141,14 @@ const fs::path& series_csv(const PlotSpec& spec, const PlotSeries& s) {
   return s.csv.empty() ? spec.csv : s.csv;
 }
 
-// The header of every CSV the spec reads, each checked to start with `time`.
+// The header of every CSV the spec reads, each checked to start with the x column.
 Headers read_headers(const PlotSpec& spec) {
   Headers headers;
   auto add = [&](const fs::path& csv) {
     if (headers.count(csv)) return;
     std::vector<std::string> header = read_csv_header(csv);
-    if (header.empty() || header.front() != "time") {
-      throw std::invalid_argument("plot: " + csv.string() + ": first column must be 'time', got '" +
+    if (header.empty() || header.front() != spec.x_column) {
+      throw std::invalid_argument("plot: " + csv.string() + ": first column must be '" + spec.x_column + "', got '" +
                                   (header.empty() ? std::string() : header.front()) + "'");
     }
     headers[csv] = std::move(header);
@@ -203,13 +203,14 @@ std::string make_script(const PlotSpec& spec, const Headers& headers, const fs::
      << "set datafile separator comma\n"
      << "set datafile columnheaders\n"  // the header line is names, not a bad data row
      << "set grid\n"
+     << (spec.log_x ? "set logscale x\n" : "")
      << "set key top right\n"
      << "set lmargin 12\n"                      // same left edge on every panel, so times line up
      << "set offsets graph 0, 0, 0.05, 0.05\n"  // a flat curve at its limit stays off the frame
      << "set multiplot layout " << spec.panels.size() << ",1 title " << quote(spec.title, "title")
      << "\n";
   for (const PlotPanel& panel : spec.panels) {
-    gp << "set xlabel 'time [s]'\n"
+    gp << "set xlabel " << quote(spec.x_label, "x label") << "\n"
        << "set ylabel " << quote(panel.y_label, "y label") << "\n";
     if (panel.x_range) {
       gp << "set xrange [" << number(panel.x_range->first) << ":" << number(panel.x_range->second)

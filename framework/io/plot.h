@@ -42,12 +42,17 @@ struct PlotSpec {
   int width = 1000;               // [px]
   int panel_height = 300;         // [px] per panel
   std::string gnuplot = "gnuplot";  // program, looked up on PATH unless it has a '/'
+  // The x axis: the CSVs' first column (a Bode plot's is frequency), its label, and
+  // a logarithmic scale.
+  std::string x_column = "time";
+  std::string x_label = "time [s]";
+  bool log_x = false;
 };
 
 // Draws spec.png from spec.csv.
 // Throws std::invalid_argument for a bad spec (no panels, empty panel, unknown
 // column, inverted x range, unreadable CSV or one whose first column is not
-// `time`) before gnuplot runs; std::runtime_error when gnuplot is missing or fails,
+// `x_column`) before gnuplot runs; std::runtime_error when gnuplot is missing or fails,
 // with gnuplot's stderr in the message. spec.png is untouched on failure.
 void plot_csv(const PlotSpec& spec);
 

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "framework/simulation/state_values.h"
 #include "framework/solvers/solver.h"
 
 namespace blocksim {
@@ -24,6 +25,8 @@ struct SimulationOptions {
   // rest of the run (its modes then follow its signals), with a warning.
   int max_consecutive_crossings = 1000;
   double chatter_interval = 1e-9;  // [s]
+  // Initial states by name, over the model's own (run --initial): state_values.h.
+  std::vector<StateValue> initial_values;
 };
 
 // Sample times for the options: the grid t0, t0+dt, ..., t_end, or the listed times.

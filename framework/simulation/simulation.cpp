@@ -9,6 +9,7 @@
 
 #include "framework/jacobian/analytic_jacobian.h"
 #include "framework/simulation/model_ode.h"
+#include "framework/simulation/state_values.h"
 #include "framework/error.h"
 #include "framework/simulation/model_dae.h"
 #include "framework/simulation/progress.h"
@@ -270,6 +271,7 @@ SimulationResult simulate(CompiledModel& model, const SimulationOptions& o) {
   double t = o.t0;
   try {
     x = model.initial_states(o.t0);
+    apply_state_values(model, o.initial_values, x);
     if (!model.compute_outputs(o.t0, x.data()))
       throw SolverError(o.t0, non_finite_message(*model.non_finite()));
     process_instant(o.t0, false, true);

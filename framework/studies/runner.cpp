@@ -18,6 +18,7 @@ void SimulationOverrides::apply(SimulationOptions& o) const {
   o.progress = progress;
   if (no_zero_crossing) o.zero_crossing = false;
   if (max_consecutive_crossings) o.max_consecutive_crossings = *max_consecutive_crossings;
+  if (!initial_values.empty()) o.initial_values = initial_values;
 }
 
 RunOutcome run_diagram(const RunRequest& request) {

@@ -22,6 +22,7 @@ struct SimulationOverrides {
   bool progress = false;
   bool no_zero_crossing = false;  // --no-zero-crossing
   std::optional<int> max_consecutive_crossings;
+  std::vector<StateValue> initial_values;  // --initial FILE: states by name
 
   void apply(SimulationOptions& options) const;
 };

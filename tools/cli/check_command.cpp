@@ -2,6 +2,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "framework/analysis/linearizer.h"
 #include "framework/jacobian/analytic_jacobian.h"
 #include "framework/model/compiled_model.h"
 #include "framework/error.h"
@@ -59,6 +60,9 @@ int check(const CheckArgs& a) {
   // What --jacobian auto will take, and why not analytic.
   const std::string why = AnalyticJacobian::unavailable_reason(*model);
   std::cout << "analytic Jacobian: " << (why.empty() ? "available" : "none, " + why) << "\n";
+  const std::string why_linear = analysis::analytic_linearization_unavailable(*model);
+  std::cout << "linearisation (blocksim linearize): "
+            << (why_linear.empty() ? "analytic at any analysis point" : "central differences, " + why_linear) << "\n";
   // Events and discrete time: the surfaces the solver locates, and the sample rates.
   const int nz = model->num_zero_crossings();
   std::cout << "zero crossings: " << nz << (nz == 1 ? " surface" : " surfaces") << "\n";

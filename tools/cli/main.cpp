@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
   add(blocksim::cli::add_reproduce_paper_command);
   add(blocksim::cli::add_tune_command);
   add(blocksim::cli::add_sweep_command);
+  add(blocksim::cli::add_trim_command);
+  add(blocksim::cli::add_linearize_command);
+  add(blocksim::cli::add_bode_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -10,6 +10,7 @@
 #include "framework/error.h"
 #include "framework/studies/metrics.h"
 #include "framework/io/output_files.h"
+#include "framework/io/parameter_file.h"
 #include "framework/io/plot.h"
 #include "framework/studies/runner.h"
 #include "tools/cli/commands.h"
@@ -23,6 +24,7 @@ namespace {
 struct RunArgs {
   std::string diagram;
   std::vector<std::string> sets, params;
+  std::string initial;
   SimulationOverrides sim;
   std::string output_times;
   std::string out, json, plot, metrics, events;
@@ -35,6 +37,7 @@ int run(const RunArgs& a) {
   request.diagram = a.diagram;
   request.load.overrides = collect_overrides(a.params, a.sets);
   request.simulation = a.sim;
+  if (!a.initial.empty()) request.simulation.initial_values = read_parameter_file(a.initial).states;
   if (!a.output_times.empty()) request.simulation.output_times = parse_number_list(a.output_times, "--output-times");
   request.simulation.progress = ::isatty(STDERR_FILENO) != 0;
   if (!a.metrics.empty() && a.metrics != "step" && a.metrics != "tracking")
@@ -78,6 +81,9 @@ Action add_run_command(CLI::App& app) {
   CLI::App* run_app = app.add_subcommand("run", "simulate a diagram and write its logged signals as CSV");
   run_app->add_option("diagram", args->diagram, "diagram XML file")->required()->check(CLI::ExistingFile);
   run_app->add_option("--params", args->params, "parameter file (as `tune --out` writes), applied before --set (repeatable)")
+      ->check(CLI::ExistingFile);
+  run_app->add_option("--initial", args->initial,
+                      "initial states by name from an operating-point file (as `trim --out` writes)")
       ->check(CLI::ExistingFile);
   run_app->add_option("--set", args->sets, "override a parameter: NAME=VALUE or SUBSYSTEM/NAME=VALUE (repeatable)");
   add_simulation_options(*run_app, args->sim, args->output_times);

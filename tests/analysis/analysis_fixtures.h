@@ -1,0 +1,47 @@
+// Small diagrams with known linear behaviour, for the linear-analysis tests.
+#pragma once
+
+#include <string>
+
+#include "framework/analysis/linearizer.h"
+#include "framework/loader/xml_loader.h"
+
+namespace blocksim::analysis::testing {
+
+// m x'' = F - c x' - k x, F from a Constant named "force"; logs x and F.
+inline std::string mass_spring_damper_xml(double m, double c, double k) {
+  return R"(<diagram name="msd" version="1">
+  <parameters>
+    <param name="m" value=")" + std::to_string(m) + R"("/>
+    <param name="c" value=")" + std::to_string(c) + R"("/>
+    <param name="k" value=")" + std::to_string(k) + R"("/>
+  </parameters>
+  <block type="Constant" name="force" value="0"/>
+  <block type="Sum" name="net" signs="+--"/>
+  <block type="Gain" name="accel" K="1/m"/>
+  <block type="Integrator" name="vel" x0="0"/>
+  <block type="Integrator" name="pos" x0="0"/>
+  <block type="Gain" name="damping" K="c"/>
+  <block type="Gain" name="spring" K="k"/>
+  <connect from="force" to="net.in1"/>
+  <connect from="damping" to="net.in2"/>
+  <connect from="spring" to="net.in3"/>
+  <connect from="net" to="accel"/>
+  <connect from="accel" to="vel"/>
+  <connect from="vel" to="pos"/>
+  <connect from="vel" to="damping"/>
+  <connect from="pos" to="spring"/>
+  <log signal="pos" as="x" unit="m"/>
+  <log signal="force" as="F" unit="N"/>
+  <simulation t_end="1"/>
+</diagram>)";
+}
+
+inline Diagram load_text(const std::string& xml) { return std::move(load_diagram_text(xml, "test.xml").diagram); }
+
+inline LinearModel linearize_text(const std::string& xml, AnalysisPoints points, const std::string& jacobian = "auto",
+                                  OperatingPoint op = {}) {
+  return linearize(load_text(xml), op, {std::move(points), jacobian});
+}
+
+}  // namespace blocksim::analysis::testing
