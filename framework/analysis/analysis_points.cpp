@@ -72,6 +72,8 @@ InstrumentedDiagram instrument(Diagram diagram, const AnalysisPoints& points) {
   InstrumentedDiagram result{Diagram(diagram.name()), {}, {}, false};
   Diagram& d = result.diagram;
   for (auto& b : diagram.blocks()) d.add_block(b.path, b.type, std::move(b.block), b.where);
+  // The logs first: signal_unit reads them from the new diagram.
+  for (const LogRequest& log : diagram.logs()) d.log(log.signal, log.column, log.where, log.unit);
   std::vector<Point> injections;
   auto add_injection = [&](PortRef signal, const std::string& name, bool opens, int k) {
     const std::string path = kPrefix + std::string(opens ? "open" : "in") + std::to_string(k);
@@ -91,7 +93,6 @@ InstrumentedDiagram instrument(Diagram diagram, const AnalysisPoints& points) {
       if (p.signal == c.from) from = PortRef{p.block, 0};
     d.connect(from, c.to, c.where);
   }
-  for (const LogRequest& log : diagram.logs()) d.log(log.signal, log.column, log.where, log.unit);
 
   std::vector<PortRef> measured = out_sig;
   std::vector<std::string> measured_names = points.outputs;

@@ -33,8 +33,8 @@ std::vector<std::complex<double>> zeros(const LinearModel& m, int output, int in
 }
 
 Eigen::MatrixXd dc_gain(const LinearModel& m) {
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(m.A);
   if (m.A.rows() == 0) return m.D;
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(m.A);
   if (lu.isInvertible()) return m.D - m.C * lu.solve(m.B);
   // A pole at 0: G(s) ~ r/s near 0. Evaluate close to 0 to read its sign.
   const Eigen::MatrixXcd g = transfer_at(m, {1e-9, 0});

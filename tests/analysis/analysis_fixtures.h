@@ -37,6 +37,24 @@ inline std::string mass_spring_damper_xml(double m, double c, double k) {
 </diagram>)";
 }
 
+// PI (the PID block, Kd = 0) around K/(tau s + 1), K = tau = 1 (loop_margins_test.cpp
+// works out its margins); logs the plant output y and the controller output u.
+inline std::string pi_loop_xml() {
+  return R"(<diagram name="pi_lag" version="1">
+  <block type="Constant" name="ref" value="1"/>
+  <block type="Sum" name="error" signs="+-"/>
+  <block type="PID" name="pid" Kp="1" Ki="0.5" Kd="0"/>
+  <block type="TransferFunction" name="plant" num="1" den="1, 1"/>
+  <connect from="ref" to="error.in1"/>
+  <connect from="plant" to="error.in2"/>
+  <connect from="error" to="pid.e"/>
+  <connect from="pid.u" to="plant"/>
+  <log signal="plant" as="y"/>
+  <log signal="pid.u" as="u"/>
+  <simulation t_end="1"/>
+</diagram>)";
+}
+
 inline Diagram load_text(const std::string& xml) { return std::move(load_diagram_text(xml, "test.xml").diagram); }
 
 inline LinearModel linearize_text(const std::string& xml, AnalysisPoints points, const std::string& jacobian = "auto",

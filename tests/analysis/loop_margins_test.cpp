@@ -21,23 +21,8 @@ namespace {
 //   180 - 90 + atan(sqrt 2) - atan(1/sqrt 2)).
 // The phase stays above -180 (it tends to -90 at both ends): no phase crossover,
 // an infinite gain margin. Closed loop s^2 + 2 s + 0.5: stable.
-std::string pi_loop_xml() {
-  return R"(<diagram name="pi_lag" version="1">
-  <block type="Constant" name="ref" value="1"/>
-  <block type="Sum" name="error" signs="+-"/>
-  <block type="PID" name="pid" Kp="1" Ki="0.5" Kd="0"/>
-  <block type="TransferFunction" name="plant" num="1" den="1, 1"/>
-  <connect from="ref" to="error.in1"/>
-  <connect from="plant" to="error.in2"/>
-  <connect from="error" to="pid.e"/>
-  <connect from="pid.u" to="plant"/>
-  <log signal="plant" as="y"/>
-  <log signal="pid.u" as="u"/>
-</diagram>)";
-}
-
 TEST(LoopMargins, PiAroundFirstOrderLagHasTheHandComputedPhaseMargin) {
-  const LinearModel loop = testing::linearize_text(pi_loop_xml(), {{}, {}, {"u"}});
+  const LinearModel loop = testing::linearize_text(testing::pi_loop_xml(), {{}, {}, {"u"}});
   ASSERT_TRUE(loop.loop_transfer);
   EXPECT_EQ(loop.method, "analytic");
   // L(s) itself at a few points.
@@ -55,16 +40,16 @@ TEST(LoopMargins, PiAroundFirstOrderLagHasTheHandComputedPhaseMargin) {
   EXPECT_NEAR(margins.phase_margin->frequency, 1 / std::sqrt(2.0) / (2 * std::numbers::pi), 1e-9);
   EXPECT_FALSE(margins.gain_margin);
   EXPECT_TRUE(margins.closed_loop_stable);
-  // Ms >= 1 always; this loop's Nyquist curve stays far from -1.
-  EXPECT_GE(margins.sensitivity_peak, 1.0);
-  EXPECT_LT(margins.sensitivity_peak, 1.5);
+  // |S(jw)|^2 = w^2 (w^2 + 1) / ((0.5 - w^2)^2 + 4 w^2) < 1 at every w, tending to 1
+  // as w grows (L has relative degree 1): the peak is at the grid's top, just below 1.
+  EXPECT_LT(margins.sensitivity_peak, 1.0);
+  const double w = 2 * std::numbers::pi * 100;
+  EXPECT_NEAR(margins.sensitivity_peak, std::sqrt(w * w * (w * w + 1) / (std::pow(0.5 - w * w, 2) + 4 * w * w)), 1e-9);
 }
 
-// A third-order loop with a finite gain margin: L(s) = K/(s+1)^3. Phase -180 deg
-// where 3 atan(w) = 180 deg, w = sqrt(3); |L| there = K/8, so GM = 20 log10(8/K).
-TEST(LoopMargins, ThirdOrderLagGainMargin) {
-  const double K = 2;
-  const std::string xml = R"(<diagram name="lag3" version="1">
+// Unit negative feedback around K/(s+1)^3, opened at the gain's output.
+std::string lag3_loop_xml(double K) {
+  return R"(<diagram name="lag3" version="1">
   <block type="Constant" name="ref" value="0"/>
   <block type="Sum" name="error" signs="+-"/>
   <block type="Gain" name="k" K=")" + std::to_string(K) + R"("/>
@@ -74,7 +59,13 @@ TEST(LoopMargins, ThirdOrderLagGainMargin) {
   <connect from="error" to="k"/>
   <connect from="k" to="plant"/>
 </diagram>)";
-  const LinearModel loop = testing::linearize_text(xml, {{}, {}, {"k.y"}});
+}
+
+// A third-order loop with a finite gain margin: L(s) = K/(s+1)^3. Phase -180 deg
+// where 3 atan(w) = 180 deg, w = sqrt(3); |L| there = K/8, so GM = 20 log10(8/K).
+TEST(LoopMargins, ThirdOrderLagGainMargin) {
+  const double K = 2;
+  const LinearModel loop = testing::linearize_text(lag3_loop_xml(K), {{}, {}, {"k.y"}});
   const LoopMargins margins = loop_margins(loop, 0, 0, log_frequencies(1e-3, 1e2, 200));
   ASSERT_TRUE(margins.gain_margin);
   EXPECT_NEAR(margins.gain_margin->margin, 20 * std::log10(8 / K), 1e-8);
@@ -89,17 +80,7 @@ TEST(LoopMargins, ThirdOrderLagGainMargin) {
 
 TEST(LoopMargins, UnstableClosedLoopIsReported) {
   // K = 10 > 8: the closed loop of K/(s+1)^3 is unstable, GM negative.
-  const std::string xml = R"(<diagram name="lag3" version="1">
-  <block type="Constant" name="ref" value="0"/>
-  <block type="Sum" name="error" signs="+-"/>
-  <block type="Gain" name="k" K="10"/>
-  <block type="TransferFunction" name="plant" num="1" den="1, 3, 3, 1"/>
-  <connect from="ref" to="error.in1"/>
-  <connect from="plant" to="error.in2"/>
-  <connect from="error" to="k"/>
-  <connect from="k" to="plant"/>
-</diagram>)";
-  const LinearModel loop = testing::linearize_text(xml, {{}, {}, {"k.y"}});
+  const LinearModel loop = testing::linearize_text(lag3_loop_xml(10), {{}, {}, {"k.y"}});
   const LoopMargins margins = loop_margins(loop, 0, 0, log_frequencies(1e-3, 1e2, 200));
   EXPECT_FALSE(margins.closed_loop_stable);
   ASSERT_TRUE(margins.gain_margin);

@@ -2,9 +2,11 @@
 // line, as a user runs them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "tests/analysis/analysis_fixtures.h"
 #include "tests/tools/cli_support.h"
 
 namespace blocksim::cli_testing {
@@ -17,19 +19,7 @@ class AnalysisCli : public CliTest {
   // The PI loop around K/(s + 1) of loop_margins_test.cpp: PM = 109.4712 deg.
   std::string write_pi_loop() {
     const auto file = path("pi_lag.xml");
-    std::ofstream(file) << R"(<diagram name="pi_lag" version="1">
-  <block type="Constant" name="ref" value="1"/>
-  <block type="Sum" name="error" signs="+-"/>
-  <block type="PID" name="pid" Kp="1" Ki="0.5" Kd="0"/>
-  <block type="TransferFunction" name="plant" num="1" den="1, 1"/>
-  <connect from="ref" to="error.in1"/>
-  <connect from="plant" to="error.in2"/>
-  <connect from="error" to="pid.e"/>
-  <connect from="pid.u" to="plant"/>
-  <log signal="plant" as="y"/>
-  <log signal="pid.u" as="u"/>
-  <simulation t_end="1"/>
-</diagram>)";
+    std::ofstream(file) << analysis::testing::pi_loop_xml();
     return file.string();
   }
 };
@@ -86,7 +76,9 @@ TEST_F(AnalysisCli, TrimWritesAnOperatingPointThatRunLoads) {
   const auto r = run({"trim", diagram, "--out", path("op.xml").string()});
   ASSERT_EQ(r.code, 0) << r.err << r.out;
   const std::string op = slurp(path("op.xml"));
-  EXPECT_NE(op.find("<state name=\"plant.x\" value=\"1\""), std::string::npos) << op;
+  const std::string key = "<state name=\"plant.x\" value=\"";
+  ASSERT_NE(op.find(key), std::string::npos) << op;
+  EXPECT_NEAR(std::stod(op.substr(op.find(key) + key.size())), 1.0, 1e-9) << op;
   // Started there, the run stays there.
   const auto run_r = run({"run", diagram, "--initial", path("op.xml").string(), "--out", path("r.csv").string(),
                           "--quiet"});
@@ -109,7 +101,9 @@ TEST_F(AnalysisCli, TrimAtTimeStartsFromASnapshot) {
   // From the state at t = 5 s of the step response; the equilibrium is the same.
   const auto r = run({"trim", write_pi_loop(), "--at-time", "5", "--out", path("op.xml").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("plant.x = 1\n"), std::string::npos) << r.out;
+  const std::string key = "plant.x = ";
+  ASSERT_NE(r.out.find(key), std::string::npos) << r.out;
+  EXPECT_NEAR(std::stod(r.out.substr(r.out.find(key) + key.size())), 1.0, 1e-8) << r.out;
 }
 
 TEST_F(AnalysisCli, CheckSaysWhetherTheLinearisationIsAnalytic) {

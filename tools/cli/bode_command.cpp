@@ -1,6 +1,7 @@
 // blocksim bode DIAGRAM --open S | --input S --output S: frequency response over a
 // range as CSV and a Bode plot; for a loop transfer the gain and phase margins with
 // their crossovers, the closed-loop bandwidth and the sensitivity peak.
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 

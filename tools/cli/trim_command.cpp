@@ -2,6 +2,7 @@
 // equilibrium (the chosen state derivatives zero) by least squares, from the
 // diagram's initial state, an --initial file or a snapshot at --at-time; written as
 // an operating-point file that `run --initial` and `linearize --initial` read.
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 
