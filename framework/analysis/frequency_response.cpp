@@ -128,7 +128,12 @@ LoopMargins loop_margins(const LinearModel& m, int output, int input, const std:
   const double t0 = std::isinf(l0) ? 1.0 : std::abs(l0 / (1 + l0));
   out.bandwidth = first_drop(complementary, t0, f);
   const auto cl = closed_loop_poles(m, output, input);
-  out.closed_loop_stable = std::all_of(cl.begin(), cl.end(), [](Complex p) { return p.real() < 0; });
+  double largest = 1;
+  for (Complex p : cl) largest = std::max(largest, std::abs(p));
+  const double tol = 1e-9 * largest;
+  const bool none_right = std::all_of(cl.begin(), cl.end(), [&](Complex p) { return p.real() <= tol; });
+  out.closed_loop_stable = std::all_of(cl.begin(), cl.end(), [&](Complex p) { return p.real() < -tol; });
+  out.closed_loop_marginal = none_right && !out.closed_loop_stable;
   return out;
 }
 

@@ -48,7 +48,11 @@ struct LoopMargins {
   double sensitivity_peak = 0;  // Ms
   double sensitivity_peak_frequency = 0;  // [Hz]
   std::optional<double> bandwidth;  // [Hz] of T = L/(1 + L); none if above the grid
-  bool closed_loop_stable = false;  // every pole of the unit-feedback loop in Re s < 0
+  // The unit-feedback loop's poles: stable when every one has Re s < -tol, marginal
+  // when none has Re s > tol but some lie on the axis within tol (an exact integrator
+  // or a conserved quantity, such as closed chambers' air masses), tol = 1e-9 max(1, |p|max).
+  bool closed_loop_stable = false;
+  bool closed_loop_marginal = false;
 };
 
 // The margins of L = G(output, input) over the grid's range.

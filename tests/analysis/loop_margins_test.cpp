@@ -83,6 +83,7 @@ TEST(LoopMargins, UnstableClosedLoopIsReported) {
   const LinearModel loop = testing::linearize_text(lag3_loop_xml(10), {{}, {}, {"k.y"}});
   const LoopMargins margins = loop_margins(loop, 0, 0, log_frequencies(1e-3, 1e2, 200));
   EXPECT_FALSE(margins.closed_loop_stable);
+  EXPECT_FALSE(margins.closed_loop_marginal);
   ASSERT_TRUE(margins.gain_margin);
   EXPECT_NEAR(margins.gain_margin->margin, 20 * std::log10(8.0 / 10.0), 1e-8);
 }

@@ -41,7 +41,8 @@ nlohmann::json margins_json(const analysis::LoopMargins& l) {
           {"sensitivity_peak", l.sensitivity_peak},
           {"sensitivity_peak_hz", l.sensitivity_peak_frequency},
           {"closed_loop_bandwidth_hz", l.bandwidth ? nlohmann::json(*l.bandwidth) : nlohmann::json(nullptr)},
-          {"closed_loop_stable", l.closed_loop_stable}};
+          {"closed_loop_stable", l.closed_loop_stable},
+          {"closed_loop_marginal", l.closed_loop_marginal}};
 }
 
 void print_margins(std::ostream& out, const std::string& pair, const analysis::LoopMargins& l) {
@@ -57,7 +58,9 @@ void print_margins(std::ostream& out, const std::string& pair, const analysis::L
   out << "  sensitivity peak Ms " << l.sensitivity_peak << " (" << 20 * std::log10(l.sensitivity_peak) << " dB) at "
       << l.sensitivity_peak_frequency << " Hz\n";
   out << "  closed-loop bandwidth " << (l.bandwidth ? std::to_string(*l.bandwidth) + " Hz" : "above the range")
-      << "; closed loop " << (l.closed_loop_stable ? "stable" : "UNSTABLE") << "\n";
+      << "; closed loop "
+      << (l.closed_loop_stable ? "stable" : l.closed_loop_marginal ? "marginally stable (a pole on the imaginary axis)" : "UNSTABLE")
+      << "\n";
 }
 
 int bode(const BodeArgs& a) {
