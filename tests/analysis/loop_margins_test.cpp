@@ -88,5 +88,20 @@ TEST(LoopMargins, UnstableClosedLoopIsReported) {
   EXPECT_NEAR(margins.gain_margin->margin, 20 * std::log10(8.0 / 10.0), 1e-8);
 }
 
+TEST(LoopMargins, APoleAtZeroThatNoInputMovesIsMarginal) {
+  // The K = 2 loop plus an integrator of a constant 0 beside it: its pole s = 0
+  // stays in the closed loop, every other pole is stable.
+  std::string xml = lag3_loop_xml(2);
+  xml.insert(xml.rfind("</diagram>"), R"(  <block type="Constant" name="zero" value="0"/>
+  <block type="Integrator" name="drift"/>
+  <connect from="zero" to="drift"/>
+)");
+  const LinearModel loop = testing::linearize_text(xml, {{}, {}, {"k.y"}});
+  const LoopMargins margins = loop_margins(loop, 0, 0, log_frequencies(1e-3, 1e2, 200));
+  EXPECT_FALSE(margins.closed_loop_stable);
+  EXPECT_TRUE(margins.closed_loop_marginal);
+  EXPECT_NEAR(margins.gain_margin->margin, 20 * std::log10(8.0 / 2.0), 1e-8);  // unchanged
+}
+
 }  // namespace
 }  // namespace blocksim::analysis
