@@ -7,6 +7,7 @@
 #include "framework/error.h"
 #include "framework/jacobian/analytic_jacobian.h"
 #include "framework/simulation/progress.h"
+#include "framework/simulation/state_values.h"
 
 namespace blocksim {
 namespace {
@@ -87,6 +88,7 @@ std::unique_ptr<Solver> Simulator::make_solver_for(const SolverOptions& requeste
 void Simulator::initialize() {
   t_ = o_.t0;
   x_ = model_.initial_states(o_.t0);
+  apply_state_values(model_, o_.initial_values, x_);
   if (!model_.compute_outputs(o_.t0, x_.data())) throw SolverError(o_.t0, non_finite_message(*model_.non_finite()));
   process_instant(o_.t0, false, true);
   solver_->reset(o_.t0, x_.data());

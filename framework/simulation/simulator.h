@@ -32,7 +32,8 @@ namespace blocksim {
 //
 //   initialize():
 //     x = initial states at t0 (initialise hooks, loops solved, modes and
-//         discrete states at their declared values)
+//         discrete states at their declared values), then the options' initial
+//         values by state name over them
 //     process_instant(t0)
 //     restart the solver at (t0, x)
 //   advance_to(t_out):
