@@ -30,7 +30,7 @@ Diagram ramp(const std::string& c, const std::string& x0) {
   d.add("Clock", "t");
   d.add("UnitDelay", "delay", {{"Ts", "0.1"}});
   d.connect("c", "x");
-  d.connect("s", "sat");
+  d.connect("s.y", "sat");
   d.connect("t", "delay");
   d.log("x", "x");
   d.log("sat", "sat");
