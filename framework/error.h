@@ -1,5 +1,6 @@
 // Error types of the engine. Every error the user can cause carries enough context
-// to be printed as `FILE:LINE: error: MESSAGE` (exit 2); solver failures exit 3.
+// to be printed as `FILE:LINE: error: MESSAGE` (exit 2); solver failures exit 3;
+// I/O and external-tool failures exit 4 (tools/cli/exit_codes.h maps them).
 #pragma once
 
 #include <stdexcept>
@@ -49,6 +50,14 @@ class SolverError : public std::runtime_error {
 
  private:
   double time_;
+};
+
+// A file could not be read or written (permissions, a full disk, a rename that
+// failed) or an external tool (gnuplot) is missing or failed. Exit code 4: the
+// input may be fine, the machine is not.
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 }  // namespace blocksim

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "framework/error.h"
+#include "framework/text.h"
 
 namespace blocksim {
 namespace {
@@ -51,9 +52,8 @@ std::string describe(const mu::Parser::exception_type& e) {
 // not know (for muparser's error message), goes to muparser. Returns false when it
 // did not handle the text.
 bool evaluate_simple(std::string_view text, const NameLookup& lookup, double& value, bool negated = false) {
-  size_t first = text.find_first_not_of(" \t\n\r"), last = text.find_last_not_of(" \t\n\r");
-  if (first == std::string::npos) return false;
-  const std::string_view t = text.substr(first, last - first + 1);
+  const std::string_view t = trim_view(text);
+  if (t.empty()) return false;
   if (t[0] == '-' && !negated) {
     if (!evaluate_simple(t.substr(1), lookup, value, true)) return false;
     value = -value;

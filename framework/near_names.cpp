@@ -1,4 +1,5 @@
 #include "framework/near_names.h"
+#include "framework/text.h"
 
 #include <algorithm>
 #include <cctype>
@@ -67,9 +68,7 @@ std::vector<std::string> near_names(const std::string& name, const std::vector<s
 }
 
 std::string quoted_list(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "'" : ", '") + n + "'";
-  return out;
+  return join(names, ", ", [](const std::string& n) { return "'" + n + "'"; });
 }
 
 }  // namespace blocksim

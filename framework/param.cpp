@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "framework/error.h"
+#include "framework/text.h"
 
 namespace blocksim {
 
@@ -143,9 +144,7 @@ ParamCheck one_of(std::vector<std::string> choices) {
   return [choices](const ParamValue& v) {
     for (const auto& c : choices)
       if (v.text == c) return std::string();
-    std::string list;
-    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-    return "must be one of " + list + ", got '" + v.text + "'";
+    return "must be one of " + join(choices) + ", got '" + v.text + "'";
   };
 }
 ParamCheck all_of(std::vector<ParamCheck> parts) {

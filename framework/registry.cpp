@@ -6,6 +6,7 @@
 
 #include "framework/error.h"
 #include "framework/near_names.h"
+#include "framework/text.h"
 
 namespace blocksim {
 
@@ -29,8 +30,7 @@ const BlockType& Registry::get(const std::string& name) const {
   if (const BlockType* t = find(name)) return *t;
   std::vector<std::string> names;
   for (const auto& [n, t] : types_) names.push_back(n);
-  std::string near;
-  for (const auto& n : near_names(name, names)) near += (near.empty() ? "" : ", ") + n;
+  std::string near = join(near_names(name, names));
   std::string msg = "unknown block type '" + name + "'";
   msg += near.empty() ? " (`blocksim blocks` lists them)" : " (did you mean " + near + "?)";
   throw InputError(msg);

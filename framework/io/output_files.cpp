@@ -2,9 +2,12 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <stdexcept>
+
+#include "framework/error.h"
 
 namespace blocksim {
 
@@ -12,10 +15,12 @@ namespace fs = std::filesystem;
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   fs::path p(path_);
-  if (p.has_parent_path()) fs::create_directories(p.parent_path());
+  std::error_code ec;
+  if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
+  if (ec) throw IoError("cannot write '" + path_ + "': cannot create its folder: " + ec.message());
   temp_ = path_ + ".tmp." + std::to_string(::getpid());
   out_.open(temp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot write '" + path_ + "'");
+  if (!out_) throw IoError("cannot write '" + path_ + "': " + std::strerror(errno));
 }
 
 AtomicFile::~AtomicFile() {
@@ -30,10 +35,10 @@ void AtomicFile::commit() {
   out_.flush();
   bool ok = static_cast<bool>(out_);
   out_.close();
-  if (!ok) throw std::runtime_error("error while writing '" + path_ + "'");
+  if (!ok) throw IoError("error while writing '" + path_ + "' (disk full?)");
   std::error_code ec;
   fs::rename(temp_, path_, ec);
-  if (ec) throw std::runtime_error("cannot rename onto '" + path_ + "': " + ec.message());
+  if (ec) throw IoError("cannot rename onto '" + path_ + "': " + ec.message());
   committed_ = true;
 }
 

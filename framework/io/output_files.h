@@ -18,7 +18,7 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::ostream& stream() { return out_; }
-  void commit();  // throws std::runtime_error when writing or renaming failed
+  void commit();  // throws IoError when writing or renaming failed (the constructor too)
 
  private:
   std::string path_, temp_;

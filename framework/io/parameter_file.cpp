@@ -7,6 +7,7 @@
 #include <set>
 
 #include "framework/io/output_files.h"
+#include "framework/text.h"
 
 namespace blocksim {
 
@@ -17,10 +18,8 @@ using tinyxml2::XMLElement;
 void check_attributes(const XMLElement* el, const std::string& file, const std::set<std::string>& allowed) {
   for (const auto* a = el->FirstAttribute(); a; a = a->Next())
     if (!allowed.count(a->Name())) {
-      std::string list;
-      for (const auto& n : allowed) list += (list.empty() ? "" : ", ") + n;
       throw InputError({file, el->GetLineNum()}, "unknown attribute '" + std::string(a->Name()) + "' on <" +
-                                                     el->Name() + "> (allowed: " + list + ")");
+                                                     el->Name() + "> (allowed: " + join(allowed) + ")");
     }
 }
 

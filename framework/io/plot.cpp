@@ -15,9 +15,13 @@
 #include <fstream>
 #include <locale>
 #include <map>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
+
+#include "framework/error.h"
+#include "framework/text.h"
 
 extern char** environ;
 
@@ -35,7 +39,7 @@ class TempFile {
     std::string buf = pattern.string();
     fd_ = ::mkstemps(buf.data(), suffix_len);
     if (fd_ < 0) {
-      throw std::runtime_error("plot: cannot create temporary file " + buf + ": " +
+      throw IoError("plot: cannot create temporary file " + buf + ": " +
                                std::strerror(errno));
     }
     path_ = buf;
@@ -89,10 +93,9 @@ fs::path temporary_sibling(const fs::path& target) {
                 std::to_string(counter++));
 }
 
-std::string trim(std::string s) {
-  const auto not_space = [](unsigned char c) { return !std::isspace(c); };
-  s.erase(s.begin(), std::find_if(s.begin(), s.end(), not_space));
-  s.erase(std::find_if(s.rbegin(), s.rend(), not_space).base(), s.end());
+// A CSV header field, trimmed and without the quotes around it.
+std::string header_field(const std::string& field) {
+  std::string s = trim(field);
   if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
   return s;
 }
@@ -172,8 +175,7 @@ void validate(const PlotSpec& spec, const Headers& headers) {
     for (const PlotSeries& s : panel.series) {
       const auto& header = headers.at(series_csv(spec, s));
       if (std::find(header.begin(), header.end(), s.column) == header.end()) {
-        std::string known;
-        for (std::size_t i = 1; i < header.size(); ++i) known += (i > 1 ? ", " : "") + header[i];
+        const std::string known = join(std::span(header).subspan(1));  // after `time`
         throw std::invalid_argument("plot: unknown column '" + s.column + "' in " +
                                     series_csv(spec, s).string() + " (columns: " + known + ")");
       }
@@ -249,13 +251,13 @@ std::pair<int, std::string> run_gnuplot(const std::string& program, const fs::pa
   const int rc = ::posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) {
-    throw std::runtime_error("plot: cannot run '" + program + "': " + std::strerror(rc) +
+    throw IoError("plot: cannot run '" + program + "': " + std::strerror(rc) +
                              (rc == ENOENT ? " (install it: apt-get install gnuplot-nox)" : ""));
   }
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) {
-      throw std::runtime_error(std::string("plot: waitpid for gnuplot failed: ") +
+      throw IoError(std::string("plot: waitpid for gnuplot failed: ") +
                                std::strerror(errno));
     }
   }
@@ -268,15 +270,15 @@ std::pair<int, std::string> run_gnuplot(const std::string& program, const fs::pa
 
 std::vector<std::string> read_csv_header(const fs::path& csv_path) {
   std::ifstream in(csv_path);
-  if (!in) throw std::invalid_argument("plot: cannot open CSV " + csv_path.string());
+  if (!in) throw IoError("plot: cannot open CSV " + csv_path.string());
   std::string line;
   if (!std::getline(in, line)) {
-    throw std::invalid_argument("plot: CSV " + csv_path.string() + " is empty");
+    throw IoError("plot: CSV " + csv_path.string() + " is empty");
   }
   std::vector<std::string> names;
   std::istringstream fields(line);
   std::string field;
-  while (std::getline(fields, field, ',')) names.push_back(trim(field));
+  while (std::getline(fields, field, ',')) names.push_back(header_field(field));
   return names;
 }
 
@@ -291,23 +293,23 @@ void plot_csv(const PlotSpec& spec) {
     const std::string text = make_script(spec, headers, png_tmp.path());
     std::ofstream out(script.path());
     out << text;
-    if (!out.flush()) throw std::runtime_error("plot: cannot write " + script.path().string());
+    if (!out.flush()) throw IoError("plot: cannot write " + script.path().string());
   }
   script.close();
 
   const auto [code, output] = run_gnuplot(spec.gnuplot, script.path());
   if (code != 0) {
-    throw std::runtime_error("plot: gnuplot failed (exit " + std::to_string(code) +
+    throw IoError("plot: gnuplot failed (exit " + std::to_string(code) +
                              ") drawing " + spec.png.string() + ":\n" + output);
   }
   if (!has_png_signature(png_tmp.path())) {
-    throw std::runtime_error("plot: gnuplot exited normally but wrote no PNG for " +
+    throw IoError("plot: gnuplot exited normally but wrote no PNG for " +
                              spec.png.string() + ":\n" + output);
   }
   std::error_code ec;
   fs::rename(png_tmp.path(), spec.png, ec);
   if (ec) {
-    throw std::runtime_error("plot: cannot rename " + png_tmp.path().string() + " to " +
+    throw IoError("plot: cannot rename " + png_tmp.path().string() + " to " +
                              spec.png.string() + ": " + ec.message());
   }
   png_tmp.release();
@@ -342,9 +344,7 @@ PlotSpec default_plot(const fs::path& csv_path, const fs::path& png_path,
   }
   if (spec.panels.empty()) throw std::invalid_argument("plot: no signals to plot");
   for (std::size_t p = 0; p < spec.panels.size(); ++p) {
-    std::string names;
-    for (const std::string& n : panel_names[p]) names += (names.empty() ? "" : ", ") + n;
-    spec.panels[p].y_label = names + " [" + panel_units[p] + "]";
+    spec.panels[p].y_label = join(panel_names[p]) + " [" + panel_units[p] + "]";
   }
   return spec;
 }

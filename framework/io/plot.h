@@ -46,9 +46,9 @@ struct PlotSpec {
 
 // Draws spec.png from spec.csv.
 // Throws std::invalid_argument for a bad spec (no panels, empty panel, unknown
-// column, inverted x range, unreadable CSV or one whose first column is not
-// `time`) before gnuplot runs; std::runtime_error when gnuplot is missing or fails,
-// with gnuplot's stderr in the message. spec.png is untouched on failure.
+// column, inverted x range, a CSV whose first column is not `time`) before gnuplot
+// runs; IoError for an unreadable CSV, and when gnuplot is missing or fails, with
+// gnuplot's stderr in the message. spec.png is untouched on failure.
 void plot_csv(const PlotSpec& spec);
 
 // One panel per distinct unit, in order of first appearance; each panel's y label
@@ -62,7 +62,7 @@ PlotSpec default_plot(const std::filesystem::path& csv_path,
                       const std::vector<std::string>& units);
 
 // Column names of a CSV's header line (trimmed, surrounding quotes removed).
-// Throws std::invalid_argument when the file cannot be read or is empty.
+// Throws IoError when the file cannot be read or is empty.
 std::vector<std::string> read_csv_header(const std::filesystem::path& csv_path);
 
 }  // namespace blocksim

@@ -3,15 +3,10 @@
 #include "framework/loader/recipe.h"
 #include "framework/error.h"
 #include "framework/near_names.h"
+#include "framework/text.h"
 
 namespace blocksim {
 namespace {
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out.empty() ? "none" : out;
-}
 
 std::string did_you_mean(const DiagramRecipe& recipe, const std::string& full) {
   std::vector<std::string> near = near_names(full, parameter_paths(recipe));
@@ -39,23 +34,24 @@ std::string unknown_parameter(const DiagramRecipe& recipe, const std::string& fu
   }
   if (!scope)
     return "no subsystem instance '" + path + "'" + did_you_mean(recipe, full) +
-           " (instances: " + joined(instances) + ")";
+           " (instances: " + join_or(instances, "none") + ")";
   std::vector<std::string> names;
   for (const auto& e : scope->entries) {
     if (e.name == name) return "";
     names.push_back(e.name);
   }
-  std::string have = "parameters: " + joined(names);
+  std::string have = "parameters: " + join_or(names, "none");
   // At the top, say where the others are: PATH/NAME reaches a subsystem's.
-  if (path.empty() && !instances.empty()) have += "; subsystem instances, for PATH/NAME: " + joined(instances);
+  if (path.empty() && !instances.empty()) have += "; subsystem instances, for PATH/NAME: " + join_or(instances, "none");
   return scope->label + " has no parameter '" + name + "'" + did_you_mean(recipe, full) + " (" + have + ")";
 }
 
 void check_overrides(const DiagramRecipe& recipe, const std::string& file,
-                     const std::vector<std::pair<std::string, std::string>>& overrides) {
+                     const std::vector<std::pair<std::string, std::string>>& overrides,
+                     const std::string& origin) {
   for (const auto& [full, value] : overrides)
     if (std::string why = unknown_parameter(recipe, full); !why.empty())
-      throw InputError({file, 0}, "--set " + full + ": " + why);
+      throw InputError({file, 0}, origin + " " + full + ": " + why);
 }
 
 }  // namespace blocksim

@@ -1,4 +1,4 @@
-// Checks the names of --set NAME=VALUE (and parameter files, sweeps, the tuner)
+// Checks the names of NAME=VALUE overrides (the command line, parameter files, sweeps, the tuner)
 // against every scope of a loaded diagram, so that a misspelt name is an error that
 // names the diagram file, the scope that lacks it, the parameters it has and the
 // nearest names anywhere in the diagram ("did you mean 'plant/ML'?"). Exit code 2.
@@ -20,9 +20,10 @@ std::vector<std::string> parameter_paths(const DiagramRecipe& recipe);
 // when it names one.
 std::string unknown_parameter(const DiagramRecipe& recipe, const std::string& full);
 
-// Throws InputError("FILE: error: --set NAME: ...") for the first override that
-// names no parameter.
+// Throws InputError("FILE: error: ORIGIN NAME: ...") for the first override that
+// names no parameter; `origin` says where the overrides came from.
 void check_overrides(const DiagramRecipe& recipe, const std::string& file,
-                     const std::vector<std::pair<std::string, std::string>>& overrides);
+                     const std::vector<std::pair<std::string, std::string>>& overrides,
+                     const std::string& origin = "override");
 
 }  // namespace blocksim

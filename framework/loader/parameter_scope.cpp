@@ -15,11 +15,11 @@ void ParameterScope::define(const std::string& name, std::string text, std::stri
   entries_[name] = Entry{name, std::move(text), std::move(unit), std::move(where), eval_scope};
 }
 
-void ParameterScope::override_value(const std::string& name, std::string text) {
+void ParameterScope::override_value(const std::string& name, std::string text, std::string origin) {
   Entry& e = entries_.at(name);
   e.text = std::move(text);
   e.eval_scope = nullptr;
-  e.from_set = true;
+  e.set_by = std::move(origin);
   cache_.clear();
 }
 
@@ -46,13 +46,13 @@ double ParameterScope::value_of(const std::string& name) const {
     v = evaluate_expression(e.text, scope->lookup_function());
   } catch (const ParamError& err) {
     evaluating_.clear();
-    throw InputError(e.where, "parameter '" + name + "' in " + label_ + (e.from_set ? " (set by --set)" : "") +
+    throw InputError(e.where, "parameter '" + name + "' in " + label_ + (e.set_by.empty() ? "" : " (set by " + e.set_by + ")") +
                                   ": " + err.what());
   }
   evaluating_.pop_back();
   if (!std::isfinite(v)) {
     std::ostringstream s;
-    s << "parameter '" << name << "' in " << label_ << (e.from_set ? " (set by --set)" : "")
+    s << "parameter '" << name << "' in " << label_ << (e.set_by.empty() ? "" : " (set by " + e.set_by + ")")
       << " is not finite: '" << e.text
       << "' evaluates to " << v;
     throw InputError(e.where, s.str());

@@ -25,8 +25,9 @@ class ParameterScope {
   void define(const std::string& name, std::string text, std::string unit, SourceLocation where,
               const ParameterScope* eval_scope = nullptr);
   bool defines(const std::string& name) const { return entries_.count(name) != 0; }
-  // Replaces the text of an existing NAME (for --set); evaluated in this scope.
-  void override_value(const std::string& name, std::string text);
+  // Replaces the text of an existing NAME (an override); evaluated in this scope.
+  // Errors in it say "(set by ORIGIN)".
+  void override_value(const std::string& name, std::string text, std::string origin = "override");
 
   // Value of NAME here or in an enclosing scope; nullopt if no scope defines it.
   std::optional<double> lookup(const std::string& name) const;
@@ -42,7 +43,7 @@ class ParameterScope {
     std::string unit;
     SourceLocation where;
     const ParameterScope* eval_scope = nullptr;
-    bool from_set = false;  // text given by --set: errors say so (the line is the <param>'s)
+    std::string set_by;  // where an overriding text came from: errors say so (the line is the <param>'s)
   };
   // Names in definition order with their values (evaluates them all).
   std::vector<std::pair<Entry, double>> evaluated() const;

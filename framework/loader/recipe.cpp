@@ -4,6 +4,20 @@
 #include "framework/loader/parameter_scope.h"
 
 namespace blocksim {
+namespace {
+
+// A solver choice's attribute, if given; InputError at the <simulation> line otherwise.
+template <typename E>
+void choice(const SourceLocation& where, const char* attr, const std::string* text, E& target) {
+  if (!text) return;
+  try {
+    target = parse_choice<E>(*text);
+  } catch (const InputError& e) {
+    throw InputError(where, std::string("<simulation> ") + attr + ": " + e.message());
+  }
+}
+
+}  // namespace
 
 void apply_simulation_attributes(const DiagramRecipe& recipe, const ParameterScope& scope, SimulationOptions& sim) {
   const SourceLocation& where = recipe.simulation_where;
@@ -31,9 +45,9 @@ void apply_simulation_attributes(const DiagramRecipe& recipe, const ParameterSco
   double max_steps = static_cast<double>(sim.solver.max_steps);
   number("max_steps", max_steps);
   sim.solver.max_steps = static_cast<long>(max_steps);
-  if (const std::string* v = text("solver")) sim.solver.method = *v;
-  if (const std::string* v = text("linear_solver")) sim.solver.linear_solver = *v;  // checked by the loader
-  if (const std::string* v = text("jacobian")) sim.solver.jacobian = *v;            // likewise
+  choice(where, "solver", text("solver"), sim.solver.method);
+  choice(where, "linear_solver", text("linear_solver"), sim.solver.linear_solver);
+  choice(where, "jacobian", text("jacobian"), sim.solver.jacobian);
   if (const std::string* v = text("output_times")) {
     try {
       sim.output_times = evaluate_expressions(*v, scope.lookup_function());

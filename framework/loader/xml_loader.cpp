@@ -17,6 +17,7 @@
 #include "framework/model/param_binding.h"
 #include "framework/loader/parameter_scope.h"
 #include "framework/registry.h"
+#include "framework/text.h"
 
 namespace blocksim {
 namespace {
@@ -24,13 +25,6 @@ namespace {
 namespace fs = std::filesystem;
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
-
-std::string trim(const std::string& s) {
-  auto l = s.find_first_not_of(" \t\r\n");
-  if (l == std::string::npos) return "";
-  auto r = s.find_last_not_of(" \t\r\n");
-  return s.substr(l, r - l + 1);
-}
 
 std::vector<std::string> split_list(const std::string& s) {
   std::vector<std::string> out;
@@ -76,7 +70,8 @@ struct Level {
 
 class Loader {
  public:
-  explicit Loader(const LoadOptions& options) : override_list_(options.overrides) {
+  explicit Loader(const LoadOptions& options)
+      : override_list_(options.overrides), overrides_origin_(options.overrides_origin) {
     for (const auto& [name, value] : options.overrides) {
       auto slash = name.rfind('/');
       std::string path = slash == std::string::npos ? "" : name.substr(0, slash);
@@ -111,7 +106,7 @@ class Loader {
     Level top{"", "diagram '" + name + "'", &scope, nullptr, {}, {}};
     instantiate(root, file, top);
     // Only now are all scopes known, for the names an unknown one is near to.
-    check_overrides(recipe_, file, override_list_);
+    check_overrides(recipe_, file, override_list_, overrides_origin_);
     resolve_pending();
 
     for (const auto& [entry, value] : scope.evaluated())
@@ -233,11 +228,9 @@ class Loader {
       for (const auto* a = instance->FirstAttribute(); a; a = a->Next()) {
         std::string n = a->Name();
         if (n == "type" || n == "name" || declared.count(n)) continue;
-        std::string list;
-        for (const auto& d : declared) list += (list.empty() ? "" : ", ") + d;
         throw InputError({instance_file, instance->GetLineNum()},
                          "subsystem '" + std::string(instance->Attribute("name") ? instance->Attribute("name") : "?") +
-                             "' has no parameter '" + n + "' (parameters: " + (list.empty() ? "none" : list) + ")");
+                             "' has no parameter '" + n + "' (parameters: " + join_or(declared, "none") + ")");
       }
     }
   }
@@ -247,7 +240,7 @@ class Loader {
     if (it == overrides_.end()) return;
     for (const auto& [name, value] : it->second) {
       if (!scope.defines(name)) continue;  // an error once every scope is known (load())
-      scope.override_value(name, value);
+      scope.override_value(name, value, overrides_origin_);
       for (auto& entry : recipe_.scopes[scope_index_.at(&scope)].entries)
         if (entry.name == name) {
           entry.text = value;
@@ -341,9 +334,8 @@ class Loader {
     if (it == definitions_.end()) {
       if (Registry::instance().find(type))
         throw InputError(where, "'" + type + "' is a block type: write <block type=\"" + type + "\" .../>");
-      std::string list;
-      for (const auto& [n, d] : definitions_) list += (list.empty() ? "" : ", ") + n;
-      throw InputError(where, "unknown subsystem type '" + type + "' (defined: " + (list.empty() ? "none; include its file" : list) + ")");
+      std::string list = join_or(definitions_, "none; include its file", [](const auto& entry) { return entry.first; });
+      throw InputError(where, "unknown subsystem type '" + type + "' (defined: " + list + ")");
     }
     const Definition& def = it->second;
     if (std::find(instantiating_.begin(), instantiating_.end(), type) != instantiating_.end())
@@ -400,17 +392,16 @@ class Loader {
     if (auto c = level.children.find(name); c != level.children.end()) {
       const auto& ports = is_source ? c->second->outports : c->second->inports;
       const char* kind = is_source ? "output" : "input";
-      std::string list;
-      for (const auto& p : ports) list += (list.empty() ? "" : ", ") + p;
+      const std::string list = join_or(ports, "none");
       if (port.empty()) {
         if (ports.size() != 1)
           throw InputError(where, "subsystem '" + level.prefix() + name + "' has " + std::to_string(ports.size()) + " " + kind +
-                                      "s; name one as '" + name + ".PORT' (" + kind + "s: " + (list.empty() ? "none" : list) + ")");
+                                      "s; name one as '" + name + ".PORT' (" + kind + "s: " + list + ")");
         port = ports[0];
       }
       if (std::find(ports.begin(), ports.end(), port) == ports.end())
         throw InputError(where, "subsystem '" + level.prefix() + name + "' (" + c->second->name + ") has no " + kind + " '" +
-                                    port + "' (" + kind + "s: " + (list.empty() ? "none" : list) + ")");
+                                    port + "' (" + kind + "s: " + list + ")");
       return virtual_end(level.prefix() + name, is_source ? "out" : "in", port);
     }
     if (level.blocks.count(name)) {
@@ -423,9 +414,7 @@ class Loader {
     if (def) {
       const auto& own = is_source ? def->inports : def->outports;
       if (!own.empty()) {
-        hint = " (this subsystem's " + std::string(is_source ? "inports" : "outports") + ": ";
-        for (size_t i = 0; i < own.size(); ++i) hint += (i ? ", " : "") + own[i];
-        hint += ")";
+        hint = " (this subsystem's " + std::string(is_source ? "inports" : "outports") + ": " + join(own) + ")";
       }
     }
     throw InputError(where, "no block, subsystem or port named '" + name + "' in " + level.label + hint);
@@ -490,29 +479,13 @@ class Loader {
     recipe_.simulation_where = {file, s->GetLineNum()};
     for (const auto* a = s->FirstAttribute(); a; a = a->Next()) recipe_.simulation.emplace_back(a->Name(), a->Value());
     apply_simulation_attributes(recipe_, scope, sim);
-    if (const char* v = s->Attribute("linear_solver")) {
-      const auto& names = linear_solvers();
-      if (std::find(names.begin(), names.end(), v) == names.end())
-        throw InputError({file, s->GetLineNum()}, "<simulation> linear_solver: unknown '" + std::string(v) +
-                                                      "' (linear solvers: auto, dense, band, klu)");
-      sim.solver.linear_solver = v;
-    }
-    if (const char* v = s->Attribute("jacobian")) {
-      const auto& names = jacobian_kinds();
-      if (std::find(names.begin(), names.end(), v) == names.end())
-        throw InputError({file, s->GetLineNum()}, "<simulation> jacobian: unknown '" + std::string(v) +
-                                                      "' (Jacobians: auto, analytic, fd)");
-      sim.solver.jacobian = v;
-    }
   }
 
   static void check_attributes(const XMLElement* el, const std::string& file, const std::vector<std::string>& allowed) {
     for (const auto* a = el->FirstAttribute(); a; a = a->Next())
       if (std::find(allowed.begin(), allowed.end(), a->Name()) == allowed.end()) {
-        std::string list;
-        for (const auto& n : allowed) list += (list.empty() ? "" : ", ") + n;
         throw InputError({file, el->GetLineNum()}, "unknown attribute '" + std::string(a->Name()) + "' on <" + el->Name() +
-                                                       "> (allowed: " + (list.empty() ? "none" : list) + ")");
+                                                       "> (allowed: " + join_or(allowed, "none") + ")");
       }
   }
 
@@ -560,6 +533,7 @@ class Loader {
   Diagram* diagram_ = nullptr;
   std::map<std::string, std::map<std::string, std::string>> overrides_;
   std::vector<std::pair<std::string, std::string>> override_list_;  // as given, for check_overrides
+  std::string overrides_origin_;
   std::vector<std::unique_ptr<XMLDocument>> docs_;
   std::map<std::string, Definition> definitions_;
   std::vector<std::string> include_stack_;

@@ -19,14 +19,17 @@ namespace blocksim {
 struct DiagramRecipe;  // framework/loader/recipe.h
 
 struct LoadOptions {
-  // --set NAME=VALUE (a top-level parameter) or PATH/NAME=VALUE (a parameter of the
+  // NAME=VALUE (a top-level parameter) or PATH/NAME=VALUE (a parameter of the
   // subsystem instance at PATH). An unknown name is an error.
   std::vector<std::pair<std::string, std::string>> overrides;
+  // Where the overrides came from, for messages ("override Kp: ...", "(set by
+  // override)"); the command line passes its option name.
+  std::string overrides_origin = "override";
 };
 
 struct ParameterRecord {
   std::string name;
-  std::string text;  // the expression as given (after --set)
+  std::string text;  // the expression as given (after the overrides)
   std::string unit;
   double value = 0;
 };

@@ -7,15 +7,12 @@
 #include <limits>
 
 #include "framework/model/compiled_model.h"
+#include "framework/text.h"
 
 namespace blocksim {
 
 std::string AlgebraicLoop::describe() const {
-  std::string s = "algebraic loop through ";
-  for (size_t i = 0; i < ports.size(); ++i) s += (i ? ", " : "") + ports[i];
-  s += " (tearing ";
-  for (size_t i = 0; i < tearing.size(); ++i) s += (i ? ", " : "") + tearing[i];
-  return s + ")";
+  return "algebraic loop through " + join(ports) + " (tearing " + join(tearing) + ")";
 }
 
 void CompiledModel::get_algebraic(double* z) const {

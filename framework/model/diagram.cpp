@@ -2,6 +2,7 @@
 
 #include "framework/model/param_binding.h"
 #include "framework/registry.h"
+#include "framework/text.h"
 
 namespace blocksim {
 
@@ -46,10 +47,9 @@ PortRef Diagram::port(const std::string& spec, const SourceLocation& where, bool
   // The port list only for the messages: building it for every connection was a
   // good part of loading a large diagram.
   auto list = [&] {
-    std::string text;
-    for (size_t i = 0; i < count; ++i)
-      text += (text.empty() ? "" : ", ") + (is_output ? block.outputs_decl()[i].name : block.inputs()[i].name);
-    return text.empty() ? std::string("none") : text;
+    std::vector<std::string> names;
+    for (size_t i = 0; i < count; ++i) names.push_back(is_output ? block.outputs_decl()[i].name : block.inputs()[i].name);
+    return join_or(names, "none");
   };
   if (dot == std::string::npos) {
     if (count == 1) return {b, 0};

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <iterator>
 #include <sstream>
+#include <vector>
 
 #include "framework/error.h"
+#include "framework/text.h"
 
 namespace blocksim {
 namespace {
@@ -87,16 +90,13 @@ ParamValue parse_param_value(const ParamSpec& spec, const std::string& text,
         if (!blank(text)) {
           std::string inner = text;
           // Accept MATLAB-style brackets: "[1 2 1]" is not muparser, "[1, 2, 1]" is fine.
-          auto l = inner.find_first_not_of(" \t\n");
-          auto r = inner.find_last_not_of(" \t\n");
-          if (inner[l] == '[' && inner[r] == ']') {
-            inner = inner.substr(l + 1, r - l - 1);
+          const std::string trimmed = trim(text);
+          if (trimmed.size() >= 2 && trimmed.front() == '[' && trimmed.back() == ']') {
+            inner = trimmed.substr(1, trimmed.size() - 2);
             // MATLAB's "[1 3 2]": without commas, whitespace separates the elements.
             if (inner.find(',') == std::string::npos) {
               std::istringstream words(inner);
-              std::string word, joined;
-              while (words >> word) joined += (joined.empty() ? "" : ",") + word;
-              inner = joined;
+              inner = join(std::vector<std::string>(std::istream_iterator<std::string>(words), {}), ",");
             }
           }
           if (!blank(inner)) v.vector = evaluate_expressions(inner, lookup);
@@ -132,8 +132,7 @@ Params bind_params(const ParamSchema& schema, const std::map<std::string, std::s
                    const NameLookup& lookup) {
   for (const auto& [name, text] : given) {
     if (schema.find(name)) continue;
-    std::string known;
-    for (const auto& s : schema.specs()) known += (known.empty() ? "" : ", ") + s.name;
+    std::string known = join(schema.specs(), ", ", [](const ParamSpec& s) { return s.name; });
     throw ParamError(name, "unknown parameter '" + name + "'" +
                                (known.empty() ? " (this block takes none)"
                                               : " (parameters: " + known + ")"));

@@ -36,21 +36,15 @@ std::string ModelDae::describe_algebraic(int k) const {
   return model_.algebraic_loops()[model_.loop_of_algebraic(k)].describe();
 }
 
-std::string solver_method_for(const CompiledModel& model, const SolverOptions& options) {
-  const auto& methods = solver_methods();
-  if (std::find(methods.begin(), methods.end(), options.method) == methods.end()) {
-    std::string list;
-    for (const auto& m : methods) list += (list.empty() ? "" : ", ") + m;
-    throw InputError("unknown solver '" + options.method + "' (solvers: " + list + ")");
-  }
+SolverMethod solver_method_for(const CompiledModel& model, const SolverOptions& options) {
   const auto& loops = model.algebraic_loops();
-  if (options.method == "auto") return loops.empty() ? "cvode-bdf" : "ida";
-  if (!loops.empty() && options.method != "ida")
+  const SolverMethod method = resolve_solver_method(options.method, !loops.empty());
+  if (!loops.empty() && method != SolverMethod::Ida)
     throw InputError(loops.front().where,
-                     loops.front().describe() + ": solver '" + options.method +
+                     loops.front().describe() + ": solver '" + std::string(name_of(method)) +
                          "' cannot solve algebraic loops; use ida, the default for a diagram with loops "
                          "(or break the loop with a block that has state, e.g. an Integrator)");
-  return options.method;
+  return method;
 }
 
 }  // namespace blocksim

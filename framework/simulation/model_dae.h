@@ -43,10 +43,9 @@ class ModelDae : public DaeProblem {
   std::vector<std::string> names_;
 };
 
-// The backend for `options.method` on this model: "auto" is "ida" when the model has
-// algebraic loops, else "cvode-bdf"; another method is returned as it is. Throws
-// InputError for an unknown method, and for a method other than ida on a model with
-// loops, naming the loop and where it is.
-std::string solver_method_for(const CompiledModel& model, const SolverOptions& options);
+// The backend for `options.method` on this model (resolve_solver_method). Throws
+// InputError for a method other than ida on a model with loops, naming the loop and
+// where it is.
+SolverMethod solver_method_for(const CompiledModel& model, const SolverOptions& options);
 
 }  // namespace blocksim

@@ -112,7 +112,6 @@ SimulationResult simulate(CompiledModel& model, const SimulationOptions& o) {
   dae.enable_roots(o.zero_crossing);
   SolverOptions solver_options = o.solver;
   solver_options.method = solver_method_for(model, o.solver);
-  check_jacobian_kind(solver_options.jacobian);
   std::unique_ptr<Solver> solver = model.num_algebraic() > 0 ? make_ida_solver(solver_options, dae)
                                    : model.num_states() > 0  ? make_solver(solver_options, problem)
                                                              : std::make_unique<AlgebraicOnly>();
@@ -120,7 +119,7 @@ SimulationResult simulate(CompiledModel& model, const SimulationOptions& o) {
   r.linear_solver = solver->linear_solver();
   r.jacobian = solver->jacobian();
   // CVODE refuses an analytic Jacobian it cannot have; IDA never has one.
-  if (solver_options.jacobian == "analytic" && r.jacobian == "fd") {
+  if (solver_options.jacobian == JacobianKind::Analytic && r.jacobian == "fd") {
     std::string why = AnalyticJacobian::unavailable_reason(model);
     if (why.empty()) why = "solver " + r.solver + " uses its own finite differences";
     throw InputError("jacobian 'analytic' is not available: " + why + " (use 'auto' or 'fd')");

@@ -56,23 +56,23 @@ struct NonlinearSolverDeleter {
   void operator()(_generic_SUNNonlinearSolver* s) const { SUNNonlinSolFree(s); }
 };
 
-class CvodeSolver : public Solver {
+class CvodeSolver : public RootLocatingSolver {
  public:
   CvodeSolver(const SolverOptions& o, OdeProblem& p) : options_(o), problem_(p), n_(p.size()) {
-    bdf_ = o.method == "cvode-bdf";
+    bdf_ = o.method == SolverMethod::CvodeBdf;
     if (bdf_) {
       linear_kind_ = o.linear_solver;
-      if (linear_kind_ == "auto") {
+      if (linear_kind_ == LinearSolverKind::Auto) {
         // A problem without a pattern counts as dense.
         const SparsityPattern* pat = n_ >= kAutoSparseStates ? problem_.jacobian_pattern() : nullptr;
         const bool sparse = pat && pat->nonzeros() <= kAutoSparseFill * static_cast<double>(n_) * n_;
-        linear_kind_ = sparse ? "klu" : "dense";
+        linear_kind_ = sparse ? LinearSolverKind::Klu : LinearSolverKind::Dense;
       }
-      jacobian_kind_ = "fd";
-      if (o.jacobian != "fd") {
+      jacobian_kind_ = JacobianKind::Fd;
+      if (o.jacobian != JacobianKind::Fd) {
         const std::string why = problem_.analytic_jacobian_unavailable();
-        if (why.empty()) jacobian_kind_ = "analytic";
-        else if (o.jacobian == "analytic")
+        if (why.empty()) jacobian_kind_ = JacobianKind::Analytic;
+        else if (o.jacobian == JacobianKind::Analytic)
           throw InputError("jacobian 'analytic' is not available: " + why + " (use 'auto' or 'fd')");
       }
     }
@@ -101,15 +101,10 @@ class CvodeSolver : public Solver {
     int flag = CVode(mem_.get(), t_out, y_.get(), &t_reached, CV_NORMAL);
     if (flag < 0) fail(flag, t_reached);
     t_ = t_reached;
-    at_root_ = flag == CV_ROOT_RETURN;
-    if (at_root_) check(CVodeGetRootInfo(mem_.get(), roots_found_.data()), "CVodeGetRootInfo", t_);
+    stopped(flag == CV_ROOT_RETURN, t_);
+    if (at_root()) check(CVodeGetRootInfo(mem_.get(), roots_found_.data()), "CVodeGetRootInfo", t_);
     std::copy(N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(y_.get()) + n_, x);
   }
-
-  bool locates_roots() const override { return true; }
-  bool at_root() const override { return at_root_; }
-  double root_time() const override { return t_; }
-  const std::vector<int>& roots_found() const override { return roots_found_; }
 
   SolverStats stats() const override {
     SolverStats s = carried_;
@@ -119,9 +114,9 @@ class CvodeSolver : public Solver {
     return s;
   }
 
-  std::string name() const override { return options_.method; }
-  std::string linear_solver() const override { return linear_kind_; }
-  std::string jacobian() const override { return jacobian_kind_; }
+  std::string name() const override { return std::string(name_of(options_.method)); }
+  std::string linear_solver() const override { return bdf_ ? std::string(name_of(linear_kind_)) : ""; }
+  std::string jacobian() const override { return bdf_ ? std::string(name_of(jacobian_kind_)) : ""; }
 
  private:
   static int rhs(double t, N_Vector y, N_Vector ydot, void* user) {
@@ -179,7 +174,7 @@ class CvodeSolver : public Solver {
   int fill_analytic_jacobian(double t, N_Vector y, SUNMatrix J) {
     const auto start = std::chrono::steady_clock::now();
     const SparsityPattern& p = pattern();
-    const bool sparse = linear_kind_ == "klu";
+    const bool sparse = linear_kind_ == LinearSolverKind::Klu;
     double* values = sparse ? SM_DATA_S(J) : jacobian_values_.data();
     const int code = problem_.analytic_jacobian(std::min(t, t_left_), N_VGetArrayPointer(y), values);
     if (code == 0) {
@@ -187,7 +182,7 @@ class CvodeSolver : public Solver {
         std::copy(col_start_.begin(), col_start_.end(), SM_INDEXPTRS_S(J));
         std::copy(row_index_.begin(), row_index_.end(), SM_INDEXVALS_S(J));
       } else {
-        const bool band = linear_kind_ == "band";
+        const bool band = linear_kind_ == LinearSolverKind::Band;
         for (int j = 0; j < n_; ++j)
           for (int k = p.col_start[j]; k < p.col_start[j + 1]; ++k) {
             if (band) SM_ELEMENT_B(J, p.rows[k], j) = values[k];
@@ -230,12 +225,10 @@ class CvodeSolver : public Solver {
       check(CVodeSetMaxStep(mem_.get(), options_.max_step), "CVodeSetMaxStep", t);
     if (const int nr = problem_.num_roots(); nr > 0) {
       check(CVodeRootInit(mem_.get(), nr, root_functions), "CVodeRootInit", t);
-      std::vector<int> directions = problem_.root_directions();
-      directions.resize(static_cast<size_t>(nr), 0);
+      std::vector<int> directions = start_roots(nr, problem_.root_directions());
       check(CVodeSetRootDirection(mem_.get(), directions.data()), "CVodeSetRootDirection", t);
       // A function that is zero at a restart (the event just handled) is normal.
       check(CVodeSetNoInactiveRootWarn(mem_.get()), "CVodeSetNoInactiveRootWarn", t);
-      roots_found_.assign(static_cast<size_t>(nr), 0);
     }
     if (bdf_) {
       set_linear_solver(t);
@@ -255,19 +248,19 @@ class CvodeSolver : public Solver {
   }
 
   void set_linear_solver(double t) {
-    if (linear_kind_ == "dense") {
+    if (linear_kind_ == LinearSolverKind::Dense) {
       matrix_.reset(SUNDenseMatrix(n_, n_, ctx_));
       ss::check_created(matrix_.get(), "SUNDenseMatrix");
       linear_.reset(SUNLinSol_Dense(y_.get(), matrix_.get(), ctx_));
       ss::check_created(linear_.get(), "SUNLinSol_Dense");
-    } else if (linear_kind_ == "band") {
+    } else if (linear_kind_ == LinearSolverKind::Band) {
       const SparsityPattern& p = pattern();
       matrix_.reset(SUNBandMatrix(n_, p.upper_bandwidth(), p.lower_bandwidth(), ctx_));
       ss::check_created(matrix_.get(), "SUNBandMatrix");
       linear_.reset(SUNLinSol_Band(y_.get(), matrix_.get(), ctx_));
       ss::check_created(linear_.get(), "SUNLinSol_Band");
     } else {
-      if (jacobian_kind_ == "fd") coloured_.emplace(pattern());
+      if (jacobian_kind_ == JacobianKind::Fd) coloured_.emplace(pattern());
       const SparsityPattern& p = pattern();
       col_start_.assign(p.col_start.begin(), p.col_start.end());
       row_index_.assign(p.rows.begin(), p.rows.end());
@@ -278,8 +271,8 @@ class CvodeSolver : public Solver {
       ss::check_created(linear_.get(), "SUNLinSol_KLU");
     }
     check(CVodeSetLinearSolver(mem_.get(), linear_.get(), matrix_.get()), "CVodeSetLinearSolver", t);
-    if (jacobian_kind_ == "analytic") {
-      if (linear_kind_ != "klu") jacobian_values_.assign(static_cast<size_t>(pattern().nonzeros()), 0.0);
+    if (jacobian_kind_ == JacobianKind::Analytic) {
+      if (linear_kind_ != LinearSolverKind::Klu) jacobian_values_.assign(static_cast<size_t>(pattern().nonzeros()), 0.0);
       check(CVodeSetJacFn(mem_.get(), analytic_jacobian), "CVodeSetJacFn", t);
     } else if (coloured_) {
       check(CVodeSetJacFn(mem_.get(), sparse_jacobian), "CVodeSetJacFn", t);
@@ -342,8 +335,8 @@ class CvodeSolver : public Solver {
   ss::Vector y_, atol_, scratch_;
   ss::Matrix matrix_;
   ss::LinearSolver linear_;
-  std::string linear_kind_;
-  std::string jacobian_kind_;  // "analytic" or "fd" (bdf only)
+  LinearSolverKind linear_kind_ = LinearSolverKind::Auto;  // dense, band or klu (bdf only)
+  JacobianKind jacobian_kind_ = JacobianKind::Fd;          // analytic or fd (bdf only)
   std::vector<double> jacobian_values_;  // analytic, dense and band: on the pattern
   double jac_seconds_ = 0;
   std::optional<SparsityPattern> dense_pattern_;
@@ -355,8 +348,6 @@ class CvodeSolver : public Solver {
   std::unique_ptr<void, CvodeDeleter> mem_;  // declared last: freed first
   SolverStats carried_;
   std::string last_message_;
-  bool at_root_ = false;
-  std::vector<int> roots_found_;  // CVodeGetRootInfo of the last root
 };
 
 }  // namespace

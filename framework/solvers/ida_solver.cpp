@@ -26,7 +26,7 @@ struct IdaDeleter {
 
 double* data(const ss::Vector& v) { return N_VGetArrayPointer(v.get()); }
 
-class IdaSolver : public Solver {
+class IdaSolver : public RootLocatingSolver {
  public:
   IdaSolver(const SolverOptions& o, DaeProblem& p)
       : options_(o), problem_(p), nx_(p.num_differential()), nz_(p.num_algebraic()), n_(nx_ + nz_) {
@@ -70,16 +70,11 @@ class IdaSolver : public Solver {
     int flag = IDASolve(mem_.get(), t_out, &t_reached, yy_.get(), yp_.get(), IDA_NORMAL);
     if (flag < 0) fail(flag, "IDASolve", t_reached, true);
     t_ = t_reached;
-    at_root_ = flag == IDA_ROOT_RETURN;
-    if (at_root_) check(IDAGetRootInfo(mem_.get(), roots_found_.data()), "IDAGetRootInfo", t_);
+    stopped(flag == IDA_ROOT_RETURN, t_);
+    if (at_root()) check(IDAGetRootInfo(mem_.get(), roots_found_.data()), "IDAGetRootInfo", t_);
     std::copy(data(yy_), data(yy_) + nx_, x);
     problem_.accept(t_, data(yy_));
   }
-
-  bool locates_roots() const override { return true; }
-  bool at_root() const override { return at_root_; }
-  double root_time() const override { return t_; }
-  const std::vector<int>& roots_found() const override { return roots_found_; }
 
   SolverStats stats() const override {
     SolverStats s = carried_;
@@ -128,11 +123,9 @@ class IdaSolver : public Solver {
     check(IDASetId(mem_.get(), id_.get()), "IDASetId", t);
     if (const int nr = problem_.num_roots(); nr > 0) {
       check(IDARootInit(mem_.get(), nr, root_functions), "IDARootInit", t);
-      std::vector<int> directions = problem_.root_directions();
-      directions.resize(static_cast<size_t>(nr), 0);
+      std::vector<int> directions = start_roots(nr, problem_.root_directions());
       check(IDASetRootDirection(mem_.get(), directions.data()), "IDASetRootDirection", t);
       check(IDASetNoInactiveRootWarn(mem_.get()), "IDASetNoInactiveRootWarn", t);
-      roots_found_.assign(static_cast<size_t>(nr), 0);
     }
     check(IDASetMaxNumSteps(mem_.get(), options_.max_steps), "IDASetMaxNumSteps", t);
     if (options_.max_step > 0) check(IDASetMaxStep(mem_.get(), options_.max_step), "IDASetMaxStep", t);
@@ -227,8 +220,6 @@ class IdaSolver : public Solver {
   std::unique_ptr<void, IdaDeleter> mem_;  // declared last: freed first
   SolverStats carried_;
   std::string last_message_;
-  bool at_root_ = false;
-  std::vector<int> roots_found_;  // IDAGetRootInfo of the last root
 };
 
 // An ODE as a DAE without algebraic unknowns: F = f(t, x) - x'.

@@ -19,14 +19,13 @@
 namespace blocksim {
 namespace {
 
-class Rk4Solver : public Solver {
+class Rk4Solver : public RootLocatingSolver {
  public:
   Rk4Solver(const SolverOptions& o, OdeProblem& p)
       : problem_(p), h_max_(o.fixed_step), n_(p.size()), nr_(p.num_roots()), x_(n_), k1_(n_), k2_(n_),
-        k3_(n_), k4_(n_), tmp_(n_), x0_(n_), g_lo_(nr_), g_(nr_), found_(nr_) {
+        k3_(n_), k4_(n_), tmp_(n_), x0_(n_), g_lo_(nr_), g_(nr_) {
     if (!(h_max_ > 0)) throw InputError("rk4 needs a fixed step > 0");
-    directions_ = p.root_directions();
-    directions_.resize(static_cast<size_t>(nr_), 0);
+    directions_ = start_roots(nr_, p.root_directions());
   }
 
   void reset(double t, const double* x) override {
@@ -40,13 +39,13 @@ class Rk4Solver : public Solver {
 
   void advance(double t_out, double t_stop, double* x) override {
     t_left_ = std::nextafter(t_stop, -std::numeric_limits<double>::infinity());
-    at_root_ = false;
+    stopped(false, t_);
     double span = t_out - t_;
     if (span > 0) {
       long steps = static_cast<long>(std::ceil(span / h_max_ - 1e-9));
       double h = span / static_cast<double>(steps);
       const double t_start = t_;
-      for (long s = 0; s < steps && !at_root_; ++s) {
+      for (long s = 0; s < steps && !at_root(); ++s) {
         const double ts = t_start + h * static_cast<double>(s);
         if (nr_ > 0) {
           x0_ = x_;
@@ -56,26 +55,26 @@ class Rk4Solver : public Solver {
           step(ts, h);
         }
       }
-      if (!at_root_) t_ = t_out;
+      if (!at_root()) t_ = t_out;
     }
     std::copy(x_.begin(), x_.end(), x);
   }
 
   SolverStats stats() const override { return stats_; }
   std::string name() const override { return "rk4"; }
-  bool locates_roots() const override { return true; }
-  bool at_root() const override { return at_root_; }
-  double root_time() const override { return t_; }
-  const std::vector<int>& roots_found() const override { return found_; }
 
  private:
+  // SolverError "rk4: the WHAT failed at t = T" unless the problem's call succeeded.
+  static void require_success(int flag, const char* what, double t) {
+    if (flag == 0) return;
+    std::ostringstream s;
+    s << "rk4: the " << what << " failed at t = " << t;
+    throw SolverError(t, s.str());
+  }
+
   void eval_roots(double t, const std::vector<double>& x, std::vector<double>& g) {
     ++stats_.root_evals;
-    if (problem_.roots(std::min(t, t_left_), x.data(), g.data()) != 0) {
-      std::ostringstream s;
-      s << "rk4: the zero-crossing functions failed at t = " << t;
-      throw SolverError(t, s.str());
-    }
+    require_success(problem_.roots(std::min(t, t_left_), x.data(), g.data()), "zero-crossing functions", t);
   }
 
   // Direction of a crossing of function i between values a (earlier) and b, or 0.
@@ -90,7 +89,7 @@ class Rk4Solver : public Solver {
   }
 
   // After the step (ts, h) from x0_ to x_: locate the first crossing, if any. Returns
-  // true (x_, t_ at the root, found_ set) when there is one; else moves g_lo_ on.
+  // true (x_, t_ at the root, roots_found_ set) when there is one; else moves g_lo_ on.
   bool check_roots(double ts, double h) {
     eval_roots(ts + h, x_, g_);
     if (!any_crossing(g_)) {
@@ -112,19 +111,15 @@ class Rk4Solver : public Solver {
     }
     x_ = x_hi;
     t_ = hi == 1 ? ts + h : ts + hi * h;
-    for (size_t i = 0; i < found_.size(); ++i) found_[i] = crossing(i, g_lo_[i], g_hi[i]);
-    at_root_ = true;
+    for (size_t i = 0; i < roots_found_.size(); ++i) roots_found_[i] = crossing(i, g_lo_[i], g_hi[i]);
+    stopped(true, t_);
     return true;
   }
 
   void eval(double t, const std::vector<double>& x, std::vector<double>& k) {
     ++stats_.rhs_evals;
     // t + h may also round past the stop: either way the edge is not crossed here.
-    if (problem_.rhs(std::min(t, t_left_), x.data(), k.data()) != 0) {
-      std::ostringstream s;
-      s << "rk4: the right-hand side failed at t = " << t;
-      throw SolverError(t, s.str());
-    }
+    require_success(problem_.rhs(std::min(t, t_left_), x.data(), k.data()), "right-hand side", t);
   }
 
   void step(double t, double h) {
@@ -148,8 +143,7 @@ class Rk4Solver : public Solver {
   bool started_ = false;
   std::vector<double> x_, k1_, k2_, k3_, k4_, tmp_;
   std::vector<double> x0_, g_lo_, g_;  // step start, functions at it and at the step end
-  std::vector<int> directions_, found_;
-  bool at_root_ = false;
+  std::vector<int> directions_;
   SolverStats stats_;
 };
 

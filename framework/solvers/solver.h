@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "framework/solvers/solver_choices.h"
+
 namespace blocksim {
 
 struct SparsityPattern;
@@ -37,8 +39,8 @@ class OdeProblem {
 };
 
 struct SolverOptions {
-  // auto (cvode-bdf; ida for a diagram with algebraic loops) | cvode-bdf | cvode-adams | ida | rk4
-  std::string method = "auto";
+  // auto: cvode-bdf, or ida for a diagram with algebraic loops (resolve_solver_method).
+  SolverMethod method = SolverMethod::Auto;
   double rtol = 1e-6;
   double atol = 0;         // absolute tolerance per unit of nominal; 0: same as rtol
   double max_step = 0;     // 0: unlimited
@@ -46,19 +48,14 @@ struct SolverOptions {
   long max_steps = 500000;   // per output interval
   // cvode-bdf's Newton linear solver: dense | band | klu | auto (see
   // kAutoSparseStates). Ignored by cvode-adams and rk4.
-  std::string linear_solver = "auto";
+  LinearSolverKind linear_solver = LinearSolverKind::Auto;
   // cvode-bdf's Jacobian: analytic (the chain rule over the blocks' partials,
   // framework/jacobian/analytic_jacobian.h; an error when a block that matters has none) | fd
   // (difference quotients: CVODE's own for dense and band, coloured for klu) | auto
   // (analytic when every block that matters provides partials, else fd). IDA always
   // uses its own difference quotients; cvode-adams and rk4 need no Jacobian.
-  std::string jacobian = "auto";
+  JacobianKind jacobian = JacobianKind::Auto;
 };
-
-// Names accepted by --jacobian.
-const std::vector<std::string>& jacobian_kinds();
-// InputError for a --jacobian value not in jacobian_kinds(), naming them.
-void check_jacobian_kind(const std::string& kind);
 
 // `auto` takes KLU from this many states on, unless the Jacobian pattern is more
 // than kAutoSparseFill full; dense otherwise. Measured on copies of the cascade
@@ -69,12 +66,6 @@ void check_jacobian_kind(const std::string& kind);
 // before; a nearly full pattern gains nothing from colouring or sparse LU.
 inline constexpr int kAutoSparseStates = 20;
 inline constexpr double kAutoSparseFill = 0.25;
-
-// Names accepted by --linear-solver.
-const std::vector<std::string>& linear_solvers();
-
-// Names accepted by --solver, for help texts and errors.
-const std::vector<std::string>& solver_methods();
 
 struct SolverStats {
   long steps = 0;
@@ -104,7 +95,7 @@ class Solver {
   virtual void advance(double t_out, double t_stop, double* x) = 0;
   // CVODE: its root-finding (CVodeRootInit, CVodeGetRootInfo). RK4: a sign change over
   // a step is located by bisection on the RK4 step length from the step's start.
-  // A backend without it (IDA) returns false and the loop detects no crossing.
+  // A backend without it returns false and the loop detects no crossing.
   virtual bool locates_roots() const { return false; }
   virtual bool at_root() const { return false; }
   virtual double root_time() const { return 0; }
@@ -120,6 +111,36 @@ class Solver {
   virtual std::string jacobian() const { return ""; }
 };
 
+// A back-end that locates the roots of the problem's zero-crossing functions (CVODE,
+// IDA, RK4): it records where its last advance stopped, and these report it.
+class RootLocatingSolver : public Solver {
+ public:
+  bool locates_roots() const final { return true; }
+  bool at_root() const final { return at_root_; }
+  double root_time() const final { return root_time_; }
+  const std::vector<int>& roots_found() const final { return roots_found_; }
+
+ protected:
+  // Where the last advance stopped: at a root at time t, or not (t unused then).
+  void stopped(bool at_root, double t) {
+    at_root_ = at_root;
+    root_time_ = t;
+  }
+  // Sizes roots_found_ for `count` functions and returns their directions: the
+  // problem's, 0 (either way) for those it leaves out.
+  std::vector<int> start_roots(int count, std::vector<int> declared) {
+    roots_found_.assign(static_cast<size_t>(count), 0);
+    declared.resize(static_cast<size_t>(count), 0);
+    return declared;
+  }
+  std::vector<int> roots_found_;  // per function: +1 rising, -1 falling, 0 not crossed
+
+ private:
+  bool at_root_ = false;
+  double root_time_ = 0;
+};
+
+// The back-end for options.method (`auto`: cvode-bdf, the problem being an ODE).
 std::unique_ptr<Solver> make_solver(const SolverOptions& options, OdeProblem& problem);
 
 }  // namespace blocksim

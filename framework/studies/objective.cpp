@@ -4,32 +4,19 @@
 #include <cmath>
 
 #include "framework/studies/batch.h"
-#include "framework/studies/metrics.h"
 #include "framework/io/parameter_file.h"
+#include "framework/studies/metrics.h"
+#include "framework/studies/run_metrics.h"
 
 namespace blocksim {
 
-namespace {
-
-std::vector<double> column(const SimulationResult& r, const std::string& name, const std::string& why) {
-  try {
-    return r.column(name);
-  } catch (const std::out_of_range&) {
-    std::string list;
-    for (const auto& c : r.columns) list += (list.empty() ? "" : ", ") + c;
-    throw InputError(why + " needs a logged column '" + name + "' (columns: " + list + ")");
-  }
-}
-
-}  // namespace
-
-ObjectiveKind parse_objective_kind(const std::string& text, const std::string& option) {
+ObjectiveKind parse_objective_kind(const std::string& text) {
   if (text == "ise") return ObjectiveKind::Ise;
   if (text == "iae") return ObjectiveKind::Iae;
   if (text == "itae") return ObjectiveKind::Itae;
   if (text == "rmse") return ObjectiveKind::Rmse;
   if (text == "step-spec") return ObjectiveKind::StepSpec;
-  throw InputError(option + ": unknown objective '" + text + "' (ise, iae, itae, rmse, step-spec)");
+  throw InputError("unknown objective '" + text + "' (ise, iae, itae, rmse, step-spec)");
 }
 
 const char* to_string(ObjectiveKind kind) {
@@ -50,9 +37,9 @@ std::vector<std::string> objective_columns(const ObjectiveSpec& spec) {
 
 double objective_value(const ObjectiveSpec& spec, const SimulationResult& r) {
   std::string why = std::string("objective ") + to_string(spec.kind);
-  std::vector<double> t = column(r, "time", why);
+  std::vector<double> t = logged_column(r, "time", why);
   if (spec.kind == ObjectiveKind::StepSpec) {
-    std::vector<double> x = column(r, spec.signal, why), xr = column(r, spec.reference, why);
+    std::vector<double> x = logged_column(r, spec.signal, why), xr = logged_column(r, spec.reference, why);
     metrics::StepMetrics m = metrics::step_metrics(t, x, xr.back(), x.front());
     const StepSpecLimits& l = spec.limits;
     double length = t.back() - t.front();
@@ -61,33 +48,13 @@ double objective_value(const ObjectiveSpec& spec, const SimulationResult& r) {
     return excess(m.overshoot_percent, l.overshoot_percent) + excess(settling, l.settling_time) +
            excess(m.steady_state_error, l.steady_state_error) + (m.rise_time ? 0.0 : 1.0);
   }
-  std::vector<double> e = column(r, spec.error, why);
+  std::vector<double> e = logged_column(r, spec.error, why);
   switch (spec.kind) {
     case ObjectiveKind::Ise: return metrics::ise(t, e);
     case ObjectiveKind::Iae: return metrics::iae(t, e);
     case ObjectiveKind::Itae: return metrics::itae(t, e);
     default: return metrics::rmse(t, e);
   }
-}
-
-std::vector<std::string> metric_names(const std::string& kind) {
-  if (kind == "step") return {"rise_time", "settling_time", "overshoot_percent", "steady_state_error", "peak_time"};
-  if (kind == "tracking") return {"rmse", "ise", "iae", "itae"};
-  throw InputError("--metrics must be 'step' or 'tracking', got '" + kind + "'");
-}
-
-std::vector<std::optional<double>> metric_values(const std::string& kind, const SimulationResult& r,
-                                                 const std::string& signal, const std::string& reference) {
-  std::string why = "--metrics " + kind;
-  std::vector<double> t = column(r, "time", why), x = column(r, signal, why), xr = column(r, reference, why);
-  if (kind == "step") {
-    metrics::StepMetrics m = metrics::step_metrics(t, x, xr.back(), x.front());
-    return {m.rise_time, m.settling_time, m.overshoot_percent, m.steady_state_error, m.peak_time};
-  }
-  metric_names(kind);  // checks the kind
-  std::vector<double> e(t.size());
-  for (size_t i = 0; i < t.size(); ++i) e[i] = xr[i] - x[i];
-  return {metrics::rmse(t, e), metrics::ise(t, e), metrics::iae(t, e), metrics::itae(t, e)};
 }
 
 ExperimentObjective::ExperimentObjective(std::vector<Experiment> experiments, std::vector<std::string> names,

@@ -1,7 +1,7 @@
 // Objectives for tuning: a number from one run (ISE, IAE, ITAE or RMSE of a logged
 // error signal, or a step-specification penalty), and the objective over several
 // experiments (diagrams and parameter sets) combined into one value, the
-// experiments run in parallel. Also the metric sets that `sweep --metrics` reports.
+// experiments run in parallel.
 #pragma once
 
 #include <memory>
@@ -17,8 +17,8 @@ namespace blocksim {
 
 enum class ObjectiveKind { Ise, Iae, Itae, Rmse, StepSpec };
 
-// "ise", "iae", "itae", "rmse", "step-spec"; InputError naming `option` otherwise.
-ObjectiveKind parse_objective_kind(const std::string& text, const std::string& option = "--objective");
+// "ise", "iae", "itae", "rmse", "step-spec"; InputError naming them otherwise.
+ObjectiveKind parse_objective_kind(const std::string& text);
 const char* to_string(ObjectiveKind kind);
 
 // Limits of the step-spec penalty. The penalty is the sum over the three figures of
@@ -45,14 +45,6 @@ std::vector<std::string> objective_columns(const ObjectiveSpec& spec);
 // The objective of one finished run. Throws InputError when a column is missing and
 // std::invalid_argument for unusable samples (fewer than two rows).
 double objective_value(const ObjectiveSpec& spec, const SimulationResult& result);
-
-// Named metrics of one run, for sweeps: kind "step" (rise_time, settling_time,
-// overshoot_percent, steady_state_error, peak_time; of `signal` against the final
-// value of `reference`) or "tracking" (rmse, ise, iae, itae of reference - signal).
-// nullopt where a figure does not exist (not settled). InputError for a bad kind.
-std::vector<std::string> metric_names(const std::string& kind);
-std::vector<std::optional<double>> metric_values(const std::string& kind, const SimulationResult& result,
-                                                 const std::string& signal, const std::string& reference);
 
 // One experiment of a tuning objective: a diagram with its own overrides and
 // simulation settings, its objective and its weight in the combination.

@@ -17,7 +17,9 @@ namespace blocksim {
 // Command-line settings that take precedence over the diagram's <simulation>.
 struct SimulationOverrides {
   std::optional<double> t_end, rtol, atol, output_interval, max_step, fixed_step;
-  std::optional<std::string> solver, linear_solver, jacobian;
+  std::optional<SolverMethod> solver;
+  std::optional<LinearSolverKind> linear_solver;
+  std::optional<JacobianKind> jacobian;
   std::optional<std::vector<double>> output_times;
   bool progress = false;
   bool no_zero_crossing = false;  // --no-zero-crossing

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "framework/studies/batch.h"
-#include "framework/studies/objective.h"
+#include "framework/studies/run_metrics.h"
 #include "framework/io/output_files.h"
 #include "framework/io/parameter_file.h"
 

@@ -282,7 +282,7 @@ TEST(AlgebraicLoopIda, StiffRcNetworkMatchesTheLoopFreeSystem) {
   // BDF copes with the 1e-5 s mode: an explicit method would need > 1e5 steps.
   EXPECT_LT(a.stats.steps, 5000);
 
-  o.solver.method = "cvode-bdf";
+  o.solver.method = SolverMethod::CvodeBdf;
   o.solver.rtol = 1e-10;
   SimulationResult b = simulate(*compile(rc_loop_free()), o);
   ASSERT_FALSE(b.failure) << *b.failure;
@@ -308,7 +308,7 @@ TEST(AlgebraicLoopIda, IdaOnALoopFreeDiagramMatchesTheClosedForm) {
   auto model = compile(std::move(d));
   EXPECT_TRUE(model->algebraic_loops().empty());
   SimulationOptions o = options(3);
-  o.solver.method = "ida";
+  o.solver.method = SolverMethod::Ida;
   o.solver.rtol = 1e-8;
   SimulationResult r = simulate(*model, o);
   ASSERT_FALSE(r.failure) << *r.failure;
@@ -324,7 +324,7 @@ TEST(AlgebraicLoopIda, OtherSolversRefuseALoopNamingIt) {
   for (const char* method : {"cvode-bdf", "cvode-adams", "rk4"}) {
     auto model = compile(gain_loop(0.5));
     SimulationOptions o = options(1);
-    o.solver.method = method;
+    o.solver.method = parse_choice<SolverMethod>(method);
     EXPECT_THAT([&] { simulate(*model, o); },
                 ::testing::ThrowsMessage<InputError>(::testing::AllOf(
                     HasSubstr("algebraic loop through "), HasSubstr("s.y"), HasSubstr("g.y"),
@@ -426,7 +426,7 @@ void expect_saturation_events_on_ida(bool loop) {
   auto model = compile(std::move(d));
   EXPECT_EQ(model->num_algebraic(), loop ? 1 : 0);
   SimulationOptions o = options(1, 1e-3);
-  o.solver.method = loop ? "auto" : "ida";
+  o.solver.method = loop ? SolverMethod::Auto : SolverMethod::Ida;
   o.solver.rtol = 1e-8;
   SimulationResult r = simulate(*model, o);
   ASSERT_FALSE(r.failure) << *r.failure;

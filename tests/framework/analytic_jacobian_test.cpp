@@ -138,8 +138,8 @@ SimulationResult run(CompiledModel& m, const std::string& jacobian, const std::s
   SimulationOptions o;
   o.t_end = 1.5;
   o.output_interval = 1e-2;
-  o.solver.jacobian = jacobian;
-  o.solver.linear_solver = linear_solver;
+  o.solver.jacobian = parse_choice<JacobianKind>(jacobian);
+  o.solver.linear_solver = parse_choice<LinearSolverKind>(linear_solver);
   SimulationResult r = simulate(m, o);
   EXPECT_FALSE(r.failure) << jacobian << ": " << *r.failure;
   return r;
@@ -197,7 +197,7 @@ TEST(AnalyticJacobian, AutoFallsBackToFiniteDifferencesWhenABlockHasNoPartials) 
   o.t_end = 1;
   SimulationResult automatic = simulate(*m, o);
   EXPECT_EQ(automatic.jacobian, "fd");
-  o.solver.jacobian = "analytic";
+  o.solver.jacobian = JacobianKind::Analytic;
   try {
     simulate(*m, o);
     FAIL() << "expected InputError";
@@ -241,21 +241,8 @@ TEST(AnalyticJacobian, AlgebraicLoopsKeepFiniteDifferences) {
   SimulationOptions o;
   o.t_end = 0.2;
   EXPECT_EQ(simulate(*m, o).jacobian, "fd");
-  o.solver.jacobian = "analytic";
+  o.solver.jacobian = JacobianKind::Analytic;
   EXPECT_THROW(simulate(*m, o), InputError);
-}
-
-TEST(AnalyticJacobian, UnknownKindIsAnInputError) {
-  auto m = compile(linear_diagram());
-  SimulationOptions o;
-  o.t_end = 0.1;
-  o.solver.jacobian = "exact";
-  try {
-    simulate(*m, o);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("unknown Jacobian 'exact' (Jacobians: auto, analytic, fd)"));
-  }
 }
 
 const char* kLagXml = R"(<diagram name="lag" version="1">
@@ -274,13 +261,14 @@ std::string lag_with(const std::string& kind) {
 }
 
 TEST(AnalyticJacobian, ReadFromTheSimulationElement) {
-  EXPECT_EQ(load_diagram_text(lag_with("fd"), "lag.xml").simulation.solver.jacobian, "fd");
-  EXPECT_EQ(load_diagram_text(lag_with("analytic"), "lag.xml").simulation.solver.jacobian, "analytic");
+  EXPECT_EQ(load_diagram_text(lag_with("fd"), "lag.xml").simulation.solver.jacobian, JacobianKind::Fd);
+  EXPECT_EQ(load_diagram_text(lag_with("analytic"), "lag.xml").simulation.solver.jacobian, JacobianKind::Analytic);
   try {
     load_diagram_text(lag_with("symbolic"), "lag.xml");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("lag.xml:6: error: <simulation> jacobian: unknown 'symbolic'"));
+    EXPECT_THAT(e.what(), HasSubstr("lag.xml:6: error: <simulation> jacobian: unknown Jacobian 'symbolic' "
+                                    "(Jacobians: auto, analytic, fd)"));
   }
 }
 

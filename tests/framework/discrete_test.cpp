@@ -181,7 +181,7 @@ TEST(Discrete, SolverStopsAtSampleHits) {
     d.log("x", "x");
     auto model = compile(std::move(d));
     SimulationOptions o = options(0.35, 0.05);
-    o.solver.method = method;
+    o.solver.method = parse_choice<SolverMethod>(method);
     SimulationResult r = simulate(*model, o);
     ASSERT_FALSE(r.failure) << *r.failure;
     EXPECT_EQ(r.stats.restarts, 3) << method;  // at 0.1, 0.2, 0.3

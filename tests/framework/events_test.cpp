@@ -29,7 +29,7 @@ class EventsPerSolver : public ::testing::TestWithParam<std::string> {
     SimulationOptions o;
     o.t_end = t_end;
     o.output_interval = interval;
-    o.solver.method = GetParam();
+    o.solver.method = parse_choice<SolverMethod>(GetParam());
     o.solver.rtol = 1e-8;
     o.solver.fixed_step = 1e-3;
     return o;

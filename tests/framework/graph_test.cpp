@@ -179,7 +179,7 @@ TEST(AlgebraicLoop, CvodeOnALoopIsAnErrorNamingAllThreePorts) {
   auto model = compile(three_block_loop());
   SimulationOptions o;
   o.t_end = 1;
-  o.solver.method = "cvode-bdf";
+  o.solver.method = SolverMethod::CvodeBdf;
   try {
     simulate(*model, o);
     FAIL() << "cvode accepted an algebraic loop";
@@ -261,7 +261,7 @@ TEST(AlgebraicLoop, XmlLoopErrorOfAnExplicitOdeSolverPointsAtALineOfTheLoop) {
   LoadedDiagram loaded = load_diagram_text(xml, "loop.xml");
   auto model = compile(std::move(loaded.diagram));
   SimulationOptions o;
-  o.solver.method = "rk4";
+  o.solver.method = SolverMethod::Rk4;
   try {
     simulate(*model, o);
     FAIL() << "no error";

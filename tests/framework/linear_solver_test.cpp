@@ -30,8 +30,8 @@ SimulationResult run(CompiledModel& m, double t_end, const std::string& linear_s
   o.t_end = t_end;
   o.solver.rtol = rtol;
   o.output_interval = 1e-2;
-  o.solver.linear_solver = linear_solver;
-  o.solver.jacobian = "fd";  // the difference quotients each linear solver comes with
+  o.solver.linear_solver = parse_choice<LinearSolverKind>(linear_solver);
+  o.solver.jacobian = JacobianKind::Fd;  // the difference quotients each linear solver comes with
   SimulationResult r = simulate(m, o);
   EXPECT_FALSE(r.failure) << linear_solver << ": " << *r.failure;
   return r;
@@ -143,8 +143,8 @@ TEST(LinearSolver, AutoTakesDenseForASmallModelAndAdamsHasNone) {
   EXPECT_EQ(run(*m, 0.05, "auto").linear_solver, "dense");
   SimulationOptions o;
   o.t_end = 0.05;
-  o.solver.method = "cvode-adams";
-  o.solver.linear_solver = "klu";  // ignored: fixed-point iteration
+  o.solver.method = SolverMethod::CvodeAdams;
+  o.solver.linear_solver = LinearSolverKind::Klu;  // ignored: fixed-point iteration
   EXPECT_EQ(simulate(*m, o).linear_solver, "");
 }
 
@@ -154,19 +154,6 @@ TEST(LinearSolver, TwoActuatorCopiesOnKluFollowOneOnDense) {
   SimulationResult a = run(*one, 0.5, "dense"), b = run(*two, 0.5, "klu");
   EXPECT_LT(deviation(a, b, "x_first", 0.1), 1e-5);
   EXPECT_EQ(b.column("x_first"), b.column("x_last"));
-}
-
-TEST(LinearSolver, UnknownNameIsAnInputError) {
-  auto m = compile(chain(2));
-  SimulationOptions o;
-  o.t_end = 0.1;
-  o.solver.linear_solver = "lapack";
-  try {
-    simulate(*m, o);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("unknown linear solver 'lapack' (linear solvers: auto, dense, band, klu)"));
-  }
 }
 
 const char* kLag = R"xml(<diagram name="lag">
@@ -185,16 +172,17 @@ std::string lag_with(const std::string& linear_solver) {
 }
 
 TEST(LinearSolver, ReadFromTheSimulationElement) {
-  EXPECT_EQ(load_diagram_text(lag_with("klu"), "lag.xml").simulation.solver.linear_solver, "klu");
-  EXPECT_EQ(load_diagram_text(lag_with("band"), "lag.xml").simulation.solver.linear_solver, "band");
+  EXPECT_EQ(load_diagram_text(lag_with("klu"), "lag.xml").simulation.solver.linear_solver, LinearSolverKind::Klu);
+  EXPECT_EQ(load_diagram_text(lag_with("band"), "lag.xml").simulation.solver.linear_solver, LinearSolverKind::Band);
   EXPECT_EQ(load_diagram_text(R"(<diagram name="d"><simulation t_end="1"/></diagram>)", "d.xml")
                 .simulation.solver.linear_solver,
-            "auto");
+            LinearSolverKind::Auto);
   try {
     load_diagram_text(lag_with("sparse"), "lag.xml");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("lag.xml:6: error: <simulation> linear_solver: unknown 'sparse'"));
+    EXPECT_THAT(e.what(), HasSubstr("lag.xml:6: error: <simulation> linear_solver: unknown linear solver 'sparse' "
+                                    "(linear solvers: auto, dense, band, klu)"));
   }
 }
 

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "framework/studies/metrics.h"
+#include "framework/studies/run_metrics.h"
 #include "tests/framework/tuning_fixtures.h"
 
 namespace blocksim {
@@ -69,9 +70,11 @@ TEST(Objective, AMissingColumnIsAnInputErrorListingTheColumns) {
     objective_value(s, step_result(1.0));
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("needs a logged column 'err' (columns: time, e, x, x_ref)"));
+    EXPECT_THAT(e.what(), HasSubstr("no logged column 'err' for objective itae (columns: time, e, x, x_ref)"));
   }
-  EXPECT_THROW(parse_objective_kind("ise2"), InputError);
+  EXPECT_THAT([] { parse_objective_kind("ise2"); },
+              ::testing::ThrowsMessage<InputError>(
+                  HasSubstr("unknown objective 'ise2' (ise, iae, itae, rmse, step-spec)")));
   EXPECT_EQ(parse_objective_kind("step-spec"), ObjectiveKind::StepSpec);
 }
 
@@ -84,7 +87,11 @@ TEST(Objective, SweepMetricsAreNamedAndComplete) {
   auto tracking = metric_values("tracking", r, "x", "x_ref");
   ASSERT_EQ(tracking.size(), metric_names("tracking").size());
   EXPECT_NEAR(*tracking[1], 0.125, 1e-6);  // ISE of x_ref - x
-  EXPECT_THROW(metric_names("steps"), InputError);
+  EXPECT_THAT([] { metric_names("steps"); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("unknown metric set 'steps' (step, tracking)")));
+  EXPECT_THAT([&] { metric_values("step", r, "y", "x_ref"); },
+              ::testing::ThrowsMessage<InputError>(
+                  HasSubstr("no logged column 'y' for the step metrics (columns: time, e, x, x_ref)")));
 }
 
 TEST(ExperimentObjective, CombinesExperimentsBySumOrWorstCase) {

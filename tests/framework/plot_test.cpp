@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "framework/error.h"
+
 namespace blocksim {
 namespace {
 
@@ -86,8 +88,8 @@ TEST_F(PlotTest, HonoursAnExplicitPanelLayoutAndXRange) {
 TEST_F(PlotTest, UnknownColumnIsReportedBeforeGnuplotRuns) {
   PlotSpec spec = default_plot(write_csv("run.csv"), dir_ / "run.png", "t", {"x", "xx"},
                                {"m", "m"});
-  // A gnuplot that cannot start would give std::runtime_error: getting the
-  // invalid_argument proves the header was checked first.
+  // A gnuplot that cannot start would give IoError: getting the invalid_argument
+  // proves the header was checked first.
   spec.gnuplot = "/nonexistent/gnuplot";
   try {
     plot_csv(spec);
@@ -112,17 +114,16 @@ TEST_F(PlotTest, CsvWhoseFirstColumnIsNotTimeIsRejected) {
         }
       },
       std::invalid_argument);
-  EXPECT_THROW(plot_csv(default_plot(dir_ / "missing.csv", dir_ / "m.png", "m", {"x"}, {"m"})),
-               std::invalid_argument);
+  EXPECT_THROW(plot_csv(default_plot(dir_ / "missing.csv", dir_ / "m.png", "m", {"x"}, {"m"})), IoError);
 }
 
-TEST_F(PlotTest, MissingGnuplotIsARuntimeErrorAndWritesNothing) {
+TEST_F(PlotTest, MissingGnuplotIsAnIoErrorAndWritesNothing) {
   PlotSpec spec = default_plot(write_csv("run.csv"), dir_ / "run.png", "t", {"x"}, {"m"});
   spec.gnuplot = "blocksim-no-such-gnuplot";
   try {
     plot_csv(spec);
-    FAIL() << "expected std::runtime_error";
-  } catch (const std::runtime_error& e) {
+    FAIL() << "expected IoError";
+  } catch (const IoError& e) {
     EXPECT_THAT(e.what(), HasSubstr("cannot run 'blocksim-no-such-gnuplot'"));
     EXPECT_THAT(e.what(), HasSubstr("apt-get install gnuplot-nox"));
   }
@@ -135,8 +136,8 @@ TEST_F(PlotTest, GnuplotFailureKeepsTheOldPngAndReportsGnuplotsMessage) {
   std::ofstream(png) << "previous plot";
   try {
     plot_csv(default_plot(csv, png, "empty", {"x"}, {"m"}));
-    FAIL() << "expected std::runtime_error";
-  } catch (const std::runtime_error& e) {
+    FAIL() << "expected IoError";
+  } catch (const IoError& e) {
     EXPECT_THAT(e.what(), HasSubstr("gnuplot failed"));
     EXPECT_THAT(e.what(), HasSubstr("line"));  // gnuplot's own diagnostic, with its line
   }
@@ -153,7 +154,7 @@ TEST_F(PlotTest, SeriesColoursReachTheScriptAndOthersFollowTheCycle) {
   PlotSpec spec = default_plot(write_csv("run.csv"), dir_ / "run.png", "t", {"x", "x_ref"}, {"m", "m"});
   spec.panels[0].series[0].colour = "#d55e00";
   spec.gnuplot = fake.string();
-  EXPECT_THROW(plot_csv(spec), std::runtime_error);
+  EXPECT_THROW(plot_csv(spec), IoError);
   std::ifstream in(kept);
   const std::string script(std::istreambuf_iterator<char>(in), {});
   EXPECT_THAT(script, HasSubstr("using 1:2 with lines linewidth 1.5 linecolor rgb '#d55e00' title 'x'"));

@@ -22,7 +22,7 @@ class PerSolver : public ::testing::TestWithParam<std::string> {
     SimulationOptions o;
     o.t_end = t_end;
     o.output_interval = interval;
-    o.solver.method = GetParam();
+    o.solver.method = parse_choice<SolverMethod>(GetParam());
     return o;
   }
 };
@@ -222,14 +222,6 @@ TEST(Simulation, DiagramWithoutStatesNeedsNoSolver) {
   std::vector<double> t = r.column("time"), y = r.column("y");
   ASSERT_EQ(t.size(), 6u);
   for (size_t i = 0; i < t.size(); ++i) EXPECT_DOUBLE_EQ(y[i], t[i] * t[i]);
-}
-
-TEST(Simulation, UnknownSolverIsAnInputError) {
-  auto model = step_into_integrator();
-  SimulationOptions o;
-  o.solver.method = "euler";
-  EXPECT_THAT([&] { simulate(*model, o); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("unknown solver 'euler' (solvers: auto, cvode-bdf, cvode-adams, ida, rk4)")));
 }
 
 TEST(Simulation, ColumnOfAnAbsentNameNamesIt) {

@@ -58,7 +58,7 @@ SimulationOptions options_for(const std::string& method, double t_end) {
   SimulationOptions o;
   o.t_end = t_end;
   o.output_interval = 0.01;
-  o.solver.method = method;
+  o.solver.method = parse_choice<SolverMethod>(method);
   o.solver.rtol = kRtol;
   o.solver.fixed_step = kRk4Step;
   return o;

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "framework/studies/objective.h"
+#include "framework/studies/run_metrics.h"
 #include "tests/framework/tuning_fixtures.h"
 
 namespace blocksim {

@@ -377,15 +377,15 @@ TEST(XmlSet, UnknownNameIsAnErrorListingTheParameters) {
   LoadOptions o;
   o.overrides = {{"Q", "1"}};
   EXPECT_EQ(error_of(kSetDiagram, o),
-            "t.xml: error: --set Q: diagram 'd' has no parameter 'Q' (parameters: K, K2; subsystem instances, "
+            "t.xml: error: override Q: diagram 'd' has no parameter 'Q' (parameters: K, K2; subsystem instances, "
             "for PATH/NAME: s)");
   o.overrides = {{"s/kk", "1"}};
   EXPECT_EQ(error_of(kSetDiagram, o),
-            "t.xml: error: --set s/kk: subsystem 's' (Scale) has no parameter 'kk'; did you mean 's/k'? "
+            "t.xml: error: override s/kk: subsystem 's' (Scale) has no parameter 'kk'; did you mean 's/k'? "
             "(parameters: k)");
   o.overrides = {{"nosuch/k", "1"}};
   EXPECT_EQ(error_of(kSetDiagram, o),
-            "t.xml: error: --set nosuch/k: no subsystem instance 'nosuch'; did you mean 's/k'? (instances: s)");
+            "t.xml: error: override nosuch/k: no subsystem instance 'nosuch'; did you mean 's/k'? (instances: s)");
 }
 
 // The nearest names come from every scope, closest first: a wrong case, a typo, a
@@ -394,18 +394,29 @@ TEST(XmlSet, UnknownNameSuggestsTheNearestParametersAnywhere) {
   LoadOptions o;
   o.overrides = {{"k", "1"}};
   EXPECT_EQ(error_of(kSetDiagram, o),
-            "t.xml: error: --set k: diagram 'd' has no parameter 'k'; did you mean 'K'? "
+            "t.xml: error: override k: diagram 'd' has no parameter 'k'; did you mean 'K'? "
             "(parameters: K, K2; subsystem instances, for PATH/NAME: s)");
   o.overrides = {{"K", "2"}, {"s/K2", "1"}};
-  EXPECT_THAT(error_of(kSetDiagram, o), HasSubstr("--set s/K2: subsystem 's' (Scale) has no parameter 'K2'; "
+  EXPECT_THAT(error_of(kSetDiagram, o), HasSubstr("override s/K2: subsystem 's' (Scale) has no parameter 'K2'; "
                                                   "did you mean 's/k'?"));
 }
 
-TEST(XmlSet, BadOverrideValueSaysItCameFromSet) {
+TEST(XmlSet, BadOverrideValueSaysItWasOverridden) {
   LoadOptions o;
   o.overrides = {{"K", "2*"}};
   std::string what = error_of(kSetDiagram, o);
-  EXPECT_THAT(what, HasSubstr("error: parameter 'K' in diagram 'd' (set by --set): cannot evaluate '2*'"));
+  EXPECT_THAT(what, HasSubstr("error: parameter 'K' in diagram 'd' (set by override): cannot evaluate '2*'"));
+}
+
+// The command line passes its option name, so its messages name it (the loader itself
+// knows no command line).
+TEST(XmlSet, MessagesNameWhereTheOverridesCameFrom) {
+  LoadOptions o;
+  o.overrides_origin = "--set";
+  o.overrides = {{"K", "2*"}};
+  EXPECT_THAT(error_of(kSetDiagram, o), HasSubstr("error: parameter 'K' in diagram 'd' (set by --set): cannot evaluate"));
+  o.overrides = {{"Q", "1"}};
+  EXPECT_THAT(error_of(kSetDiagram, o), HasSubstr("t.xml: error: --set Q: diagram 'd' has no parameter 'Q'"));
 }
 
 // --- parameters and scopes ----------------------------------------------------
@@ -705,7 +716,7 @@ TEST(XmlSimulation, AttributesAreExpressionsOverParameters) {
   const SimulationOptions& s = loaded.simulation;
   EXPECT_DOUBLE_EQ(s.t0, 0.5);
   EXPECT_DOUBLE_EQ(s.t_end, 6.0);
-  EXPECT_EQ(s.solver.method, "cvode-adams");
+  EXPECT_EQ(s.solver.method, SolverMethod::CvodeAdams);
   EXPECT_DOUBLE_EQ(s.solver.rtol, 1e-7);
   EXPECT_DOUBLE_EQ(s.solver.atol, 1e-9);
   EXPECT_DOUBLE_EQ(s.output_interval, 0.02);
@@ -719,7 +730,7 @@ TEST(XmlSimulation, DefaultsWithoutSimulationElement) {
   EXPECT_DOUBLE_EQ(loaded.simulation.t0, 0.0);
   EXPECT_DOUBLE_EQ(loaded.simulation.t_end, 10.0);
   EXPECT_DOUBLE_EQ(loaded.simulation.output_interval, 1e-3);
-  EXPECT_EQ(loaded.simulation.solver.method, "auto");  // cvode-bdf, or ida for a diagram with loops
+  EXPECT_EQ(loaded.simulation.solver.method, SolverMethod::Auto);  // cvode-bdf, or ida for a diagram with loops
   EXPECT_DOUBLE_EQ(loaded.simulation.solver.rtol, 1e-6);
   EXPECT_EQ(loaded.diagram.name(), "t");  // the file's stem when <diagram> has no name
 }

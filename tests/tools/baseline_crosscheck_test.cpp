@@ -54,7 +54,7 @@ void compare(const std::string& diagram, const BaselineConfig& config) {
   const BaselineResult base = bench::run_baseline(config);
 
   // Same 1 ms grid, same options as far as the comparison is concerned.
-  EXPECT_EQ(diag.options.solver.method, "cvode-bdf");
+  EXPECT_EQ(diag.options.solver.method, SolverMethod::CvodeBdf);
   EXPECT_DOUBLE_EQ(diag.options.solver.rtol, config.rtol);
   EXPECT_DOUBLE_EQ(diag.options.output_interval, config.output_interval);
   const std::vector<double> t = diag.result.column("time");

@@ -38,9 +38,11 @@ struct CliResult {
 };
 
 // Runs blocksim with these arguments; stderr goes through a file in `scratch`.
-inline CliResult run_blocksim(const std::vector<std::string>& args, const std::filesystem::path& scratch) {
+// `shell_prefix` goes before the command in the shell ("PATH=/x ", "ulimit -f 1; ").
+inline CliResult run_blocksim(const std::vector<std::string>& args, const std::filesystem::path& scratch,
+                              const std::string& shell_prefix = "") {
   const std::filesystem::path err = scratch / "stderr.txt";
-  std::string cmd = quote(kBinary);
+  std::string cmd = shell_prefix + quote(kBinary);
   for (const auto& a : args) cmd += " " + quote(a);
   cmd += " 2> " + quote(err.string());
   CliResult r;
@@ -70,7 +72,9 @@ class CliTest : public ::testing::Test {
     if (!dir_.empty()) std::filesystem::remove_all(dir_);
   }
 
-  Result run(const std::vector<std::string>& args) const { return run_blocksim(args, dir_); }
+  Result run(const std::vector<std::string>& args, const std::string& shell_prefix = "") const {
+    return run_blocksim(args, dir_, shell_prefix);
+  }
   std::filesystem::path path(const std::string& name) const { return dir_ / name; }
 
   std::filesystem::path dir_;

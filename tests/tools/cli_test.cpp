@@ -172,7 +172,7 @@ TEST_F(Cli, StepMetricsInTheJsonMatchTheLagByHand) {
 TEST_F(Cli, MetricsOfAnAbsentColumnExit2AndWriteNothing) {
   Result r = run({"run", kLag, "--metrics", "step", "--out", path("m.csv").string(), "--json", path("m.json").string()});
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, "error: --metrics step needs a logged column 'x' (columns: time, u, y)\n");
+  EXPECT_EQ(r.err, "error: --metrics step: no logged column 'x' for the step metrics (columns: time, u, y)\n");
   EXPECT_TRUE(files().empty());
 }
 

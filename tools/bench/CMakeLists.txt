@@ -8,13 +8,19 @@ target_link_libraries(blocksim_baseline
          SUNDIALS::sunlinsoldense_shared
   PRIVATE blocksim::warnings)
 
+# The command line the benchmarks share (CLI11, as blocksim's).
+add_library(blocksim_bench_options STATIC bench_options.cpp)
+target_include_directories(blocksim_bench_options PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(blocksim_bench_options PUBLIC CLI11::CLI11 nlohmann_json::nlohmann_json
+                      PRIVATE blocksim::io blocksim::warnings)
+
 # Benchmarks (not CTest tests): diagram against baseline solve times, and the
 # reproduce-paper study serial against two threads. Diagrams from the source tree.
 add_executable(bench_actuator bench_actuator.cpp)
-target_link_libraries(bench_actuator PRIVATE blocksim::all blocksim::baseline
+target_link_libraries(bench_actuator PRIVATE blocksim::all blocksim::baseline blocksim_bench_options
                       nlohmann_json::nlohmann_json blocksim::warnings)
 add_executable(bench_paper bench_paper.cpp)
-target_link_libraries(bench_paper PRIVATE blocksim::all blocksim::paper
+target_link_libraries(bench_paper PRIVATE blocksim::all blocksim::paper blocksim_bench_options
                       nlohmann_json::nlohmann_json blocksim::warnings Threads::Threads)
 foreach(bench bench_actuator bench_paper)
   target_compile_definitions(${bench} PRIVATE BLOCKSIM_DIAGRAM_DIR="${PROJECT_SOURCE_DIR}/diagrams")
@@ -22,11 +28,11 @@ endforeach()
 
 # Scaling with diagram size: N cascade-controlled actuators, and a 100,000-block compile.
 add_executable(bench_scaling bench_scaling.cpp)
-target_link_libraries(bench_scaling PRIVATE blocksim::all nlohmann_json::nlohmann_json blocksim::warnings)
+target_link_libraries(bench_scaling PRIVATE blocksim::all blocksim_bench_options blocksim::warnings)
 target_compile_definitions(bench_scaling PRIVATE BLOCKSIM_DIAGRAM_DIR="${PROJECT_SOURCE_DIR}/diagrams")
 
 # Sweep throughput with one and two threads, and the cost of a run's setup (reload
 # against a DiagramTemplate's reuse).
 add_executable(bench_sweep bench_sweep.cpp)
-target_link_libraries(bench_sweep PRIVATE blocksim::all blocksim::warnings Threads::Threads)
+target_link_libraries(bench_sweep PRIVATE blocksim::all blocksim_bench_options blocksim::warnings Threads::Threads)
 target_compile_definitions(bench_sweep PRIVATE BLOCKSIM_DIAGRAM_DIR="${PROJECT_SOURCE_DIR}/diagrams")

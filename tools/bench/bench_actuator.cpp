@@ -32,6 +32,7 @@
 #include "framework/simulation/simulation.h"
 #include "framework/loader/xml_loader.h"
 #include "tools/bench/baseline_actuator.h"
+#include "tools/bench/bench_options.h"
 
 namespace {
 
@@ -101,7 +102,7 @@ Row run_case(const Case& c, const std::string& dir, int reps) {
   config.t_end = options.t_end;
   config.rtol = options.solver.rtol;
   config.output_interval = options.output_interval;
-  if (options.solver.method != "cvode-bdf" || options.solver.atol != 0 || options.solver.max_step != 0)
+  if (options.solver.method != SolverMethod::CvodeBdf || options.solver.atol != 0 || options.solver.max_step != 0)
     throw std::runtime_error(c.diagram + ": the baseline can only match cvode-bdf, atol = rtol, no max_step");
   row.t_end = options.t_end;
 
@@ -163,59 +164,31 @@ nlohmann::json to_json(const std::vector<Row>& rows, int reps) {
   return {{"repetitions", reps}, {"cases", cases}};
 }
 
-int usage(const char* argv0) {
-  std::cerr << "usage: " << argv0 << " [--reps N] [--case NAME] [--json FILE] [--diagram-dir DIR]\n";
-  return 2;
+int run_cases(const bench::CommonOptions& o, const std::string& only) {
+  const std::vector<Case> cases{
+      {"E1a", "open_loop_step.xml", bench::e1a_config()},
+      {"E2 cascade", "closed_loop_cascade.xml", bench::step_config(bench::BaselineMode::kClosedLoopCascade)},
+      {"E2 PID", "closed_loop_pid.xml", bench::step_config(bench::BaselineMode::kClosedLoopPid)},
+  };
+  std::vector<Row> rows;
+  for (const Case& c : cases)
+    if (only.empty() || c.name == only) rows.push_back(run_case(c, o.diagram_dir, o.reps));
+  if (rows.empty()) {
+    std::cerr << "bench_actuator: no case '" << only << "' (E1a, E2 cascade, E2 PID)\n";
+    return 2;
+  }
+  print(rows, o.reps);
+  if (!o.json.empty()) bench::write_json(o.json, to_json(rows, o.reps));
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  int reps = 7;
-  std::string json_file, only;
-  std::string dir = BLOCKSIM_DIAGRAM_DIR;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (i + 1 >= argc) return usage(argv[0]);
-    if (a == "--reps") {
-      reps = std::atoi(argv[++i]);
-      if (reps < 1) return usage(argv[0]);
-    } else if (a == "--case") {
-      only = argv[++i];
-    } else if (a == "--json") {
-      json_file = argv[++i];
-    } else if (a == "--diagram-dir") {
-      dir = argv[++i];
-    } else {
-      return usage(argv[0]);
-    }
-  }
-  try {
-    const std::vector<Case> cases{
-        {"E1a", "open_loop_step.xml", bench::e1a_config()},
-        {"E2 cascade", "closed_loop_cascade.xml", bench::step_config(bench::BaselineMode::kClosedLoopCascade)},
-        {"E2 PID", "closed_loop_pid.xml", bench::step_config(bench::BaselineMode::kClosedLoopPid)},
-    };
-    std::vector<Row> rows;
-    for (const Case& c : cases)
-      if (only.empty() || c.name == only) rows.push_back(run_case(c, dir, reps));
-    if (rows.empty()) {
-      std::cerr << "bench_actuator: no case '" << only << "' (E1a, E2 cascade, E2 PID)\n";
-      return 2;
-    }
-    print(rows, reps);
-    if (!json_file.empty()) {
-      std::ofstream out(json_file + ".tmp");
-      out << to_json(rows, reps).dump(2) << "\n";
-      out.close();
-      if (!out || std::rename((json_file + ".tmp").c_str(), json_file.c_str()) != 0) {
-        std::cerr << "bench_actuator: cannot write " << json_file << "\n";
-        return 1;
-      }
-    }
-  } catch (const std::exception& e) {
-    std::cerr << "bench_actuator: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  CLI::App app{"diagram solve times against the hand-coded baseline", "bench_actuator"};
+  bench::CommonOptions o{7, "", BLOCKSIM_DIAGRAM_DIR};
+  std::string only;
+  bench::add_common_options(app, o);
+  app.add_option("--case", only, "only this case (E1a, E2 cascade, E2 PID)");
+  return bench::run_bench(app, argc, argv, [&] { return run_cases(o, only); });
 }

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tools/bench/bench_options.h"
 #include "tools/paper/paper_experiments.h"
 
 namespace {
@@ -54,84 +55,58 @@ Series run_series(const std::string& dir, int jobs, int reps) {
   return s;
 }
 
-int usage(const char* argv0) {
-  std::cerr << "usage: " << argv0 << " [--reps N] [--json FILE] [--diagram-dir DIR]\n";
-  return 2;
+void print_series(const Series& serial, const Series& parallel, int reps) {
+  const double t1 = median(serial.wall_s), t2 = median(parallel.wall_s);
+  std::printf("bench_paper: paper::run_study (Tables 2 and 3, %zu runs), median of %d studies; %u hardware threads\n\n",
+              serial.last.runs.size(), reps, std::thread::hardware_concurrency());
+  std::printf("%-6s %10s %10s %10s %14s %14s\n", "jobs", "median [s]", "min [s]", "max [s]",
+              "sum load [s]", "sum solve [s]");
+  for (const Series* s : {&serial, &parallel})
+    std::printf("%-6d %10.3f %10.3f %10.3f %14.3f %14.3f\n", s->jobs, median(s->wall_s),
+                *std::min_element(s->wall_s.begin(), s->wall_s.end()),
+                *std::max_element(s->wall_s.begin(), s->wall_s.end()), s->load_s, s->solve_s);
+  std::printf("\nspeed-up jobs=2 over jobs=1: %.2fx; target: under 5 s on 2 cores (%s)\n", t1 / t2,
+              t2 < 5.0 ? "met" : "NOT met");
+
+  // The slowest runs: with 24 runs on 2 threads the longest one bounds the wall time.
+  std::vector<const paper::Run*> runs;
+  for (const auto& r : serial.last.runs) runs.push_back(&r);
+  std::sort(runs.begin(), runs.end(), [](const paper::Run* a, const paper::Run* b) {
+    return a->outcome.result.solve_seconds > b->outcome.result.solve_seconds;
+  });
+  std::printf("slowest runs (jobs=1):");
+  for (size_t i = 0; i < std::min<size_t>(4, runs.size()); ++i)
+    std::printf("  %s %.0f ms (%ld steps)", runs[i]->name.c_str(), 1e3 * runs[i]->outcome.result.solve_seconds,
+                runs[i]->outcome.result.stats.steps);
+  std::printf("\n");
+}
+
+int run_bench_paper(const bench::CommonOptions& o) {
+  const Series serial = run_series(o.diagram_dir, 1, o.reps);
+  const Series parallel = run_series(o.diagram_dir, 2, o.reps);
+  const double t1 = median(serial.wall_s), t2 = median(parallel.wall_s);
+  print_series(serial, parallel, o.reps);
+  const bool same = paper::tables_json(serial.last)["table2"] == paper::tables_json(parallel.last)["table2"] &&
+                    paper::tables_json(serial.last)["table3_rmse_mm"] ==
+                        paper::tables_json(parallel.last)["table3_rmse_mm"];
+  std::printf("tables identical for jobs=1 and jobs=2: %s\n", same ? "yes" : "NO");
+  if (!o.json.empty())
+    bench::write_json(o.json, {{"repetitions", o.reps},
+                               {"runs", serial.last.runs.size()},
+                               {"jobs1_median_s", t1},
+                               {"jobs2_median_s", t2},
+                               {"jobs1_wall_s", serial.wall_s},
+                               {"jobs2_wall_s", parallel.wall_s},
+                               {"speedup", t1 / t2},
+                               {"tables_identical", same}});
+  return same ? 0 : 1;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  int reps = 3;
-  std::string json_file;
-  std::string dir = BLOCKSIM_DIAGRAM_DIR;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (i + 1 >= argc) return usage(argv[0]);
-    if (a == "--reps") {
-      reps = std::atoi(argv[++i]);
-      if (reps < 1) return usage(argv[0]);
-    } else if (a == "--json") {
-      json_file = argv[++i];
-    } else if (a == "--diagram-dir") {
-      dir = argv[++i];
-    } else {
-      return usage(argv[0]);
-    }
-  }
-  try {
-    const Series serial = run_series(dir, 1, reps);
-    const Series parallel = run_series(dir, 2, reps);
-    const double t1 = median(serial.wall_s), t2 = median(parallel.wall_s);
-
-    std::printf("bench_paper: paper::run_study (Tables 2 and 3, %zu runs), median of %d studies; %u hardware threads\n\n",
-                serial.last.runs.size(), reps, std::thread::hardware_concurrency());
-    std::printf("%-6s %10s %10s %10s %14s %14s\n", "jobs", "median [s]", "min [s]", "max [s]",
-                "sum load [s]", "sum solve [s]");
-    for (const Series* s : {&serial, &parallel})
-      std::printf("%-6d %10.3f %10.3f %10.3f %14.3f %14.3f\n", s->jobs, median(s->wall_s),
-                  *std::min_element(s->wall_s.begin(), s->wall_s.end()),
-                  *std::max_element(s->wall_s.begin(), s->wall_s.end()), s->load_s, s->solve_s);
-    std::printf("\nspeed-up jobs=2 over jobs=1: %.2fx; target: under 5 s on 2 cores (%s)\n", t1 / t2,
-                t2 < 5.0 ? "met" : "NOT met");
-
-    // The slowest runs: with 24 runs on 2 threads the longest one bounds the wall time.
-    std::vector<const paper::Run*> runs;
-    for (const auto& r : serial.last.runs) runs.push_back(&r);
-    std::sort(runs.begin(), runs.end(), [](const paper::Run* a, const paper::Run* b) {
-      return a->outcome.result.solve_seconds > b->outcome.result.solve_seconds;
-    });
-    std::printf("slowest runs (jobs=1):");
-    for (size_t i = 0; i < std::min<size_t>(4, runs.size()); ++i)
-      std::printf("  %s %.0f ms (%ld steps)", runs[i]->name.c_str(), 1e3 * runs[i]->outcome.result.solve_seconds,
-                  runs[i]->outcome.result.stats.steps);
-    std::printf("\n");
-
-    const bool same = paper::tables_json(serial.last)["table2"] == paper::tables_json(parallel.last)["table2"] &&
-                      paper::tables_json(serial.last)["table3_rmse_mm"] ==
-                          paper::tables_json(parallel.last)["table3_rmse_mm"];
-    std::printf("tables identical for jobs=1 and jobs=2: %s\n", same ? "yes" : "NO");
-
-    if (!json_file.empty()) {
-      const nlohmann::json j{{"repetitions", reps},
-                             {"runs", serial.last.runs.size()},
-                             {"jobs1_median_s", t1},
-                             {"jobs2_median_s", t2},
-                             {"jobs1_wall_s", serial.wall_s},
-                             {"jobs2_wall_s", parallel.wall_s},
-                             {"speedup", t1 / t2},
-                             {"tables_identical", same}};
-      std::ofstream out(json_file + ".tmp");
-      out << j.dump(2) << "\n";
-      out.close();
-      if (!out || std::rename((json_file + ".tmp").c_str(), json_file.c_str()) != 0) {
-        std::cerr << "bench_paper: cannot write " << json_file << "\n";
-        return 1;
-      }
-    }
-    return same ? 0 : 1;
-  } catch (const std::exception& e) {
-    std::cerr << "bench_paper: " << e.what() << "\n";
-    return 1;
-  }
+  CLI::App app{"the reproduce-paper study serial against two threads", "bench_paper"};
+  bench::CommonOptions o{3, "", BLOCKSIM_DIAGRAM_DIR};
+  bench::add_common_options(app, o);
+  return bench::run_bench(app, argc, argv, [&] { return run_bench_paper(o); });
 }

@@ -46,6 +46,7 @@
 #include "framework/jacobian/jacobian_sparsity.h"
 #include "framework/simulation/simulation.h"
 #include "framework/loader/xml_loader.h"
+#include "tools/bench/bench_options.h"
 #include "tools/bench/scaling_diagram.h"
 
 namespace {
@@ -108,7 +109,7 @@ Loaded load_and_compile(const std::string& dir, int n, double t_end) {
   return l;
 }
 
-Run run(const std::string& dir, int n, double t_end, const std::string& linear_solver, const std::string& jacobian) {
+Run run(const std::string& dir, int n, double t_end, LinearSolverKind linear_solver, JacobianKind jacobian) {
   Loaded l = load_and_compile(dir, n, t_end);
   Run r;
   r.n = n;
@@ -148,124 +149,121 @@ Run run(const std::string& dir, int n, double t_end, const std::string& linear_s
   return r;
 }
 
-std::vector<int> parse_list(const std::string& text) {
-  std::vector<int> v;
-  std::stringstream s(text);
-  for (std::string item; std::getline(s, item, ',');) v.push_back(std::stoi(item));
-  return v;
-}
-
-int main_impl(int argc, char** argv) {
+struct Options {
   std::vector<int> sizes{1, 10, 100, 1000};
   double t_end = 1.0;
   std::string linear_solver = "auto", jacobian = "both", json_path, dir = BLOCKSIM_DIAGRAM_DIR;
   int compile_blocks = 100000;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--n") sizes = parse_list(value());
-    else if (a == "--t-end") t_end = std::stod(value());
-    else if (a == "--linear-solver") linear_solver = value();
-    else if (a == "--jacobian") jacobian = value();
-    else if (a == "--compile-blocks") compile_blocks = std::stoi(value());
-    else if (a == "--json") json_path = value();
-    else if (a == "--diagram-dir") dir = value();
-    else throw std::runtime_error("unknown option '" + a + "' (see the comment at the top of bench_scaling.cpp)");
-  }
+};
 
-  std::vector<std::string> jacobians{jacobian};
-  if (jacobian == "both") jacobians = {"fd", "analytic"};
+nlohmann::json run_json(const Run& r) {
+  return {{"n", r.n},
+          {"states", r.states},
+          {"blocks", r.blocks},
+          {"linear_solver", r.linear_solver},
+          {"jacobian", r.jacobian},
+          {"jac_s", r.jac_s},
+          {"load_s", r.load_s},
+          {"compile_s", r.compile_s},
+          {"solve_s", r.solve_s},
+          {"seconds_per_actuator", r.per_actuator()},
+          {"load_cpu_s", r.load_cpu_s},
+          {"compile_cpu_s", r.compile_cpu_s},
+          {"solve_cpu_s", r.solve_cpu_s},
+          {"cpu_seconds_per_actuator", r.cpu_per_actuator()},
+          {"steps", r.steps},
+          {"rhs_evals", r.rhs_evals},
+          {"jac_evals", r.jac_evals},
+          {"jacobian_nonzeros", r.nonzeros},
+          {"jacobian_colours", r.colours},
+          {"x_end", r.x_end},
+          {"max_rss_mb", r.rss_mb}};
+}
+
+// Every size with every Jacobian asked for, one table row each; false when a run
+// failed or its copies disagree.
+bool run_sizes(const Options& o, nlohmann::json& runs) {
+  const LinearSolverKind linear_solver = parse_choice<LinearSolverKind>(o.linear_solver);
+  std::vector<JacobianKind> jacobians{JacobianKind::Fd, JacobianKind::Analytic};
+  if (o.jacobian != "both") jacobians = {parse_choice<JacobianKind>(o.jacobian)};
   std::printf("bench_scaling: N cascade-controlled actuators, %g s simulated, CVODE BDF rtol 1e-6, linear solver %s, "
               "Jacobian %s\n",
-              t_end, linear_solver.c_str(), jacobian.c_str());
+              o.t_end, o.linear_solver.c_str(), o.jacobian.c_str());
   std::printf("times in seconds, wall (CPU)\n");
   std::printf("%5s %6s %6s %6s %8s %15s %15s %17s %19s %5s %6s %4s %7s %3s %6s\n", "N", "states", "blocks", "linsol",
               "jacobian", "load", "compile", "solve", "solve per actuator", "steps", "rhs", "jacs", "jac s", "col",
               "RSS MB");
-  nlohmann::json runs = nlohmann::json::array();
   bool ok = true;
-  std::vector<std::pair<int, std::string>> cases;  // each size with each Jacobian
-  for (int n : sizes)
-    for (const std::string& kind : jacobians) cases.emplace_back(n, kind);
-  for (const auto& [n, kind] : cases) {
-    Run r = run(dir, n, t_end, linear_solver, kind);
-    char jac_s[16] = "-";  // CVODE's internal dense and band quotients are not timed
-    if (r.jac_s > 0) std::snprintf(jac_s, sizeof jac_s, "%7.4f", r.jac_s);
-    std::printf("%5d %6d %6d %6s %8s %6.3f (%6.3f) %6.3f (%6.3f) %7.3f (%7.3f) %8.5f (%8.5f) %5ld %6ld %4ld %7s %3d "
-                "%6.1f\n",
-                r.n, r.states, r.blocks, r.linear_solver.c_str(), r.jacobian.c_str(), r.load_s, r.load_cpu_s,
-                r.compile_s, r.compile_cpu_s, r.solve_s, r.solve_cpu_s, r.per_actuator(), r.cpu_per_actuator(),
-                r.steps, r.rhs_evals, r.jac_evals, jac_s, r.colours, r.rss_mb);
-    std::fflush(stdout);
-    if (!r.failure.empty() || r.spread > 1e-9) {
-      std::printf("  %s\n", r.failure.empty() ? "copies disagree" : r.failure.c_str());
-      ok = false;
+  for (int n : o.sizes)
+    for (JacobianKind kind : jacobians) {
+      Run r = run(o.dir, n, o.t_end, linear_solver, kind);
+      char jac_s[16] = "-";  // CVODE's internal dense and band quotients are not timed
+      if (r.jac_s > 0) std::snprintf(jac_s, sizeof jac_s, "%7.4f", r.jac_s);
+      std::printf("%5d %6d %6d %6s %8s %6.3f (%6.3f) %6.3f (%6.3f) %7.3f (%7.3f) %8.5f (%8.5f) %5ld %6ld %4ld %7s "
+                  "%3d %6.1f\n",
+                  r.n, r.states, r.blocks, r.linear_solver.c_str(), r.jacobian.c_str(), r.load_s, r.load_cpu_s,
+                  r.compile_s, r.compile_cpu_s, r.solve_s, r.solve_cpu_s, r.per_actuator(), r.cpu_per_actuator(),
+                  r.steps, r.rhs_evals, r.jac_evals, jac_s, r.colours, r.rss_mb);
+      std::fflush(stdout);
+      if (!r.failure.empty() || r.spread > 1e-9) {
+        std::printf("  %s\n", r.failure.empty() ? "copies disagree" : r.failure.c_str());
+        ok = false;
+      }
+      runs.push_back(run_json(r));
     }
-    runs.push_back({{"n", r.n},
-                    {"states", r.states},
-                    {"blocks", r.blocks},
-                    {"linear_solver", r.linear_solver},
-                    {"jacobian", r.jacobian},
-                    {"jac_s", r.jac_s},
-                    {"load_s", r.load_s},
-                    {"compile_s", r.compile_s},
-                    {"solve_s", r.solve_s},
-                    {"seconds_per_actuator", r.per_actuator()},
-                    {"load_cpu_s", r.load_cpu_s},
-                    {"compile_cpu_s", r.compile_cpu_s},
-                    {"solve_cpu_s", r.solve_cpu_s},
-                    {"cpu_seconds_per_actuator", r.cpu_per_actuator()},
-                    {"steps", r.steps},
-                    {"rhs_evals", r.rhs_evals},
-                    {"jac_evals", r.jac_evals},
-                    {"jacobian_nonzeros", r.nonzeros},
-                    {"jacobian_colours", r.colours},
-                    {"x_end", r.x_end},
-                    {"max_rss_mb", r.rss_mb}});
-  }
+  return ok;
+}
 
-  nlohmann::json compile_only = nullptr;
-  if (compile_blocks > 0) {
-    // Blocks per copy, from a one-copy diagram.
-    const int per_copy = load_and_compile(dir, 1, t_end).model->num_blocks();
-    const int n = (compile_blocks + per_copy - 1) / per_copy;
-    Loaded l = load_and_compile(dir, n, t_end);
-    const double rss = max_rss_mb();
-    std::printf("compile only: %d actuators, %d blocks, %d states: load %.3f s (CPU %.3f), compile %.3f s (CPU %.3f), "
-                "RSS %.1f MB\n",
-                n, l.model->num_blocks(), l.model->num_states(), l.load_s, l.load_cpu_s, l.compile_s, l.compile_cpu_s,
-                rss);
-    compile_only = {{"n", n},
-                    {"blocks", l.model->num_blocks()},
-                    {"states", l.model->num_states()},
-                    {"load_s", l.load_s},
-                    {"compile_s", l.compile_s},
-                    {"load_cpu_s", l.load_cpu_s},
-                    {"compile_cpu_s", l.compile_cpu_s},
-                    {"max_rss_mb", rss}};
-  }
-
-  if (!json_path.empty()) {
-    nlohmann::json j = {{"t_end", t_end},
-                        {"linear_solver", linear_solver},
-                        {"jacobian", jacobian},
-                        {"runs", runs},
-                        {"compile_only", compile_only}};
-    std::ofstream(json_path) << j.dump(2) << "\n";
-  }
-  return ok ? 0 : 1;
+// Load and compile, without solving, a diagram of about o.compile_blocks blocks.
+nlohmann::json compile_only(const Options& o) {
+  const int per_copy = load_and_compile(o.dir, 1, o.t_end).model->num_blocks();  // from a one-copy diagram
+  const int n = (o.compile_blocks + per_copy - 1) / per_copy;
+  Loaded l = load_and_compile(o.dir, n, o.t_end);
+  const double rss = max_rss_mb();
+  std::printf("compile only: %d actuators, %d blocks, %d states: load %.3f s (CPU %.3f), compile %.3f s (CPU %.3f), "
+              "RSS %.1f MB\n",
+              n, l.model->num_blocks(), l.model->num_states(), l.load_s, l.load_cpu_s, l.compile_s, l.compile_cpu_s,
+              rss);
+  return {{"n", n},
+          {"blocks", l.model->num_blocks()},
+          {"states", l.model->num_states()},
+          {"load_s", l.load_s},
+          {"compile_s", l.compile_s},
+          {"load_cpu_s", l.load_cpu_s},
+          {"compile_cpu_s", l.compile_cpu_s},
+          {"max_rss_mb", rss}};
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return main_impl(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_scaling: %s\n", e.what());
-    return 2;
-  }
+  CLI::App app{"how load, compile and solve times grow with the size of a diagram", "bench_scaling"};
+  Options o;
+  app.add_option("--n", o.sizes, "numbers of actuator copies")->delimiter(',')->capture_default_str();
+  app.add_option("--t-end", o.t_end, "simulated time [s]")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--linear-solver", o.linear_solver, choice_help<LinearSolverKind>())
+      ->check(CLI::IsMember(choice_names<LinearSolverKind>()))
+      ->capture_default_str();
+  std::vector<std::string> jacobians = choice_names<JacobianKind>();
+  jacobians.push_back("both");
+  app.add_option("--jacobian", o.jacobian, "both (fd, then analytic) | " + choice_help<JacobianKind>())
+      ->check(CLI::IsMember(jacobians))
+      ->capture_default_str();
+  app.add_option("--compile-blocks", o.compile_blocks, "blocks of the compile-only diagram (0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--json", o.json_path, "write the figures as JSON");
+  app.add_option("--diagram-dir", o.dir, "folder of the shipped diagrams")->capture_default_str();
+  return bench::run_bench(app, argc, argv, [&] {
+    nlohmann::json runs = nlohmann::json::array();
+    const bool ok = run_sizes(o, runs);
+    const nlohmann::json compiled = o.compile_blocks > 0 ? compile_only(o) : nlohmann::json(nullptr);
+    if (!o.json_path.empty())
+      bench::write_json(o.json_path, {{"t_end", o.t_end},
+                                      {"linear_solver", o.linear_solver},
+                                      {"jacobian", o.jacobian},
+                                      {"runs", runs},
+                                      {"compile_only", compiled}});
+    return ok ? 0 : 1;
+  });
 }

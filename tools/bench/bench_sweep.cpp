@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "framework/io/parameter_file.h"
 #include "framework/studies/sweep.h"
 #include "framework/loader/xml_loader.h"
+#include "tools/bench/bench_options.h"
 
 namespace {
 
@@ -39,82 +41,79 @@ bool same_rows(const std::vector<SweepRow>& a, const std::vector<SweepRow>& b) {
   return true;
 }
 
+struct Options {
+  int runs = 16, reps = 3, reps_setup = 50;
+  std::string diagram = BLOCKSIM_DIAGRAM_DIR "/closed_loop_cascade.xml";
+};
+
+// Best-of-reps sweeps with one thread and with two; whether both gave the same rows.
+// rows[1] keeps the one-thread rows.
+bool throughput(const DiagramTemplate& t, const Options& o, std::vector<SweepRow>& rows) {
+  SweepSpec spec;
+  GridAxis ml{"ML", {}};
+  for (int i = 0; i < o.runs; ++i)
+    ml.values.push_back(format_number(o.runs == 1 ? 2.5 : 2.5 + 5.5 * i / (o.runs - 1)));
+  spec.grid.push_back(ml);
+  spec.metrics = "step";
+
+  std::printf("bench_sweep: %s, %d runs (ML = 2.5 .. 8 kg), best of %d sweeps\n", t.name().c_str(), o.runs, o.reps);
+  double wall[3] = {0, 0, 0};
+  std::vector<SweepRow> by_jobs[3];
+  for (int jobs : {1, 2}) {
+    spec.jobs = jobs;
+    double best = 1e300;
+    for (int r = 0; r < o.reps; ++r) {
+      auto start = Clock::now();
+      by_jobs[jobs] = run_sweep(t, spec);
+      best = std::min(best, seconds_since(start));
+    }
+    wall[jobs] = best;
+    std::printf("  --jobs %d: %7.3f s, %6.1f runs/s\n", jobs, best, o.runs / best);
+  }
+  const bool same = same_rows(by_jobs[1], by_jobs[2]);
+  std::printf("  throughput ratio --jobs 2 / --jobs 1: %.2fx (target >= 1.6 on 2 cores); rows identical: %s\n",
+              wall[1] / wall[2], same ? "yes" : "NO");
+  rows = std::move(by_jobs[1]);
+  return same;
+}
+
+// Setup per run: reload (run_diagram's path) against reuse (the template's).
+void setup_costs(const DiagramTemplate& t, const Options& o, const std::vector<SweepRow>& rows) {
+  auto start = Clock::now();
+  for (int r = 0; r < o.reps_setup; ++r) {
+    LoadOptions load;
+    load.overrides = {{"ML", "5"}};
+    LoadedDiagram loaded = load_diagram(o.diagram, load);
+    if (compile(std::move(loaded.diagram))->num_states() <= 0) throw std::runtime_error("no states after reload");
+  }
+  const double reload = seconds_since(start) / o.reps_setup;
+  start = Clock::now();
+  for (int r = 0; r < o.reps_setup; ++r) {
+    DiagramInstance inst = t.instantiate({{"ML", "5"}});
+    if (inst.model->num_states() <= 0 || !inst.reused) throw std::runtime_error("the template was not reused");
+  }
+  const double reuse = seconds_since(start) / o.reps_setup;
+  double solve = 0;
+  for (const auto& row : rows) solve += row.solve_seconds / static_cast<double>(rows.size());
+  std::printf("  setup per run: reload (read, flatten, compile) %.3f ms, reuse (re-create blocks, compile) %.3f ms: "
+              "%.1fx less; mean solve %.1f ms, so reuse saves %.1f %% of a run\n",
+              1e3 * reload, 1e3 * reuse, reload / reuse, 1e3 * solve, 100 * (reload - reuse) / (reload + solve));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  int runs = 16, reps = 3, reps_setup = 50;
-  std::string diagram = BLOCKSIM_DIAGRAM_DIR "/closed_loop_cascade.xml";
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (i + 1 < argc && a == "--runs") runs = std::atoi(argv[++i]);
-    else if (i + 1 < argc && a == "--reps") reps = std::atoi(argv[++i]);
-    else if (i + 1 < argc && a == "--reps-setup") reps_setup = std::atoi(argv[++i]);
-    else if (i + 1 < argc && a == "--diagram") diagram = argv[++i];
-    else {
-      std::cerr << "usage: " << argv[0] << " [--runs N] [--reps N] [--reps-setup N] [--diagram FILE]\n";
-      return 2;
-    }
-  }
-  if (runs < 1 || reps < 1 || reps_setup < 1) {
-    std::cerr << "bench_sweep: --runs, --reps and --reps-setup must be >= 1\n";
-    return 2;
-  }
-  try {
-    auto t = DiagramTemplate::load(diagram);
-    SweepSpec spec;
-    GridAxis ml{"ML", {}};
-    for (int i = 0; i < runs; ++i)
-      ml.values.push_back(format_number(runs == 1 ? 2.5 : 2.5 + 5.5 * i / (runs - 1)));
-    spec.grid.push_back(ml);
-    spec.metrics = "step";
-
-    std::printf("bench_sweep: %s, %d runs (ML = 2.5 .. 8 kg), best of %d sweeps\n", t->name().c_str(), runs, reps);
-    double wall[3] = {0, 0, 0};
-    std::vector<SweepRow> rows[3];
-    for (int jobs : {1, 2}) {
-      spec.jobs = jobs;
-      double best = 1e300;
-      for (int r = 0; r < reps; ++r) {
-        auto start = Clock::now();
-        rows[jobs] = run_sweep(*t, spec);
-        best = std::min(best, seconds_since(start));
-      }
-      wall[jobs] = best;
-      std::printf("  --jobs %d: %7.3f s, %6.1f runs/s\n", jobs, best, runs / best);
-    }
-    double ratio = wall[1] / wall[2];
-    bool same = same_rows(rows[1], rows[2]);
-    std::printf("  throughput ratio --jobs 2 / --jobs 1: %.2fx (target >= 1.6 on 2 cores); rows identical: %s\n",
-                ratio, same ? "yes" : "NO");
-
-    // Setup per run: reload (run_diagram's path) against reuse (the template's).
-    double reload = 0, reuse = 0, solve = 0;
-    {
-      auto start = Clock::now();
-      for (int r = 0; r < reps_setup; ++r) {
-        LoadOptions o;
-        o.overrides = {{"ML", "5"}};
-        LoadedDiagram loaded = load_diagram(diagram, o);
-        auto model = compile(std::move(loaded.diagram));
-        if (model->num_states() <= 0) return 1;
-      }
-      reload = seconds_since(start) / reps_setup;
-    }
-    {
-      auto start = Clock::now();
-      for (int r = 0; r < reps_setup; ++r) {
-        DiagramInstance inst = t->instantiate({{"ML", "5"}});
-        if (inst.model->num_states() <= 0 || !inst.reused) return 1;
-      }
-      reuse = seconds_since(start) / reps_setup;
-    }
-    for (const auto& row : rows[1]) solve += row.solve_seconds / static_cast<double>(rows[1].size());
-    std::printf("  setup per run: reload (read, flatten, compile) %.3f ms, reuse (re-create blocks, compile) %.3f ms: "
-                "%.1fx less; mean solve %.1f ms, so reuse saves %.1f %% of a run\n",
-                1e3 * reload, 1e3 * reuse, reload / reuse, 1e3 * solve, 100 * (reload - reuse) / (reload + solve));
+  CLI::App app{"sweep throughput with one and two threads, and the cost of a run's setup", "bench_sweep"};
+  Options o;
+  app.add_option("--runs", o.runs, "runs per sweep")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--reps", o.reps, "sweeps per thread count, the best kept")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--reps-setup", o.reps_setup, "repetitions of the setup timing")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--diagram", o.diagram, "diagram to sweep over ML")->capture_default_str();
+  return bench::run_bench(app, argc, argv, [&] {
+    auto t = DiagramTemplate::load(o.diagram);
+    std::vector<SweepRow> rows;
+    const bool same = throughput(*t, o, rows);
+    setup_costs(*t, o, rows);
     return same ? 0 : 1;
-  } catch (const std::exception& e) {
-    std::cerr << "bench_sweep: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

@@ -15,19 +15,16 @@ namespace blocksim::cli {
 
 namespace {
 struct CheckArgs {
-  std::string diagram;
-  std::vector<std::string> sets, params;
+  DiagramArgs input;
 };
 
 int check(const CheckArgs& a) {
-  LoadOptions options;
-  options.overrides = collect_overrides(a.params, a.sets);
-  LoadedDiagram loaded = load_diagram(a.diagram, options);
+  LoadedDiagram loaded = load_diagram(a.input.diagram, a.input.load_options());
   std::cout << loaded.file << ": diagram '" << loaded.diagram.name() << "', " << loaded.diagram.blocks().size()
             << " blocks, " << loaded.diagram.connections().size() << " connections\n";
   auto model = compile(std::move(loaded.diagram));  // throws for bad connections and widths
   // Throws for a solver that cannot run this model (cvode or rk4 with loops).
-  const std::string method = solver_method_for(*model, loaded.simulation.solver);
+  const std::string method(name_of(solver_method_for(*model, loaded.simulation.solver)));
   std::cout << "parameters:\n";
   for (const auto& p : loaded.parameters) {
     std::ostringstream value;
@@ -89,10 +86,7 @@ int check(const CheckArgs& a) {
 Action add_check_command(CLI::App& app) {
   auto args = std::make_shared<CheckArgs>();
   CLI::App* sub = app.add_subcommand("check", "validate a diagram; print execution order, states and loops");
-  sub->add_option("diagram", args->diagram, "diagram XML file")->required()->check(CLI::ExistingFile);
-  sub->add_option("--params", args->params, "parameter file applied before --set (repeatable)")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--set", args->sets, "override a parameter: NAME=VALUE or SUBSYSTEM/NAME=VALUE (repeatable)");
+  add_diagram_options(*sub, args->input);
   return [args]() { return check(*args); };
 }
 

@@ -1,6 +1,6 @@
 // The subcommands of `blocksim`. Each registers its options on the CLI11 app and
 // returns the action to run once parsing succeeded; the action returns the exit code
-// (0 ok, 2 bad input, 3 solver failure).
+// (tools/cli/exit_codes.h) or throws (run_reporting_errors maps the exception).
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,10 +1,9 @@
-// blocksim: run, check and list block diagrams. Exit codes: 0 success, 2 bad input
-// (XML, parameters, command line), 3 solver failure.
+// blocksim: run, check and list block diagrams. Exit codes: tools/cli/exit_codes.h.
 #include <iostream>
 #include <map>
 
-#include "framework/error.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/exit_codes.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"blocksim: block-diagram simulation of physical control systems"};
@@ -26,20 +25,11 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
     std::cerr << "blocksim: error: " << e.what() << "\n(run 'blocksim --help' for usage)\n";
-    return 2;
+    return blocksim::cli::kExitBadInput;
   }
-  try {
+  return blocksim::cli::run_reporting_errors([&] {
     for (auto* sub : app.get_subcommands())
       if (auto it = actions.find(sub); it != actions.end()) return it->second();
-    return 2;
-  } catch (const blocksim::InputError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const blocksim::SolverError& e) {
-    std::cerr << "error: solver failed: " << e.what() << "\n";
-    return 3;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
+    return int{blocksim::cli::kExitBadInput};
+  });
 }

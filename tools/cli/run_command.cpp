@@ -8,11 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include "framework/error.h"
-#include "framework/studies/metrics.h"
+#include "framework/studies/run_metrics.h"
 #include "framework/io/output_files.h"
 #include "framework/io/plot.h"
 #include "framework/studies/runner.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/exit_codes.h"
 #include "tools/cli/run_support.h"
 #include "tools/cli/tuning_options.h"
 
@@ -21,38 +22,36 @@ namespace blocksim::cli {
 namespace {
 
 struct RunArgs {
-  std::string diagram;
-  std::vector<std::string> sets, params;
+  DiagramArgs input;
   SimulationOverrides sim;
   std::string output_times;
-  std::string out, json, plot, metrics, events;
-  std::string metric_signal = "x", metric_ref = "x_ref";
+  std::string out, json, plot, events;
+  MetricArgs metrics;
   bool quiet = false;
 };
 
 int run(const RunArgs& a) {
   RunRequest request;
-  request.diagram = a.diagram;
-  request.load.overrides = collect_overrides(a.params, a.sets);
+  request.diagram = a.input.diagram;
+  request.load = a.input.load_options();
   request.simulation = a.sim;
   if (!a.output_times.empty()) request.simulation.output_times = parse_number_list(a.output_times, "--output-times");
   request.simulation.progress = ::isatty(STDERR_FILENO) != 0;
-  if (!a.metrics.empty() && a.metrics != "step" && a.metrics != "tracking")
-    throw InputError("--metrics must be 'step' or 'tracking', got '" + a.metrics + "'");
+  if (!a.metrics.set.empty()) for_option("--metrics", [&] { metric_set(a.metrics.set); });
 
   RunOutcome outcome = run_diagram(request);
   const SimulationResult& r = outcome.result;
-  std::string csv = a.out.empty() ? default_output_path(a.diagram, ".csv") : a.out;
+  std::string csv = a.out.empty() ? default_output_path(a.input.diagram, ".csv") : a.out;
   // Metrics first: a --signal or --ref that names no column is bad input (exit 2),
   // and bad input writes no file.
-  nlohmann::json metrics_json;
-  if (!a.metrics.empty() && !r.failure)
-    metrics_json = compute_metrics(r, a.metrics, a.metric_signal, a.metric_ref);
+  nlohmann::json metrics;
+  if (!a.metrics.set.empty() && !r.failure)
+    metrics = metrics_json(r, a.metrics.set, a.metrics.signal, a.metrics.reference);
   write_csv(csv, r);
   if (!a.events.empty()) write_events_csv(a.events, r);
   if (!a.json.empty()) {
     nlohmann::json summary = summary_json(outcome);
-    if (!metrics_json.is_null()) summary["metrics"] = metrics_json;
+    if (!metrics.is_null()) summary["metrics"] = metrics;
     AtomicFile file(a.json);
     file.stream() << summary.dump(2) << "\n";
     file.commit();
@@ -61,12 +60,12 @@ int run(const RunArgs& a) {
     std::vector<std::string> columns(r.columns.begin(), r.columns.end());
     plot_csv(default_plot(csv, a.plot, outcome.diagram_name, columns, outcome.units));
   }
-  if (!a.quiet) print_summary(std::cout, outcome, csv, metrics_json);
+  if (!a.quiet) print_summary(std::cout, outcome, csv, metrics);
   for (const auto& w : r.warnings) std::cerr << outcome.file << ": warning: " << w << "\n";
   if (r.failure) {
     std::cerr << outcome.file << ": error: solver failed at t = " << r.failure_time << ": " << *r.failure
               << "\n  the CSV keeps the " << r.rows() << " rows computed before the failure: " << csv << "\n";
-    return 3;
+    return kExitSolverFailure;
   }
   return 0;
 }
@@ -76,18 +75,13 @@ int run(const RunArgs& a) {
 Action add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* run_app = app.add_subcommand("run", "simulate a diagram and write its logged signals as CSV");
-  run_app->add_option("diagram", args->diagram, "diagram XML file")->required()->check(CLI::ExistingFile);
-  run_app->add_option("--params", args->params, "parameter file (as `tune --out` writes), applied before --set (repeatable)")
-      ->check(CLI::ExistingFile);
-  run_app->add_option("--set", args->sets, "override a parameter: NAME=VALUE or SUBSYSTEM/NAME=VALUE (repeatable)");
+  add_diagram_options(*run_app, args->input);
   add_simulation_options(*run_app, args->sim, args->output_times);
   run_app->add_option("--out", args->out, "CSV file (default out/<diagram>.csv)");
   run_app->add_option("--json", args->json, "JSON summary: parameters, solver statistics, wall times, metrics");
   run_app->add_option("--events", args->events, "event log CSV: time, block, surface, direction of every zero crossing");
   run_app->add_option("--plot", args->plot, "PNG plot of the logged signals (gnuplot)");
-  run_app->add_option("--metrics", args->metrics, "step | tracking: performance metrics of --signal against --ref");
-  run_app->add_option("--signal", args->metric_signal, "logged column the metrics judge (default x)");
-  run_app->add_option("--ref", args->metric_ref, "logged reference column (default x_ref)");
+  add_metric_options(*run_app, args->metrics);
   run_app->add_flag("--quiet,-q", args->quiet, "print nothing on success");
   return [args]() { return run(*args); };
 }

@@ -8,7 +8,7 @@
 
 #include "framework/error.h"
 #include "framework/expression.h"
-#include "framework/studies/metrics.h"
+#include "framework/studies/run_metrics.h"
 #include "framework/solvers/solver.h"
 
 namespace blocksim::cli {
@@ -36,20 +36,21 @@ std::string default_output_path(const std::string& diagram, const std::string& e
   return (std::filesystem::path("out") / std::filesystem::path(diagram).stem()).string() + ext;
 }
 
+namespace {
+// --NAME VALUE for a solver choice: checked against its name table, parsed once here.
+template <typename E>
+void add_choice_option(CLI::App& app, const std::string& flag, std::optional<E>& target, const std::string& what) {
+  app.add_option_function<std::string>(
+         flag, [&target](const std::string& text) { target = parse_choice<E>(text); }, what + choice_help<E>())
+      ->check(CLI::IsMember(choice_names<E>()));
+}
+}  // namespace
+
 void add_simulation_options(CLI::App& app, SimulationOverrides& sim, std::string& output_times) {
   app.add_option("--t-end", sim.t_end, "end time [s]");
-  app.add_option("--solver", sim.solver,
-                 "auto (default: cvode-bdf, or ida when the diagram has algebraic loops) | cvode-bdf | cvode-adams | "
-                 "ida | rk4")
-      ->check(CLI::IsMember(solver_methods()));
-  app.add_option("--linear-solver", sim.linear_solver,
-                 "cvode-bdf's linear solver: auto (default: klu from 20 states if the Jacobian is sparse, else dense) | dense | "
-                 "band | klu")
-      ->check(CLI::IsMember({"auto", "dense", "band", "klu"}));
-  app.add_option("--jacobian", sim.jacobian,
-                 "cvode-bdf's Jacobian: auto (default: analytic when every block that matters provides partial "
-                 "derivatives, else fd) | analytic | fd")
-      ->check(CLI::IsMember(jacobian_kinds()));
+  add_choice_option(app, "--solver", sim.solver, "");
+  add_choice_option(app, "--linear-solver", sim.linear_solver, "cvode-bdf's linear solver: ");
+  add_choice_option(app, "--jacobian", sim.jacobian, "cvode-bdf's Jacobian: ");
   app.add_option("--rtol", sim.rtol, "relative tolerance")->check(CLI::PositiveNumber);
   app.add_option("--atol", sim.atol, "absolute tolerance per unit of each state's nominal magnitude (default rtol)")
       ->check(CLI::PositiveNumber);
@@ -64,6 +65,12 @@ void add_simulation_options(CLI::App& app, SimulationOverrides& sim, std::string
                  "1e-9 s of the previous (default 1000)")
       ->check(CLI::PositiveNumber);
   app.add_option("--fixed-step", sim.fixed_step, "rk4 step [s]")->check(CLI::PositiveNumber);
+}
+
+void add_metric_options(CLI::App& app, MetricArgs& m, const std::string& where) {
+  app.add_option("--metrics", m.set, "step | tracking: performance metrics of --signal against --ref" + where);
+  app.add_option("--signal", m.signal, "logged column the metrics judge (default x)");
+  app.add_option("--ref", m.reference, "logged reference column (default x_ref)");
 }
 
 namespace {
@@ -112,33 +119,14 @@ nlohmann::json summary_json(const RunOutcome& o) {
   return j;
 }
 
-nlohmann::json compute_metrics(const SimulationResult& r, const std::string& kind, const std::string& signal,
-                               const std::string& ref) {
-  auto column = [&](const std::string& name) {
-    try {
-      return r.column(name);
-    } catch (const std::out_of_range&) {
-      std::string list;
-      for (const auto& c : r.columns) list += (list.empty() ? "" : ", ") + c;
-      throw InputError("--metrics " + kind + " needs a logged column '" + name + "' (columns: " + list + ")");
-    }
-  };
-  std::vector<double> t = column("time"), x = column(signal), xr = column(ref);
-  nlohmann::json j;
-  if (kind == "step") {
-    auto m = metrics::step_metrics(t, x, xr.back(), x.front());
-    j = {{"rise_time_s", optional_number(m.rise_time)},
-         {"settling_time_s", optional_number(m.settling_time)},
-         {"overshoot_percent", m.overshoot_percent},
-         {"steady_state_error", m.steady_state_error},
-         {"peak_time_s", m.peak_time}};
-  } else {
-    std::vector<double> e(t.size());
-    for (size_t i = 0; i < t.size(); ++i) e[i] = xr[i] - x[i];
-    j = {{"rmse", metrics::rmse(t, e)}, {"ise", metrics::ise(t, e)}, {"iae", metrics::iae(t, e)},
-         {"itae", metrics::itae(t, e)}};
-  }
-  j["kind"] = kind;
+nlohmann::json metrics_json(const SimulationResult& r, const std::string& set, const std::string& signal,
+                            const std::string& ref) {
+  const auto values = for_option("--metrics " + set, [&] { return metric_values(set, r, signal, ref); });
+  const auto& names = metric_set(set);
+  nlohmann::json j = nlohmann::json::object();
+  for (size_t i = 0; i < names.size(); ++i)
+    j[names[i].name + (names[i].unit == "s" ? "_s" : "")] = optional_number(values[i]);
+  j["kind"] = set;
   j["signal"] = signal;
   j["reference"] = ref;
   return j;

@@ -1,5 +1,5 @@
 // Pieces shared by the commands that run diagrams: option parsing, the JSON summary,
-// the printed summary, metrics of a result.
+// the printed summary, the metrics of a result as JSON.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -9,9 +9,21 @@
 #include <utility>
 #include <vector>
 
+#include "framework/error.h"
 #include "framework/studies/runner.h"
 
 namespace blocksim::cli {
+
+// f(); an InputError from it comes out again with "OPTION: " before its message, so
+// the engine's errors, in its own words, say which option they are about.
+template <typename F>
+auto for_option(const std::string& option, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    throw InputError(e.where(), option + ": " + e.message());
+  }
+}
 
 // "NAME=VALUE" pairs; InputError for a malformed one.
 std::vector<std::pair<std::string, std::string>> parse_sets(const std::vector<std::string>& sets);
@@ -22,11 +34,19 @@ std::string default_output_path(const std::string& diagram, const std::string& e
 
 void add_simulation_options(CLI::App& app, SimulationOverrides& sim, std::string& output_times);
 
+// --metrics step|tracking, --signal and --ref (defaults x and x_ref); `where` (", per
+// run") goes into the help.
+struct MetricArgs {
+  std::string set;  // "" for none
+  std::string signal = "x", reference = "x_ref";
+};
+void add_metric_options(CLI::App& app, MetricArgs& m, const std::string& where = "");
+
 nlohmann::json summary_json(const RunOutcome& outcome);
-// kind "step": step metrics of `signal` against the final value of `ref`;
-// "tracking": RMSE (and ISE/IAE/ITAE) of ref - signal. InputError for absent columns.
-nlohmann::json compute_metrics(const SimulationResult& r, const std::string& kind, const std::string& signal,
-                               const std::string& ref);
+// The metric set's figures (framework/studies/run_metrics.h) as JSON: time figures
+// keyed NAME_s, a figure that does not exist null. InputError naming --metrics.
+nlohmann::json metrics_json(const SimulationResult& r, const std::string& set, const std::string& signal,
+                            const std::string& ref);
 void print_summary(std::ostream& out, const RunOutcome& outcome, const std::string& csv,
                    const nlohmann::json& metrics);
 

@@ -12,7 +12,8 @@
 
 #include "framework/studies/batch.h"
 #include "framework/error.h"
-#include "framework/studies/objective.h"
+#include "framework/studies/run_metrics.h"
+#include "framework/text.h"
 #include "framework/studies/sweep.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/run_support.h"
@@ -23,19 +24,20 @@ namespace blocksim::cli {
 namespace {
 
 struct SweepArgs {
-  std::string diagram;
-  std::vector<std::string> grid, dists, params, sets;
+  DiagramArgs input;
+  std::vector<std::string> grid, dists;
   int monte_carlo = 0;
   std::uint64_t seed = 1;
-  std::string metrics, signal = "x", ref = "x_ref";
+  MetricArgs metrics;
   int jobs = 0;
   SimulationOverrides sim;
   std::string output_times, out;
   bool quiet = false;
 };
 
-int sweep(const SweepArgs& a, bool seed_given) {
-  using Clock = std::chrono::steady_clock;
+// The sweep the options describe; InputError for a name swept twice or options that
+// do not go together.
+SweepSpec sweep_spec(const SweepArgs& a, bool seed_given) {
   SweepSpec spec;
   std::set<std::string> names;
   for (const auto& g : a.grid) {
@@ -55,35 +57,39 @@ int sweep(const SweepArgs& a, bool seed_given) {
   if (seed_given && a.monte_carlo == 0) throw InputError("--seed: only Monte Carlo sampling (--monte-carlo N) uses a seed");
   spec.monte_carlo = a.monte_carlo;
   spec.seed = a.seed;
-  if (!a.metrics.empty()) metric_names(a.metrics);  // checks the kind
-  spec.metrics = a.metrics;
-  spec.signal = a.signal;
-  spec.reference = a.ref;
+  if (!a.metrics.set.empty()) for_option("--metrics", [&] { metric_set(a.metrics.set); });
+  spec.metrics = a.metrics.set;
+  spec.signal = a.metrics.signal;
+  spec.reference = a.metrics.reference;
   spec.jobs = a.jobs;
   spec.simulation = a.sim;
   if (!a.output_times.empty()) spec.simulation.output_times = parse_number_list(a.output_times, "--output-times");
   spec.simulation.progress = false;
+  return spec;
+}
 
-  auto load_start = Clock::now();
-  LoadOptions base;
-  base.overrides = collect_overrides(a.params, a.sets);
-  auto diagram = DiagramTemplate::load(a.diagram, base);
-  double load_seconds = std::chrono::duration<double>(Clock::now() - load_start).count();
-  for (size_t i = 0; i < spec.grid.size(); ++i) require_parameter(*diagram, spec.grid[i].name, "--grid", a.grid[i]);
+// InputError unless the diagram has every swept parameter and logs what the metrics read.
+void check_against_diagram(const SweepSpec& spec, const SweepArgs& a, const DiagramTemplate& diagram) {
+  for (size_t i = 0; i < spec.grid.size(); ++i) require_parameter(diagram, spec.grid[i].name, "--grid", a.grid[i]);
   for (size_t i = 0; i < spec.distributions.size(); ++i)
-    require_parameter(*diagram, spec.distributions[i].name, "--dist", a.dists[i]);
-  if (!spec.metrics.empty())
-    for (const auto& column : {spec.signal, spec.reference}) {
-      const auto& logged = diagram->log_columns();
-      if (std::find(logged.begin(), logged.end(), column) == logged.end()) {
-        std::string list;
-        for (const auto& c : logged) list += (list.empty() ? "" : ", ") + c;
-        throw InputError("--metrics " + spec.metrics + " needs a logged column '" + column + "' (columns: " + list +
-                         "; choose with --signal and --ref)");
-      }
-    }
+    require_parameter(diagram, spec.distributions[i].name, "--dist", a.dists[i]);
+  if (spec.metrics.empty()) return;
+  const auto& logged = diagram.log_columns();
+  for (const auto& column : {spec.signal, spec.reference})
+    if (std::find(logged.begin(), logged.end(), column) == logged.end())
+      throw InputError("--metrics " + spec.metrics + " needs a logged column '" + column + "' (columns: " +
+                       join(logged) + "; choose with --signal and --ref)");
+}
 
-  std::string out = a.out.empty() ? default_output_path(a.diagram, "_sweep.csv") : a.out;
+int sweep(const SweepArgs& a, bool seed_given) {
+  using Clock = std::chrono::steady_clock;
+  const SweepSpec spec = sweep_spec(a, seed_given);
+  auto load_start = Clock::now();
+  auto diagram = DiagramTemplate::load(a.input.diagram, a.input.load_options());
+  double load_seconds = std::chrono::duration<double>(Clock::now() - load_start).count();
+  check_against_diagram(spec, a, *diagram);
+
+  std::string out = a.out.empty() ? default_output_path(a.input.diagram, "_sweep.csv") : a.out;
   size_t total = plan_sweep(spec).size();
   int threads = std::min<int>(resolve_jobs(spec.jobs), static_cast<int>(std::max<size_t>(1, total)));
   bool terminal = stderr_is_terminal() && !a.quiet;
@@ -119,19 +125,14 @@ int sweep(const SweepArgs& a, bool seed_given) {
 Action add_sweep_command(CLI::App& app) {
   auto a = std::make_shared<SweepArgs>();
   CLI::App* sub = app.add_subcommand("sweep", "run a diagram over a parameter grid or Monte Carlo samples, in parallel");
-  sub->add_option("diagram", a->diagram, "diagram XML file")->required()->check(CLI::ExistingFile);
+  add_diagram_options(*sub, a->input, " in every run");
   sub->add_option("--grid", a->grid, "sweep a parameter over values: NAME=V1,V2,... (repeatable: every combination)");
   sub->add_option("--monte-carlo", a->monte_carlo, "number of random samples (per grid point)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--dist", a->dists, "sampled parameter: NAME=normal(MU,SIGMA) or NAME=uniform(LO,HI) (repeatable)");
   CLI::Option* seed = sub->add_option("--seed", a->seed, "seed of the Monte Carlo samples (default 1)");
-  sub->add_option("--metrics", a->metrics, "step | tracking: metrics of --signal against --ref, per run");
-  sub->add_option("--signal", a->signal, "logged column the metrics judge (default x)");
-  sub->add_option("--ref", a->ref, "logged reference column (default x_ref)");
+  add_metric_options(*sub, a->metrics, ", per run");
   sub->add_option("--jobs,-j", a->jobs, "parallel runs (default: one per core)")->check(CLI::NonNegativeNumber);
-  sub->add_option("--params", a->params, "parameter file applied to every run before --set (repeatable)")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--set", a->sets, "override a parameter in every run: NAME=VALUE (repeatable)");
   add_simulation_options(*sub, a->sim, a->output_times);
   sub->add_option("--out", a->out, "results CSV (default out/<diagram>_sweep.csv)");
   sub->add_flag("--quiet,-q", a->quiet, "print nothing on success");

@@ -19,16 +19,18 @@
 #include "framework/io/parameter_file.h"
 #include "framework/studies/tuner.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/exit_codes.h"
 #include "tools/cli/run_support.h"
 #include "tools/cli/tuning_options.h"
+#include "framework/text.h"
 
 namespace blocksim::cli {
 
 namespace {
 
 struct TuneArgs {
-  std::string diagram;
-  std::vector<std::string> vary, experiments, params, sets;
+  DiagramArgs input;
+  std::vector<std::string> vary, experiments;
   std::string objective, error = "e", signal = "x", ref = "x_ref";
   double max_overshoot = 10, max_settling = 2, max_ess = 1e-3;
   std::string combine = "sum", local = "bobyqa", global = "none";
@@ -48,9 +50,9 @@ std::string g(double v, int digits = 6) {
 }
 
 std::string point_text(const std::vector<std::string>& names, const std::vector<double>& x) {
-  std::string s;
-  for (size_t i = 0; i < names.size() && i < x.size(); ++i) s += (i ? " " : "") + names[i] + "=" + g(x[i], 5);
-  return s;
+  std::vector<std::string> items;
+  for (size_t i = 0; i < names.size() && i < x.size(); ++i) items.push_back(names[i] + "=" + g(x[i], 5));
+  return join(items, " ");
 }
 
 // Progress on stderr: a bar redrawn in place on a terminal, one line per evaluation otherwise.
@@ -96,99 +98,132 @@ class TuneProgress {
   bool terminal_, quiet_, shown_ = false;
 };
 
-int tune(const TuneArgs& a) {
-  using Clock = std::chrono::steady_clock;
-  auto started = Clock::now();
-  if (a.vary.empty()) throw InputError("--vary: give at least one parameter to tune, as NAME=LO:HI[:START]");
+std::vector<VarySpec> parse_varies(const std::vector<std::string>& texts) {
+  if (texts.empty()) throw InputError("--vary: give at least one parameter to tune, as NAME=LO:HI[:START]");
   std::vector<VarySpec> vary;
-  for (const auto& v : a.vary) {
-    vary.push_back(parse_vary(v));
+  for (const auto& text : texts) {
+    vary.push_back(parse_vary(text));
     for (size_t i = 0; i + 1 < vary.size(); ++i)
-      if (vary[i].name == vary.back().name) throw InputError("--vary '" + v + "': " + vary.back().name + " is varied twice");
+      if (vary[i].name == vary.back().name)
+        throw InputError("--vary '" + text + "': " + vary.back().name + " is varied twice");
   }
-  ObjectiveKind default_kind = parse_objective_kind(a.objective, "--objective");
-  Combine combine;
-  if (a.combine == "sum") combine = Combine::Sum;
-  else if (a.combine == "max") combine = Combine::Max;
-  else throw InputError("--combine must be 'sum' or 'max', got '" + a.combine + "'");
+  return vary;
+}
 
-  LoadOptions base;
-  base.overrides = collect_overrides(a.params, a.sets);
-  std::map<std::string, std::shared_ptr<const DiagramTemplate>> templates;
-  auto diagram = [&](const std::string& path) {
-    auto& t = templates[path];
-    if (!t) t = DiagramTemplate::load(path, base);
+Combine parse_combine(const std::string& text) {
+  if (text == "sum") return Combine::Sum;
+  if (text == "max") return Combine::Max;
+  throw InputError("--combine must be 'sum' or 'max', got '" + text + "'");
+}
+
+// The diagrams of the experiments, each read and compiled once.
+class TemplateCache {
+ public:
+  explicit TemplateCache(LoadOptions base) : base_(std::move(base)) {}
+  std::shared_ptr<const DiagramTemplate> get(const std::string& path) {
+    auto& t = templates_[path];
+    if (!t) t = DiagramTemplate::load(path, base_);
     return t;
-  };
-  auto main_diagram = diagram(a.diagram);
+  }
+
+ private:
+  LoadOptions base_;
+  std::map<std::string, std::shared_ptr<const DiagramTemplate>> templates_;
+};
+
+// InputError unless the experiment's diagram logs every column its objective reads.
+void require_objective_columns(const Experiment& x) {
+  const auto& logged = x.diagram->log_columns();
+  for (const auto& column : objective_columns(x.objective))
+    if (std::find(logged.begin(), logged.end(), column) == logged.end())
+      throw InputError("--objective " + std::string(to_string(x.objective.kind)) + " needs a logged column '" +
+                       column + "' in " + x.diagram->file() + " (columns: " + join(logged) +
+                       "; choose one with --error, or --signal/--ref for step-spec)");
+}
+
+// One --experiment text ("" for the diagram as it is) as an experiment of the objective.
+Experiment make_experiment(const std::string& text, const TuneArgs& a, const SimulationOverrides& sim,
+                           const std::vector<VarySpec>& vary, TemplateCache& diagrams) {
+  ExperimentSpec spec = text.empty() ? ExperimentSpec{} : parse_experiment(text);
+  Experiment x;
+  x.diagram = diagrams.get(spec.diagram ? *spec.diagram : a.input.diagram);
+  // "tracking_pid(ML=2.5, f=0.5)": which diagram and which overrides; the objective
+  // and weight are printed beside it.
+  std::string set = join(spec.overrides, ", ", [](const auto& o) { return o.first + "=" + o.second; });
+  x.label = x.diagram->name() + (set.empty() ? "" : "(" + set + ")");
+  x.overrides = spec.overrides;
+  x.simulation = sim;
+  if (spec.t_end) x.simulation.t_end = spec.t_end;
+  x.objective.kind = spec.objective ? for_option("--experiment '" + text + "' objective",
+                                                 [&] { return parse_objective_kind(*spec.objective); })
+                                    : for_option("--objective", [&] { return parse_objective_kind(a.objective); });
+  x.objective.error = spec.error ? *spec.error : a.error;
+  x.objective.signal = a.signal;
+  x.objective.reference = a.ref;
+  x.objective.limits = {a.max_overshoot, a.max_settling, a.max_ess};
+  x.weight = spec.weight ? *spec.weight : 1.0;
+  for (const auto& [name, value] : x.overrides) require_parameter(*x.diagram, name, "--experiment", text);
+  for (size_t i = 0; i < vary.size(); ++i) require_parameter(*x.diagram, vary[i].name, "--vary", a.vary[i]);
+  require_objective_columns(x);
+  return x;
+}
+
+// What the command line asks to tune: the experiments and the parameters with their
+// bounds and starts.
+struct TuneProblem {
+  std::shared_ptr<const DiagramTemplate> main_diagram;
+  std::vector<Experiment> experiments;
+  std::vector<std::string> names;
+  std::vector<TunedParameter> params;
+  Combine combine = Combine::Sum;
+};
+
+TuneProblem tune_problem(const TuneArgs& a) {
+  TuneProblem p;
+  std::vector<VarySpec> vary = parse_varies(a.vary);
+  for_option("--objective", [&] { parse_objective_kind(a.objective); });
+  p.combine = parse_combine(a.combine);
+  TemplateCache diagrams(a.input.load_options());
+  p.main_diagram = diagrams.get(a.input.diagram);
 
   SimulationOverrides sim = a.sim;
   if (!a.output_times.empty()) sim.output_times = parse_number_list(a.output_times, "--output-times");
   sim.progress = false;
-
   std::vector<std::string> experiment_texts = a.experiments;
   if (experiment_texts.empty()) experiment_texts.push_back("");
-  std::vector<Experiment> experiments;
-  for (const auto& text : experiment_texts) {
-    ExperimentSpec spec = text.empty() ? ExperimentSpec{} : parse_experiment(text);
-    Experiment x;
-    x.diagram = spec.diagram ? diagram(*spec.diagram) : main_diagram;
-    // "tracking_pid(ML=2.5, f=0.5)": which diagram and which overrides; the objective
-    // and weight are printed beside it.
-    std::string set;
-    for (const auto& [name, value] : spec.overrides) set += (set.empty() ? "" : ", ") + name + "=" + value;
-    x.label = x.diagram->name() + (set.empty() ? "" : "(" + set + ")");
-    x.overrides = spec.overrides;
-    x.simulation = sim;
-    if (spec.t_end) x.simulation.t_end = spec.t_end;
-    x.objective.kind = spec.objective ? parse_objective_kind(*spec.objective, "--experiment '" + text + "' objective")
-                                      : default_kind;
-    x.objective.error = spec.error ? *spec.error : a.error;
-    x.objective.signal = a.signal;
-    x.objective.reference = a.ref;
-    x.objective.limits = {a.max_overshoot, a.max_settling, a.max_ess};
-    x.weight = spec.weight ? *spec.weight : 1.0;
-    for (const auto& [name, value] : x.overrides) require_parameter(*x.diagram, name, "--experiment", text);
-    for (size_t i = 0; i < vary.size(); ++i) require_parameter(*x.diagram, vary[i].name, "--vary", a.vary[i]);
-    for (const auto& column : objective_columns(x.objective)) {
-      const auto& logged = x.diagram->log_columns();
-      if (std::find(logged.begin(), logged.end(), column) == logged.end()) {
-        std::string list;
-        for (const auto& c : logged) list += (list.empty() ? "" : ", ") + c;
-        throw InputError("--objective " + std::string(to_string(x.objective.kind)) + " needs a logged column '" +
-                         column + "' in " + x.diagram->file() + " (columns: " + list +
-                         "; choose one with --error, or --signal/--ref for step-spec)");
-      }
-    }
-    experiments.push_back(std::move(x));
-  }
+  for (const auto& text : experiment_texts) p.experiments.push_back(make_experiment(text, a, sim, vary, diagrams));
 
-  std::vector<std::string> names;
-  std::vector<TunedParameter> params;
   for (const auto& v : vary) {
     double start = v.start ? *v.start
-                           : std::clamp(main_diagram->parameter_value(v.name, experiments.front().overrides),
+                           : std::clamp(p.main_diagram->parameter_value(v.name, p.experiments.front().overrides),
                                         v.lower, v.upper);
-    names.push_back(v.name);
-    params.push_back({v.name, v.lower, v.upper, start});
+    p.names.push_back(v.name);
+    p.params.push_back({v.name, v.lower, v.upper, start});
   }
+  return p;
+}
 
-  ExperimentObjective objective(experiments, names, combine, a.jobs);
-  TuneProgress progress(names, a.quiet);
-  Score last, start_score, best_score;
-  int calls = 0;
-  double best_total = 0;
-  bool best_feasible = false;
-  TunerObjective f = [&](const std::vector<double>& x) {
-    last = objective.evaluate(x);
-    if (++calls == 1) start_score = best_score = last;
-    if (last.feasible && (!best_feasible || last.total < best_total)) {
-      best_total = last.total;
-      best_feasible = true;
-      best_score = last;
-    }
-    return std::make_pair(last.total, last.feasible);
-  };
+// The scores of the start point and of the best feasible point the tuner visited.
+class ScoreLog {
+ public:
+  explicit ScoreLog(const ExperimentObjective& objective) : objective_(objective) {}
+  std::pair<double, bool> evaluate(const std::vector<double>& x) {
+    last_ = objective_.evaluate(x);
+    if (++calls_ == 1) start_ = best_ = last_;
+    if (last_.feasible && (!best_.feasible || last_.total < best_.total)) best_ = last_;
+    return {last_.total, last_.feasible};
+  }
+  const Score& last() const { return last_; }
+  const Score& start() const { return start_; }
+  const Score& best() const { return best_; }
+
+ private:
+  const ExperimentObjective& objective_;
+  Score last_, start_, best_;
+  int calls_ = 0;
+};
+
+TunerOptions tuner_options(const TuneArgs& a) {
   TunerOptions o;
   o.local = a.local;
   o.global = a.global == "none" ? "" : a.global;
@@ -196,97 +231,124 @@ int tune(const TuneArgs& a) {
   o.global_evals = a.global_evals;
   o.xtol = a.xtol;
   o.seed = a.seed;
-  o.progress = [&](const TunerProgress& p) { progress.update(p, last); };
-  TuneResult r = minimize(params, f, o);
-  progress.finish();
-  double wall = std::chrono::duration<double>(Clock::now() - started).count();
+  return o;
+}
 
-  std::ostream& out = std::cout;
-  out << "tune: " << main_diagram->name() << ", " << names.size() << " parameters, " << experiments.size()
-      << " experiment" << (experiments.size() == 1 ? "" : "s") << " (" << a.combine << "), "
+// "1*itae of loop + 0.5*rmse of loop(ML=5)", or "max(...)".
+std::string objective_description(const TuneProblem& p) {
+  std::string description = join(p.experiments, p.combine == Combine::Sum ? " + " : ", ", [](const Experiment& x) {
+    return g(x.weight) + "*" + to_string(x.objective.kind) + " of " + x.label;
+  });
+  return p.combine == Combine::Max ? "max(" + description + ")" : description;
+}
+
+void print_tune_report(std::ostream& out, const TuneArgs& a, const TuneProblem& p, const TunerOptions& o,
+                       const TuneResult& r, const ScoreLog& scores, double wall) {
+  out << "tune: " << p.main_diagram->name() << ", " << p.names.size() << " parameters, " << p.experiments.size()
+      << " experiment" << (p.experiments.size() == 1 ? "" : "s") << " (" << a.combine << "), "
       << (o.global.empty() ? "" : o.global + " then ") << a.local << ": " << r.evaluations << " evaluations ("
       << r.infeasible << " infeasible) in " << std::fixed << std::setprecision(1) << wall << " s\n"
       << std::defaultfloat;
   out << "  stop: " << r.stop_reason << "\n";
-  if (!r.feasible) {
-    std::cerr << "error: no feasible point found: every simulation failed (first: ";
-    for (const auto& e : start_score.experiments)
-      if (!e.ok) {
-        std::cerr << e.error;
-        break;
-      }
-    std::cerr << ")\n";
-    return 3;
-  }
+  if (!r.feasible) return;
   out << "  objective: start " << (r.start_feasible ? g(r.start_value) : "infeasible") << " -> best "
       << g(r.best_value);
   if (r.start_feasible && r.start_value != 0)
     out << " (" << std::showpos << std::fixed << std::setprecision(1) << 100 * (r.best_value / r.start_value - 1)
         << " %)" << std::noshowpos << std::defaultfloat;
   out << "\n";
-  for (size_t i = 0; i < names.size(); ++i)
-    out << "  " << names[i] << " = " << g(r.start[i]) << " -> " << g(r.best[i]) << "   [" << g(params[i].lower)
-        << ", " << g(params[i].upper) << "]\n";
+  for (size_t i = 0; i < p.names.size(); ++i)
+    out << "  " << p.names[i] << " = " << g(r.start[i]) << " -> " << g(r.best[i]) << "   [" << g(p.params[i].lower)
+        << ", " << g(p.params[i].upper) << "]\n";
   out << "  per experiment (objective, weight): start -> best\n";
-  for (size_t i = 0; i < experiments.size(); ++i) {
-    const auto& s0 = start_score.experiments[i];
-    const auto& s1 = best_score.experiments[i];
-    out << "    " << experiments[i].label << " (" << to_string(experiments[i].objective.kind) << ", "
-        << g(experiments[i].weight) << "): " << (s0.ok ? g(s0.value) : "failed") << " -> "
+  for (size_t i = 0; i < p.experiments.size(); ++i) {
+    const auto& s0 = scores.start().experiments[i];
+    const auto& s1 = scores.best().experiments[i];
+    out << "    " << p.experiments[i].label << " (" << to_string(p.experiments[i].objective.kind) << ", "
+        << g(p.experiments[i].weight) << "): " << (s0.ok ? g(s0.value) : "failed") << " -> "
         << (s1.ok ? g(s1.value) : "failed") << "\n";
   }
+}
 
-  std::string description;
-  for (size_t i = 0; i < experiments.size(); ++i)
-    description += (i ? (combine == Combine::Sum ? " + " : ", ") : "") + g(experiments[i].weight) + "*" +
-                   to_string(experiments[i].objective.kind) + " of " + experiments[i].label;
-  if (combine == Combine::Max) description = "max(" + description + ")";
+void write_tuned_parameters(const std::string& path, const TuneProblem& p, const TunerOptions& o,
+                            const std::string& local, const TuneResult& r) {
+  ParameterFile pf;
+  pf.diagram = p.main_diagram->name();
+  pf.doc = "tuned by blocksim tune";
+  std::map<std::string, std::string> units;
+  DiagramInstance inst = p.main_diagram->instantiate(p.experiments.front().overrides);
+  for (const auto& param : inst.parameters) units[param.name] = param.unit;
+  for (size_t i = 0; i < p.names.size(); ++i)
+    pf.entries.push_back({p.names[i], format_number(r.best[i]), units.count(p.names[i]) ? units[p.names[i]] : "",
+                          "tuned in [" + format_number(p.params[i].lower) + ", " + format_number(p.params[i].upper) +
+                              "] from " + format_number(r.start[i]),
+                          0});
+  pf.tuning = {{"objective", objective_description(p)},
+               {"value", format_number(r.best_value)},
+               {"start_value", r.start_feasible ? format_number(r.start_value) : "infeasible"},
+               {"evaluations", std::to_string(r.evaluations)},
+               {"infeasible", std::to_string(r.infeasible)},
+               {"algorithm", (o.global.empty() ? "" : o.global + "+") + local},
+               {"stop", r.stop_reason}};
+  write_parameter_file(path, pf);
+}
+
+void write_tune_json(const std::string& path, const TuneProblem& p, const TuneResult& r, const ScoreLog& scores,
+                     double wall) {
+  nlohmann::json j;
+  j["diagram"] = p.main_diagram->name();
+  j["objective"] = objective_description(p);
+  j["evaluations"] = r.evaluations;
+  j["infeasible"] = r.infeasible;
+  j["stop"] = r.stop_reason;
+  j["wall_s"] = wall;
+  j["start_value"] = r.start_feasible ? nlohmann::json(r.start_value) : nlohmann::json(nullptr);
+  j["best_value"] = r.best_value;
+  for (size_t i = 0; i < p.names.size(); ++i)
+    j["parameters"][p.names[i]] = {{"start", r.start[i]}, {"best", r.best[i]}, {"lower", p.params[i].lower},
+                                   {"upper", p.params[i].upper}};
+  for (size_t i = 0; i < p.experiments.size(); ++i) {
+    const ExperimentScore& start = scores.start().experiments[i];
+    j["experiments"].push_back({{"label", p.experiments[i].label},
+                                {"objective", to_string(p.experiments[i].objective.kind)},
+                                {"weight", p.experiments[i].weight},
+                                {"start", start.ok ? nlohmann::json(start.value) : nlohmann::json(nullptr)},
+                                {"best", scores.best().experiments[i].value}});
+  }
+  AtomicFile file(path);
+  file.stream() << j.dump(2) << "\n";
+  file.commit();
+}
+
+int tune(const TuneArgs& a) {
+  using Clock = std::chrono::steady_clock;
+  auto started = Clock::now();
+  const TuneProblem p = tune_problem(a);
+  ExperimentObjective objective(p.experiments, p.names, p.combine, a.jobs);
+  TuneProgress progress(p.names, a.quiet);
+  ScoreLog scores(objective);
+  TunerOptions o = tuner_options(a);
+  o.progress = [&](const TunerProgress& step) { progress.update(step, scores.last()); };
+  TuneResult r = minimize(p.params, [&](const std::vector<double>& x) { return scores.evaluate(x); }, o);
+  progress.finish();
+  double wall = std::chrono::duration<double>(Clock::now() - started).count();
+
+  print_tune_report(std::cout, a, p, o, r, scores, wall);
+  if (!r.feasible) {
+    std::string first;
+    for (const auto& e : scores.start().experiments)
+      if (!e.ok) {
+        first = e.error;
+        break;
+      }
+    std::cerr << "error: no feasible point found: every simulation failed (first: " << first << ")\n";
+    return kExitSolverFailure;
+  }
   if (!a.out.empty()) {
-    ParameterFile pf;
-    pf.diagram = main_diagram->name();
-    pf.doc = "tuned by blocksim tune";
-    std::map<std::string, std::string> units;
-    DiagramInstance inst = main_diagram->instantiate(experiments.front().overrides);
-    for (const auto& p : inst.parameters) units[p.name] = p.unit;
-    for (size_t i = 0; i < names.size(); ++i)
-      pf.entries.push_back({names[i], format_number(r.best[i]), units.count(names[i]) ? units[names[i]] : "",
-                            "tuned in [" + format_number(params[i].lower) + ", " + format_number(params[i].upper) +
-                                "] from " + format_number(r.start[i]),
-                            0});
-    pf.tuning = {{"objective", description},
-                 {"value", format_number(r.best_value)},
-                 {"start_value", r.start_feasible ? format_number(r.start_value) : "infeasible"},
-                 {"evaluations", std::to_string(r.evaluations)},
-                 {"infeasible", std::to_string(r.infeasible)},
-                 {"algorithm", (o.global.empty() ? "" : o.global + "+") + a.local},
-                 {"stop", r.stop_reason}};
-    write_parameter_file(a.out, pf);
-    out << "  parameters -> " << a.out << "\n";
+    write_tuned_parameters(a.out, p, o, a.local, r);
+    std::cout << "  parameters -> " << a.out << "\n";
   }
-  if (!a.json.empty()) {
-    nlohmann::json j;
-    j["diagram"] = main_diagram->name();
-    j["objective"] = description;
-    j["evaluations"] = r.evaluations;
-    j["infeasible"] = r.infeasible;
-    j["stop"] = r.stop_reason;
-    j["wall_s"] = wall;
-    j["start_value"] = r.start_feasible ? nlohmann::json(r.start_value) : nlohmann::json(nullptr);
-    j["best_value"] = r.best_value;
-    for (size_t i = 0; i < names.size(); ++i)
-      j["parameters"][names[i]] = {{"start", r.start[i]}, {"best", r.best[i]}, {"lower", params[i].lower},
-                                   {"upper", params[i].upper}};
-    for (size_t i = 0; i < experiments.size(); ++i)
-      j["experiments"].push_back({{"label", experiments[i].label},
-                                  {"objective", to_string(experiments[i].objective.kind)},
-                                  {"weight", experiments[i].weight},
-                                  {"start", start_score.experiments[i].ok ? nlohmann::json(start_score.experiments[i].value)
-                                                                          : nlohmann::json(nullptr)},
-                                  {"best", best_score.experiments[i].value}});
-    AtomicFile file(a.json);
-    file.stream() << j.dump(2) << "\n";
-    file.commit();
-  }
+  if (!a.json.empty()) write_tune_json(a.json, p, r, scores, wall);
   return 0;
 }
 
@@ -295,7 +357,7 @@ int tune(const TuneArgs& a) {
 Action add_tune_command(CLI::App& app) {
   auto a = std::make_shared<TuneArgs>();
   CLI::App* sub = app.add_subcommand("tune", "optimise diagram parameters (controller gains) against an objective");
-  sub->add_option("diagram", a->diagram, "diagram XML file")->required()->check(CLI::ExistingFile);
+  add_diagram_options(*sub, a->input, " in every experiment");
   sub->add_option("--vary", a->vary, "a parameter to tune: NAME=LO:HI[:START] (repeatable; START: the diagram's value)");
   sub->add_option("--objective", a->objective, "ise | iae | itae | rmse (of --error) | step-spec (of --signal vs --ref)")
       ->required();
@@ -321,9 +383,6 @@ Action add_tune_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--seed", a->seed, "seed of the randomised global method (crs2)");
   sub->add_option("--jobs,-j", a->jobs, "experiments run in parallel (default: one per core)")->check(CLI::NonNegativeNumber);
-  sub->add_option("--params", a->params, "parameter file applied to every experiment before --set (repeatable)")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--set", a->sets, "override a parameter in every experiment: NAME=VALUE (repeatable)");
   add_simulation_options(*sub, a->sim, a->output_times);
   sub->add_option("--out", a->out, "write the best values as a parameter file (for run/sweep --params)");
   sub->add_option("--json", a->json, "write the result as JSON");

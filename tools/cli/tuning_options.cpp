@@ -8,17 +8,12 @@
 #include "framework/error.h"
 #include "framework/expression.h"
 #include "framework/io/parameter_file.h"
+#include "framework/text.h"
 #include "tools/cli/run_support.h"
 
 namespace blocksim::cli {
 
 namespace {
-
-std::string trim(const std::string& s) {
-  auto l = s.find_first_not_of(" \t\r\n");
-  if (l == std::string::npos) return "";
-  return s.substr(l, s.find_last_not_of(" \t\r\n") - l + 1);
-}
 
 InputError bad(const std::string& option, const std::string& text, const std::string& why) {
   return InputError(option + " '" + text + "': " + why);
@@ -36,15 +31,25 @@ std::pair<std::string, std::string> name_and_value(const std::string& text, cons
 
 }  // namespace
 
-Overrides collect_overrides(const std::vector<std::string>& params_files, const std::vector<std::string>& sets) {
-  Overrides out;
+LoadOptions override_options(const std::vector<std::string>& params_files, const std::vector<std::string>& sets) {
+  LoadOptions out;
+  out.overrides_origin = "--set";
   for (const auto& f : params_files) {
     auto o = read_parameter_file(f).overrides();
-    out.insert(out.end(), o.begin(), o.end());
+    out.overrides.insert(out.overrides.end(), o.begin(), o.end());
   }
   auto s = parse_sets(sets);
-  out.insert(out.end(), s.begin(), s.end());
+  out.overrides.insert(out.overrides.end(), s.begin(), s.end());
   return out;
+}
+
+void add_diagram_options(CLI::App& app, DiagramArgs& a, const std::string& where) {
+  app.add_option("diagram", a.diagram, "diagram XML file")->required()->check(CLI::ExistingFile);
+  app.add_option("--params", a.params,
+                 "parameter file (as `tune --out` writes), applied" + where + " before --set (repeatable)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--set", a.sets,
+                 "override a parameter" + where + ": NAME=VALUE or SUBSYSTEM/NAME=VALUE (repeatable)");
 }
 
 std::vector<std::string> split_top_level(const std::string& text, const std::string& separators) {

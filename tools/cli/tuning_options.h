@@ -3,6 +3,7 @@
 // --experiment texts. Every malformed text is an InputError naming the option.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
 #include <utility>
@@ -13,8 +14,18 @@
 
 namespace blocksim::cli {
 
-// The --params files' values in order, then the --set ones (later wins).
-Overrides collect_overrides(const std::vector<std::string>& params_files, const std::vector<std::string>& sets);
+// The --params files' values in order, then the --set ones (later wins), as load
+// options whose errors name --set.
+LoadOptions override_options(const std::vector<std::string>& params_files, const std::vector<std::string>& sets);
+
+// The DIAGRAM argument and its overrides, which every command that loads a diagram takes.
+struct DiagramArgs {
+  std::string diagram;
+  std::vector<std::string> params, sets;
+  LoadOptions load_options() const { return override_options(params, sets); }
+};
+// DIAGRAM, --params and --set; `where` (" in every run") goes into their help.
+void add_diagram_options(CLI::App& app, DiagramArgs& a, const std::string& where = "");
 
 // Splits at any of `separators` outside parentheses; pieces trimmed, empty ones dropped.
 std::vector<std::string> split_top_level(const std::string& text, const std::string& separators);

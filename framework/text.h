@@ -1,0 +1,48 @@
+// Small string helpers that error messages, the loader and the command line all
+// need: trimming white space and joining names into a list.
+#pragma once
+
+#include <iterator>
+#include <string>
+#include <string_view>
+
+namespace blocksim {
+
+// `text` without leading and trailing white space (space, tab, CR, LF); the view
+// into `text` for the hot paths that must not allocate.
+std::string_view trim_view(std::string_view text);
+inline std::string trim(std::string_view text) { return std::string(trim_view(text)); }
+
+// The items, each passed through `format`, with `separator` between them:
+// join(names) gives "a, b, c"; join(pairs, " ", [](auto& p) { ... }) formats each.
+template <typename Range, typename Format>
+std::string join(const Range& items, std::string_view separator, Format format) {
+  std::string out;
+  bool first = true;
+  for (const auto& item : items) {
+    if (!first) out += separator;
+    first = false;
+    out += format(item);
+  }
+  return out;
+}
+
+template <typename Range>
+std::string join(const Range& items, std::string_view separator = ", ") {
+  return join(items, separator, [](const auto& item) -> const auto& { return item; });
+}
+
+// join(items) (each through `format`), or `if_empty` when there are none:
+// "(parameters: none)".
+template <typename Range, typename Format>
+std::string join_or(const Range& items, std::string_view if_empty, Format format) {
+  if (std::begin(items) == std::end(items)) return std::string(if_empty);
+  return join(items, ", ", format);
+}
+
+template <typename Range>
+std::string join_or(const Range& items, std::string_view if_empty) {
+  return join_or(items, if_empty, [](const auto& item) -> const auto& { return item; });
+}
+
+}  // namespace blocksim

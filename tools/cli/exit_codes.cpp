@@ -1,0 +1,31 @@
+#include "tools/cli/exit_codes.h"
+
+#include <filesystem>
+#include <iostream>
+
+#include "framework/error.h"
+
+namespace blocksim::cli {
+
+int run_reporting_errors(const std::function<int()>& action) {
+  try {
+    return action();
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const SolverError& e) {
+    std::cerr << "error: solver failed: " << e.what() << "\n";
+    return kExitSolverFailure;
+  } catch (const IoError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitIoFailure;
+  } catch (const std::filesystem::filesystem_error& e) {  // creating a folder, renaming
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitIoFailure;
+  } catch (const std::exception& e) {  // a value the engine rejected (std::invalid_argument, ...)
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+}
+
+}  // namespace blocksim::cli
