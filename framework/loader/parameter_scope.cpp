@@ -12,7 +12,7 @@ void ParameterScope::define(const std::string& name, std::string text, std::stri
     throw InputError(where, "parameter '" + name + "' is defined twice in " + label_ +
                                 " (first at line " + std::to_string(it->second.where.line) + ")");
   order_.push_back(name);
-  entries_[name] = Entry{name, std::move(text), std::move(unit), std::move(where), eval_scope};
+  entries_[name] = Entry{name, std::move(text), std::move(unit), std::move(where), eval_scope, {}};
 }
 
 void ParameterScope::override_value(const std::string& name, std::string text, std::string origin) {

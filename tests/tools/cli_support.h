@@ -32,6 +32,20 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+// A diagram whose solver fails at t = 0.05: sqrt of a ramp that turns negative
+// there gives a non-finite output (exit 3), after 51 rows on the default grid.
+inline const char* kNanDiagram = R"xml(<diagram name="nan">
+  <block type="Ramp" name="r" start="0.05" slope="-1"/>
+  <block type="Fcn" name="root" expr="sqrt(u)"/>
+  <block type="Integrator" name="x"/>
+  <connect from="r" to="root"/>
+  <connect from="root" to="x"/>
+  <log signal="root" as="root"/>
+  <log signal="x" as="x"/>
+  <simulation t_end="0.2"/>
+</diagram>
+)xml";
+
 struct CliResult {
   int code = -1;  // the exit code; -1 when it did not exit normally
   std::string out, err;

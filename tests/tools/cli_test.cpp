@@ -70,17 +70,6 @@ class Cli : public cli_testing::CliTest {
   }
 };
 
-const char* kNanDiagram = R"xml(<diagram name="nan">
-  <block type="Ramp" name="r" start="0.05" slope="-1"/>
-  <block type="Fcn" name="root" expr="sqrt(u)"/>
-  <block type="Integrator" name="x"/>
-  <connect from="r" to="root"/>
-  <connect from="root" to="x"/>
-  <log signal="root" as="root"/>
-  <log signal="x" as="x"/>
-  <simulation t_end="0.2"/>
-</diagram>
-)xml";
 
 TEST_F(Cli, RunWritesTheCsv) {
   Result r = run({"run", kLag, "--out", path("lag.csv").string()});
@@ -263,7 +252,7 @@ TEST_F(Cli, BadDiagramsExit2WithFileLineAndTheBlock) {
 }
 
 TEST_F(Cli, SolverFailureExits3AndKeepsTheRowsUpToIt) {
-  fs::path f = write("nan.xml", kNanDiagram);
+  fs::path f = write("nan.xml", cli_testing::kNanDiagram);
   Result r = run({"run", f.string(), "--out", path("nan.csv").string(), "--json", path("nan.json").string()});
   EXPECT_EQ(r.code, 3);
   EXPECT_THAT(r.err, ContainsRegex("^" + f.string() + ": error: solver failed at t = 0\\.05: non-finite output 'root\\.y'"));

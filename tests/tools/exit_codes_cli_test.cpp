@@ -48,16 +48,7 @@ TEST_F(ExitCodes, BadInputExits2) {
 }
 
 TEST_F(ExitCodes, ASolverFailureExits3) {
-  const fs::path f = write("nan.xml", R"xml(<diagram name="nan">
-  <block type="Ramp" name="r" start="0.05" slope="-1"/>
-  <block type="Fcn" name="root" expr="sqrt(u)"/>
-  <block type="Integrator" name="x"/>
-  <connect from="r" to="root"/>
-  <connect from="root" to="x"/>
-  <log signal="x" as="x"/>
-  <simulation t_end="0.2"/>
-</diagram>
-)xml");
+  const fs::path f = write("nan.xml", cli_testing::kNanDiagram);
   Result r = run({"run", f.string(), "--out", path("nan.csv").string()});
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_THAT(r.err, HasSubstr("error: solver failed at t = 0.05"));
