@@ -10,6 +10,7 @@
 #include "framework/error.h"
 #include "framework/studies/run_metrics.h"
 #include "framework/io/output_files.h"
+#include "framework/io/parameter_file.h"
 #include "framework/io/plot.h"
 #include "framework/studies/runner.h"
 #include "tools/cli/commands.h"
@@ -23,6 +24,7 @@ namespace {
 
 struct RunArgs {
   DiagramArgs input;
+  std::string initial;
   SimulationOverrides sim;
   std::string output_times;
   std::string out, json, plot, events;
@@ -35,6 +37,7 @@ int run(const RunArgs& a) {
   request.diagram = a.input.diagram;
   request.load = a.input.load_options();
   request.simulation = a.sim;
+  if (!a.initial.empty()) request.simulation.initial_values = read_parameter_file(a.initial).states;
   if (!a.output_times.empty()) request.simulation.output_times = parse_number_list(a.output_times, "--output-times");
   request.simulation.progress = ::isatty(STDERR_FILENO) != 0;
   if (!a.metrics.set.empty()) for_option("--metrics", [&] { metric_set(a.metrics.set); });
@@ -76,6 +79,9 @@ Action add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* run_app = app.add_subcommand("run", "simulate a diagram and write its logged signals as CSV");
   add_diagram_options(*run_app, args->input);
+  run_app->add_option("--initial", args->initial,
+                      "initial states by name from an operating-point file (as `trim --out` writes)")
+      ->check(CLI::ExistingFile);
   add_simulation_options(*run_app, args->sim, args->output_times);
   run_app->add_option("--out", args->out, "CSV file (default out/<diagram>.csv)");
   run_app->add_option("--json", args->json, "JSON summary: parameters, solver statistics, wall times, metrics");
