@@ -6,6 +6,7 @@
 
 #include "framework/io/parameter_file.h"
 #include "framework/model/compiled_model.h"
+#include "framework/solvers/solver_choices.h"
 #include "tools/cli/tuning_options.h"
 
 namespace blocksim::cli {
@@ -20,7 +21,7 @@ void add_operating_point_options(CLI::App& app, AnalysisArgs& args) {
   app.add_option("--jacobian", args.jacobian,
                  "auto (analytic when every block that matters has partials, else central differences) | "
                  "analytic | fd")
-      ->check(CLI::IsMember({"auto", "analytic", "fd"}));
+      ->check(CLI::IsMember(choice_names<JacobianKind>()));
 }
 
 void add_analysis_point_options(CLI::App& app, AnalysisArgs& args) {
@@ -32,9 +33,7 @@ void add_analysis_point_options(CLI::App& app, AnalysisArgs& args) {
 }
 
 LoadedDiagram load_for_analysis(const AnalysisArgs& args) {
-  LoadOptions options;
-  options.overrides = collect_overrides(args.params, args.sets);
-  return load_diagram(args.diagram, options);
+  return load_diagram(args.diagram, override_options(args.params, args.sets));
 }
 
 analysis::OperatingPoint operating_point(const AnalysisArgs& args) {
