@@ -69,7 +69,6 @@ Simulator::~Simulator() { model_.finish_run(); }
 std::unique_ptr<Solver> Simulator::make_solver_for(const SolverOptions& requested) {
   SolverOptions options = requested;
   options.method = solver_method_for(model_, requested);
-  check_jacobian_kind(options.jacobian);
   std::unique_ptr<Solver> solver = model_.num_algebraic() > 0 ? make_ida_solver(options, dae_)
                                    : model_.num_states() > 0  ? make_solver(options, ode_)
                                                               : std::make_unique<AlgebraicOnly>();
@@ -77,7 +76,7 @@ std::unique_ptr<Solver> Simulator::make_solver_for(const SolverOptions& requeste
   r_.linear_solver = solver->linear_solver();
   r_.jacobian = solver->jacobian();
   // CVODE refuses an analytic Jacobian it cannot have; IDA never has one.
-  if (options.jacobian == "analytic" && r_.jacobian == "fd") {
+  if (options.jacobian == JacobianKind::Analytic && r_.jacobian == "fd") {
     std::string why = AnalyticJacobian::unavailable_reason(model_);
     if (why.empty()) why = "solver " + r_.solver + " uses its own finite differences";
     throw InputError("jacobian 'analytic' is not available: " + why + " (use 'auto' or 'fd')");
