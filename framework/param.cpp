@@ -58,6 +58,11 @@ ParamSchema& ParamSchema::allow_infinite() {
   return *this;
 }
 
+ParamSchema& ParamSchema::file_path() {
+  if (!specs_.empty() && specs_.back().kind == ParamKind::Text) specs_.back().file_path = true;
+  return *this;
+}
+
 ParamSchema& ParamSchema::expression_of(OwnNames own) {
   if (!specs_.empty() && specs_.back().kind == ParamKind::Text) specs_.back().own_names = std::move(own);
   return *this;

@@ -46,6 +46,7 @@ struct ParamSpec {
   std::string doc;
   bool allow_infinite = false;        // +-inf accepted (an absent limit); NaN never
   OwnNames own_names = {};            // set: a Text that is an expression over its scope
+  bool file_path = false;             // a Text naming a file, relative to its diagram file
 };
 
 // What a block type declares in its static `declare_params(ParamSchema&)`.
@@ -68,6 +69,11 @@ class ParamSchema {
   // the enclosing scopes, which are resolved when the block is bound (an unknown name
   // is an error then) and handed over in ParamValue::scope_values.
   ParamSchema& expression_of(OwnNames own);
+  // Applies to the Text parameter declared last: it names a file. The XML loader
+  // resolves a relative path against the directory of the file the block is written
+  // in (as it does <include>), so a diagram finds its data wherever it is run from;
+  // an empty text stays empty (no file).
+  ParamSchema& file_path();
 
   const std::vector<ParamSpec>& specs() const { return specs_; }
   const ParamSpec* find(const std::string& name) const;

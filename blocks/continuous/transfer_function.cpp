@@ -15,9 +15,9 @@ void TransferFunction::declare_params(ParamSchema& s) {
               checks::not_empty());
 }
 
-TransferFunction::TransferFunction(const Params& p) {
-  std::vector<double> num = p.vector("num");
-  const std::vector<double>& den = p.vector("den");
+TransferFunction::TransferFunction(const Params& p) : TransferFunction(p.vector("num"), p.vector("den")) {}
+
+TransferFunction::TransferFunction(std::vector<double> num, const std::vector<double>& den) {
   if (den[0] == 0)
     throw ParamError("den",
                      "parameter 'den' has a leading coefficient of 0; drop the leading "

@@ -22,6 +22,8 @@ class TransferFunction : public Block {
  public:
   static void declare_params(ParamSchema& s);
   explicit TransferFunction(const Params& p);
+  // The same from coefficient vectors (ZeroPole expands its factors into these).
+  TransferFunction(std::vector<double> num, const std::vector<double>& den);
   void outputs(const Context& c) const override;
   void partials(const Context& c, const Partials& p) const override;
   void derivatives(const Context& c) const override;

@@ -1,19 +1,34 @@
-// PID: parallel-form PID controller with filtered derivative, output limits and
-// anti-windup (MODEL.md 1.6; Simulink's PID Controller, parallel form).
-//   D     = N*(Kd*e - F),   dF/dt = N*(Kd*e - F)     (D = Kd * N*s/(s+N) e)
-//   u_pre = Kp*e + I + D,   u = clamp(u_pre, umin, umax)
-//   dI/dt = Ki*e + Kb*(u - u_pre)           anti_windup = "back-calculation"
-//         = 0 if saturated and Ki*e pushes further out, else Ki*e   "clamping"
-//         = Ki*e                                                    "none"
-// At the start time F = Kd*e(t0) (so D(t0) = 0, no derivative kick) and I = 0.
-// Ports: in e (scalar error), out u (saturated), out u_unsat (u_pre, for diagnosis).
+// PID: parallel-form PID controller with filtered derivative, setpoint weights,
+// feed-forward, tracking, output limits and anti-windup (MODEL.md 1.6; Simulink's PID
+// Controller, parallel form; setpoint weighting and tracking as in Astrom & Hagglund,
+// Advanced PID Control, ISA 2006, sec. 3.4 and 3.5).
+// Its error terms, from the error e (structure = error) or from the setpoint r and the
+// measurement y (structure = setpoint):
+//   ep = e, ei = e, ed = e                       (structure = error)
+//   ep = b r - y, ei = r - y, ed = c r - y       (structure = setpoint; c = 0 is the
+//                                                 derivative on the measurement)
+//   D     = N*(Kd*ed - F),   dF/dt = N*(Kd*ed - F)     (D = Kd * N*s/(s+N) ed)
+//   u_pre = Kp*ep + I + D + uff,   u = clamp(u_pre, umin, umax)
+//   dI/dt = Ki*ei + Kb*(u - u_pre)          anti_windup = "back-calculation"
+//         = 0 if saturated and Ki*ei pushes further out, else Ki*ei   "clamping"
+//         = Ki*ei                                                      "none"
+//         (+ Kt*(track - u) with tracking on: the integrator follows an external
+//          signal, for bumpless transfer between controllers)
+// uff is the feed-forward input (feedforward = true), else 0.
+// At the start time F = Kd*ed(t0) (so D(t0) = 0, no derivative kick) and I = 0.
+// Ports: in e, or in r and y; in uff (feedforward); in track (tracking); out u
+// (saturated), out u_unsat (u_pre, for diagnosis).
 // States: I [units of u], F [units of Kd*e]. Parameters: Kp, Ki [1/s], Kd [s], N [rad/s],
-// Kb [1/s], umin, umax (may be -inf/inf, umin < umax), anti_windup (text).
-// Partials, with g = (Kp + N*Kd, 1, -N) = d u_pre/d(e, I, F) and s = 1 inside
-// [umin, umax], 0 beyond: d u_unsat = g, d u = s*g, d(dF/dt) = (N*Kd, 0, -N),
-// d(dI/dt) = (Ki, 0, 0) + Kb*(s - 1)*g (back-calculation), (Ki, 0, 0) or 0 while
-// clamped (clamping), (Ki, 0, 0) (none).
+// Kb [1/s], umin, umax (may be -inf/inf, umin < umax), anti_windup (text), structure,
+// b, c [-], feedforward, tracking (bool), Kt [1/s].
+// Partials: with g = d u_pre/d(inputs, I, F) (per input Kp*dep + N*Kd*ded, 1 for uff,
+// 1 for I, -N for F) and s = 1 inside [umin, umax], 0 beyond: d u_unsat = g,
+// d u = s*g, d(dF/dt) = (N*Kd*ded, -N), d(dI/dt) = Ki*dei + Kb*(s - 1)*g
+// (back-calculation), Ki*dei or 0 while clamped (clamping), Ki*dei (none), plus
+// Kt*(d track - s*g) with tracking.
 #pragma once
+
+#include <vector>
 
 #include "blocks/control/pid_settings.h"
 #include "framework/block.h"
@@ -30,13 +45,27 @@ class Pid : public Block {
   void initialize(const Context& c) const override;
 
  private:
-  // The error as outputs() and initialize() may read it: when neither Kp nor Kd is set
-  // the outputs do not depend on e, so e may not be computed yet and must not be read.
-  double error(const Context& c) const { return feeds_through_ ? c.in(e_) : 0.0; }
+  // One input of the error terms and how ep, ei, ed depend on it.
+  struct ErrorInput {
+    InputPort port;
+    double dep, dei, ded;
+  };
+  struct Terms {
+    double ep = 0, ei = 0, ed = 0, uff = 0;
+  };
+  // The terms as the hook may read them: when neither Kp nor Kd is set the outputs
+  // do not depend on the error inputs, so outputs() and initialize() must not read
+  // them (they may not be computed yet); derivatives() always may.
+  Terms terms(const Context& c, bool all_inputs) const;
+  double unsaturated(const Context& c, const Terms& t) const;
+  bool clamped(double u_pre, double di) const;
 
   PidSettings pid_;
+  double kt_;
   bool feeds_through_;
-  InputPort e_;
+  std::vector<ErrorInput> error_inputs_;
+  bool feedforward_, tracking_;
+  InputPort uff_, track_;
   OutputPort u_;
   OutputPort u_unsat_;
   State i_;

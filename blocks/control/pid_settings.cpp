@@ -12,11 +12,14 @@ ParamSchema& PidSettings::declare_params(ParamSchema& s) {
       .scalar("Kd", "s", std::nullopt, "derivative gain, units of u per (unit of e / s)")
       .scalar("N", "rad/s", "100", "derivative filter bandwidth", checks::positive())
       .scalar("Kb", "1/s", "1", "back-calculation gain (anti_windup = back-calculation)", checks::nonnegative())
-      .scalar("umin", "-", "-inf", "lower output limit (-inf: none)")
+      .scalar("umin", "-", "-inf", "lower output limit: u = clamp(u_pre, umin, umax), u_unsat = u_pre (-inf: none)")
       .allow_infinite()
       .scalar("umax", "-", "inf", "upper output limit (inf: none)")
       .allow_infinite()
-      .text("anti_windup", "back-calculation", "back-calculation, clamping or none",
+      .text("anti_windup", "back-calculation",
+            "while u is limited: back-calculation (dI/dt = Ki e + Kb (u - u_pre), I bleeds back at "
+            "rate Kb), clamping (dI/dt = 0 while u_pre is beyond a limit and Ki e pushes further "
+            "out) or none (I keeps integrating: windup)",
             checks::one_of({"back-calculation", "clamping", "none"}));
 }
 

@@ -320,6 +320,7 @@ class Loader {
       std::string n = a->Name();
       if (n != "type" && n != "name") given[n] = a->Value();
     }
+    if (t) resolve_file_paths(t->schema, file, given);
     try {
       diagram_->add_block(path, type, t->create(bind_params(t->schema, given, level.scope->lookup_function())), where);
       recipe_.blocks.push_back({std::move(given), scope_index_.at(level.scope)});
@@ -330,6 +331,16 @@ class Loader {
       throw InputError(where, "block '" + path + "' (" + type + "): " + e.message());
     }
     level.blocks.insert(name);
+  }
+
+  // A file parameter (ParamSchema::file_path) is relative to the file it is written in.
+  static void resolve_file_paths(const ParamSchema& schema, const std::string& file,
+                                 std::map<std::string, std::string>& given) {
+    for (auto& [name, text] : given) {
+      const ParamSpec* spec = schema.find(name);
+      if (spec && spec->file_path && !text.empty() && fs::path(text).is_relative())
+        text = (fs::path(file).parent_path() / text).lexically_normal().string();
+    }
   }
 
   void add_subsystem(const XMLElement* el, const std::string& file, Level& level) {

@@ -91,8 +91,11 @@ ParamValue parse_param_value(const ParamSpec& spec, const std::string& text,
           auto r = inner.find_last_not_of(" \t\n");
           if (inner[l] == '[' && inner[r] == ']') {
             inner = inner.substr(l + 1, r - l - 1);
+            // MATLAB's "[1 2; 3 4]": a matrix, read row-major (its blocks know the shape).
+            const bool commas = inner.find(',') != std::string::npos;
+            std::replace(inner.begin(), inner.end(), ';', commas ? ',' : ' ');
             // MATLAB's "[1 3 2]": without commas, whitespace separates the elements.
-            if (inner.find(',') == std::string::npos) {
+            if (!commas) {
               std::istringstream words(inner);
               std::string word, joined;
               while (words >> word) joined += (joined.empty() ? "" : ",") + word;

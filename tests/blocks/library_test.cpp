@@ -36,7 +36,31 @@ TEST(Library, EveryGenericBlockIsRegistered) {
       {"PID", "control"},
       {"Mux", "routing"},
       {"Demux", "routing"},
-      {"Terminator", "sinks"}};
+      {"Terminator", "sinks"},
+      // Issue 19.
+      {"StateSpace", "continuous"},
+      {"ZeroPole", "continuous"},
+      {"SecondOrderIntegrator", "continuous"},
+      {"Lookup1D", "tables"},
+      {"Lookup2D", "tables"},
+      {"Polynomial", "math"},
+      {"MathFunction", "math"},
+      {"Trigonometric", "math"},
+      {"Bias", "math"},
+      {"MatrixGain", "math"},
+      {"DotProduct", "math"},
+      {"Selector", "routing"},
+      {"FromFile", "sources"},
+      {"Pulse", "sources"},
+      {"Square", "sources"},
+      {"Sawtooth", "sources"},
+      {"Chirp", "sources"},
+      {"RandomNumber", "sources"},
+      {"BandLimitedWhiteNoise", "sources"},
+      {"RepeatingSequence", "sources"},
+      {"Quantizer", "discontinuities"},
+      {"CoulombViscousFriction", "discontinuities"},
+      {"Sensor", "discrete"}};
   for (const auto& [name, library] : expected) {
     SCOPED_TRACE(name);
     const BlockType* t = Registry::instance().find(name);

@@ -171,6 +171,96 @@ std::vector<Case> cases() {
          h.set_input("v", nonzero(r, 1e-4, 0.5));
          h.states() = {uniform(r, -6e-5, 6e-5)};
        }},
+      // Issue 19's blocks: tables, functions, linear systems, nonlinearities.
+      {"Lookup1D (linear)", "Lookup1D", {{"breakpoints", "0, 1, 3"}, {"table", "1, -2, 4"}, {"extrapolation", "extrapolate"}},
+       [](BlockHarness& h, Rng& r) { h.set_input("u", uniform(r, -1, 4)); }},
+      {"Lookup1D (spline)", "Lookup1D", {{"breakpoints", "0, 1, 3, 4"}, {"table", "1, -2, 4, 0"}, {"method", "spline"}},
+       [](BlockHarness& h, Rng& r) { h.set_input("u", uniform(r, -1, 5)); }},
+      {"Lookup2D (linear)", "Lookup2D", {{"breakpoints1", "0, 1, 2"}, {"breakpoints2", "0, 2"}, {"table", "1, 2, 0, 5, 3, -1"}},
+       [](BlockHarness& h, Rng& r) {
+         h.set_input("u1", uniform(r, -0.5, 2.5));
+         h.set_input("u2", uniform(r, -0.5, 2.5));
+       }},
+      {"Lookup2D (spline)", "Lookup2D",
+       {{"breakpoints1", "0, 1, 2"}, {"breakpoints2", "0, 1, 2"}, {"table", "1, 2, 0, 5, 3, -1, 2, 2, 4"}, {"method", "spline"}},
+       [](BlockHarness& h, Rng& r) {
+         h.set_input("u1", uniform(r, 0, 2));
+         h.set_input("u2", uniform(r, 0, 2));
+       }},
+      {"Polynomial", "Polynomial", {{"coefficients", "0.5, -1, 2, 3"}},
+       [](BlockHarness& h, Rng& r) { h.set_input("u", uniform_vec(r, 2, -3, 3)); }},
+      {"Bias", "Bias", {{"bias", "2"}}, [](BlockHarness& h, Rng& r) { h.set_input("u", uniform_vec(r, 2, -3, 3)); }},
+      {"DotProduct", "DotProduct", {},
+       [](BlockHarness& h, Rng& r) {
+         h.set_input("u1", uniform_vec(r, 3, -3, 3));
+         h.set_input("u2", uniform_vec(r, 3, -3, 3));
+       }},
+      {"MatrixGain", "MatrixGain", {{"K", "[1 0 2; 0 -3 4]"}, {"rows", "2"}},
+       [](BlockHarness& h, Rng& r) { h.set_input("u", uniform_vec(r, 3, -3, 3)); }},
+      {"Selector", "Selector", {{"indices", "2, 1, 2"}},
+       [](BlockHarness& h, Rng& r) { h.set_input("u", uniform_vec(r, 2, -3, 3)); }},
+      {"MathFunction (log)", "MathFunction", {{"function", "log"}},
+       [](BlockHarness& h, Rng& r) { h.set_input("u", uniform_vec(r, 2, 0.1, 5)); }},
+      {"MathFunction (pow)", "MathFunction", {{"function", "pow"}},
+       [](BlockHarness& h, Rng& r) {
+         h.set_input("u1", uniform_vec(r, 2, 0.1, 3));
+         h.set_input("u2", uniform_vec(r, 2, -2, 2));
+       }},
+      {"MathFunction (mod)", "MathFunction", {{"function", "mod"}},
+       [](BlockHarness& h, Rng& r) {
+         h.set_input("u1", uniform_vec(r, 2, -5, 5));
+         h.set_input("u2", nonzero(r, 0.5, 2));
+       }},
+      {"Trigonometric (atan2)", "Trigonometric", {{"function", "atan2"}},
+       [](BlockHarness& h, Rng& r) {
+         h.set_input("u1", {nonzero(r, 0.1, 3)});
+         h.set_input("u2", {nonzero(r, 0.1, 3)});
+       }},
+      {"StateSpace", "StateSpace", {{"A", "[0 1 0; 0 0 1; -1 -2 -3]"}, {"B", "[0 0; 1 0; 0 1]"}, {"C", "[1 0 0]"}, {"D", "[0 2]"}},
+       [](BlockHarness& h, Rng& r) {
+         h.set_input("u", uniform_vec(r, 2, -2, 2));
+         h.states() = uniform_vec(r, 3, -2, 2);
+       }},
+      {"ZeroPole", "ZeroPole", {{"zeros", "-3"}, {"poles", "-1, -1"}, {"poles_imag", "2, -2"}, {"K", "2"}},
+       [](BlockHarness& h, Rng& r) {
+         h.set_input("u", uniform(r, -2, 2));
+         h.states() = uniform_vec(r, 2, -2, 2);
+       }},
+      {"SecondOrderIntegrator", "SecondOrderIntegrator", {{"lower", "-1"}, {"upper", "1"}},
+       [](BlockHarness& h, Rng& r) {
+         h.set_input("u", nonzero(r, 0.1, 3));
+         h.states() = {uniform(r, -0.9, 0.9), uniform(r, -2, 2)};
+       }},
+      {"Quantizer", "Quantizer", {{"q", "0.3"}}, [](BlockHarness& h, Rng& r) { h.set_input("u", uniform_vec(r, 2, -3, 3)); }},
+      {"CoulombViscousFriction", "CoulombViscousFriction", {{"Fc", "2"}, {"Fv", "0.7"}},
+       [](BlockHarness& h, Rng& r) { h.set_input("u", {nonzero(r, 0.1, 3), nonzero(r, 0.1, 3)}); }},
+      {"ProportionalValve", "ProportionalValve", {},
+       [](BlockHarness& h, Rng& r) {
+         h.set_input("u", uniform(r, -12, 12));
+         h.states() = {uniform(r, -3e-3, 3e-3), uniform(r, -2, 2)};
+       }},
+      {"ValvePaths", "ValvePaths", {}, [](BlockHarness& h, Rng& r) { h.set_input("A", nonzero(r, 1e-7, 8e-6)); }},
+      {"ChamberLeakage", "ChamberLeakage", {},
+       [](BlockHarness& h, Rng& r) {
+         h.set_input("PA", uniform(r, 1, 6) * kPa);
+         h.set_input("PB", uniform(r, 1, 6) * kPa);
+       }},
+      {"PneumaticLine", "PneumaticLine", {},
+       [](BlockHarness& h, Rng& r) {
+         h.set_input("mdot_in", uniform(r, -5e-3, 5e-3));
+         h.set_input("P", uniform(r, 1, 6) * kPa);
+         h.states() = {uniform(r, -5e-3, 5e-3)};
+       }},
+      {"PID (setpoint, feed-forward, tracking)", "PID",
+       {{"Kp", "2"}, {"Ki", "3"}, {"Kd", "0.5"}, {"N", "10"}, {"umin", "-1"}, {"umax", "4"}, {"structure", "setpoint"},
+        {"b", "0.7"}, {"c", "0.2"}, {"feedforward", "true"}, {"tracking", "true"}, {"Kt", "3"}},
+       [](BlockHarness& h, Rng& r) {
+         h.set_input("r", uniform(r, -2, 2));
+         h.set_input("y", uniform(r, -2, 2));
+         h.set_input("uff", uniform(r, -2, 2));
+         h.set_input("track", uniform(r, -2, 2));
+         h.states() = uniform_vec(r, 2, -2, 2);
+       }},
   };
 }
 
@@ -195,6 +285,7 @@ TEST(BlockPartials, EveryBlockWithPartialsIsChecked) {
   // `blocksim blocks` does; a few need values that make sense together.
   std::map<std::string, std::map<std::string, std::string>> required{
       {"Chamber", {{"area", "1e-4"}}},
+      {"FromFile", {{"file", "diagrams/examples/data/valve_test_bench.csv"}}},
       {"TransferFunction", {{"num", "1"}, {"den", "1, 1"}}},
       {"DiscreteTransferFunction", {{"num", "1"}, {"den", "1, -0.5"}, {"Ts", "0.1"}}}};
   int with_partials = 0;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "framework/testing/block_harness.h"
+#include "framework/testing/partials_check.h"
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
@@ -155,6 +156,70 @@ TEST(Pid, RejectsBadParameters) {
   EXPECT_TRUE(test_support::rejects_param("PID", with("Kb", "-1"), "Kb", ">= 0"));
   EXPECT_TRUE(test_support::rejects_param("PID", with("Kd", "inf"), "Kd", "not finite"));
   EXPECT_TRUE(test_support::rejects_param("PID", {{"Kp", "1"}, {"Ki", "1"}}, "Kd", "missing"));
+}
+
+}  // namespace
+}  // namespace blocksim::blocks
+
+namespace blocksim::blocks {
+namespace {
+
+testing::BlockHarness setpoint_pid(std::map<std::string, std::string> extra = {}) {
+  std::map<std::string, std::string> p{{"Kp", "2"}, {"Ki", "3"}, {"Kd", "0.5"}, {"N", "10"}, {"umin", "-5"},
+                                       {"umax", "5"}, {"structure", "setpoint"}, {"b", "0.5"}, {"c", "0"}};
+  for (auto& [k, v] : extra) p[k] = v;
+  return testing::BlockHarness("PID", p);
+}
+
+// ep = b r - y, ei = r - y, ed = c r - y (Astrom & Hagglund's setpoint weighting).
+TEST(Pid, SetpointWeightsActOnTheirOwnTerms) {
+  auto h = setpoint_pid();
+  h.set_input("r", 1.0);
+  h.set_input("y", 0.2);
+  h.set_state("I", 0.1);
+  h.set_state("F", 0.05);
+  h.derivatives(0);
+  // u_pre = 2*(0.5 - 0.2) + 0.1 + 10*(0.5*(-0.2) - 0.05) = 0.6 + 0.1 - 1.5 = -0.8
+  EXPECT_DOUBLE_EQ(h.output("u_unsat"), -0.8);
+  EXPECT_DOUBLE_EQ(h.derivative("I"), 3 * 0.8);
+  EXPECT_DOUBLE_EQ(h.derivative("F"), 10 * (0.5 * -0.2 - 0.05));
+}
+
+// c = 0: a setpoint step moves u by Kp*b only, no derivative kick.
+TEST(Pid, DerivativeOnMeasurementHasNoSetpointKick) {
+  auto h = setpoint_pid();
+  h.set_input("y", 0.0);
+  h.set_input("r", 0.0);
+  h.compute_outputs(0);
+  const double before = h.output("u");
+  h.set_input("r", 1.0);
+  h.compute_outputs(0);
+  EXPECT_DOUBLE_EQ(h.output("u") - before, 2 * 0.5);
+}
+
+TEST(Pid, FeedForwardAddsBeforeTheLimitsAndTrackingPullsTheIntegrator) {
+  auto h = setpoint_pid({{"feedforward", "true"}, {"tracking", "true"}, {"Kt", "4"}});
+  h.set_input("r", 0.0);
+  h.set_input("y", 0.0);
+  h.set_input("uff", 7.0);
+  h.set_input("track", 1.0);
+  h.derivatives(0);
+  EXPECT_DOUBLE_EQ(h.output("u_unsat"), 7.0);
+  EXPECT_DOUBLE_EQ(h.output("u"), 5.0);
+  // Back-calculation Kb (u - u_pre) = 1*(5 - 7) plus tracking Kt (track - u) = 4*(1 - 5).
+  EXPECT_DOUBLE_EQ(h.derivative("I"), -2.0 - 16.0);
+  for (double uff : {1.0, 7.0, -9.0}) {
+    h.set_input("uff", uff);
+    h.set_input("r", 0.3);
+    h.set_input("y", -0.4);
+    EXPECT_TRUE(testing::partials_mismatches(h, 0).empty()) << uff;
+  }
+}
+
+TEST(Pid, ErrorStructureKeepsItsSinglePort) {
+  testing::BlockHarness h("PID", {{"Kp", "1"}, {"Ki", "0"}, {"Kd", "0"}});
+  EXPECT_EQ(h.block().inputs().size(), 1u);
+  EXPECT_EQ(h.block().inputs()[0].name, "e");
 }
 
 }  // namespace

@@ -1,0 +1,1 @@
+../../open_loop_step.xml

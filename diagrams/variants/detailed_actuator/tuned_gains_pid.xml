@@ -1,0 +1,1 @@
+../../tuned_gains_pid.xml

@@ -1,0 +1,1 @@
+../../varying_frequency_cascade.xml
