@@ -7,7 +7,10 @@
        L i'     = -K omega - R i + V
      A PID with setpoint weighting and the derivative on the measurement (c = 0)
      drives the voltage within +-Vmax; an incremental encoder (Quantizer) measures the
-     angle. Without StateSpace this takes about twelve primitive blocks. -->
+     angle. With G(s) = 2 / (s (s^2 + 12 s + 20)) the closed loop's characteristic
+     polynomial is s^4 + 12 s^3 + 60 s^2 + 300 s + 60 (Routh: stable). Each encoder
+     count moves the derivative term by N Kd q = 3 V. Without StateSpace the motor
+     alone takes about twelve primitive blocks. -->
 <diagram name="dc_motor_servo" version="1">
   <parameters>
     <param name="J" value="0.01" unit="kg m^2" doc="rotor inertia"/>
@@ -20,7 +23,7 @@
   </parameters>
 
   <block type="Step" name="ref" time="0.2" final="1"/>
-  <block type="PID" name="ctrl" structure="setpoint" b="1" c="0" Kp="300" Ki="100" Kd="60" N="200"
+  <block type="PID" name="ctrl" structure="setpoint" b="1" c="0" Kp="150" Ki="30" Kd="20" N="100"
          umin="-Vmax" umax="Vmax" anti_windup="clamping"/>
   <block type="StateSpace" name="motor"
          A="[0 1 0; 0 -b/J K/J; 0 -K/L -R/L]" B="[0; 0; 1/L]" C="[1 0 0; 0 1 0; 0 0 1]" D="0"/>
