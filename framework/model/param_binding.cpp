@@ -93,8 +93,11 @@ ParamValue parse_param_value(const ParamSpec& spec, const std::string& text,
           const std::string trimmed = trim(text);
           if (trimmed.size() >= 2 && trimmed.front() == '[' && trimmed.back() == ']') {
             inner = trimmed.substr(1, trimmed.size() - 2);
+            // MATLAB's "[1 2; 3 4]": a matrix, read row-major (its blocks know the shape).
+            const bool commas = inner.find(',') != std::string::npos;
+            std::replace(inner.begin(), inner.end(), ';', commas ? ',' : ' ');
             // MATLAB's "[1 3 2]": without commas, whitespace separates the elements.
-            if (inner.find(',') == std::string::npos) {
+            if (!commas) {
               std::istringstream words(inner);
               inner = join(std::vector<std::string>(std::istream_iterator<std::string>(words), {}), ",");
             }
