@@ -1,10 +1,18 @@
 cmake_minimum_required(VERSION 3.24)
-project(blocksim VERSION 0.1 LANGUAGES CXX)
+project(blocksim VERSION 0.2 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+include(GNUInstallDirs)
+# The framework and the block libraries are shared (one block registry for the
+# program and the block libraries it loads at run time); installed programs find
+# them relative to themselves, so an installed tree can be moved.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+include(cmake/BlocksimLibraries.cmake)
+include(cmake/blocksim_block_library.cmake)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -32,16 +40,15 @@ add_library(blocksim::warnings ALIAS blocksim_warnings)
 add_subdirectory(framework)
 add_subdirectory(blocks)
 add_subdirectory(models)
-# Block libraries register their types from static initialisers, so whoever links
-# them must take every object file: blocksim::all does that.
+# Everything a blocksim program links: the framework and the built-in blocks (which
+# register themselves when loaded; see cmake/BlocksimLibraries.cmake).
 add_library(blocksim_all INTERFACE)
-target_link_libraries(blocksim_all INTERFACE
-  "$<LINK_LIBRARY:WHOLE_ARCHIVE,blocksim_blocks>"
-  "$<LINK_LIBRARY:WHOLE_ARCHIVE,blocksim_models>"
-  blocksim::framework)
+target_link_libraries(blocksim_all INTERFACE blocksim::blocks blocksim::models blocksim::framework)
 add_library(blocksim::all ALIAS blocksim_all)
 
 add_subdirectory(tools)
 
 enable_testing()
 add_subdirectory(tests)
+
+include(cmake/install.cmake)

@@ -10,27 +10,43 @@
 #   loader     -> model, simulation
 #   io         -> simulation
 #   studies    -> loader, io, simulation
+#   embed      -> studies   (the embedding API, framework/embed/blocksim.h)
 #
 # blocksim_framework_layer(NAME DIR [PUBLIC deps...] [PRIVATE deps...]): every .cpp
-# in DIR is compiled into blocksim_NAME (alias blocksim::NAME).
+# in DIR is compiled into the shared library blocksim_NAME (alias blocksim::NAME,
+# installed as libblocksim_NAME.so, see cmake/BlocksimLibraries.cmake). Headers are
+# included as "framework/..." from the source tree, or from <prefix>/include/blocksim
+# once installed.
 function(blocksim_framework_layer name dir)
   cmake_parse_arguments(PARSE_ARGV 2 layer "" "" "PUBLIC;PRIVATE")
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
-  add_library(blocksim_${name} STATIC ${sources})
+  add_library(blocksim_${name} SHARED ${sources})
   add_library(blocksim::${name} ALIAS blocksim_${name})
-  target_include_directories(blocksim_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  blocksim_shared_library(blocksim_${name} ${name})
+  target_include_directories(blocksim_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/blocksim>)
   target_link_libraries(blocksim_${name} PUBLIC ${layer_PUBLIC} PRIVATE blocksim::warnings ${layer_PRIVATE})
 endfunction()
 
+# framework/version.h, generated from project()'s version. Installed next to the other
+# headers; in the build tree only what includes it sees the generated folder
+# (blocksim::version), so the other targets' compile lines stay as they were.
+configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/framework/version.h @ONLY)
+add_library(blocksim_version INTERFACE)
+add_library(blocksim::version ALIAS blocksim_version)
+target_include_directories(blocksim_version INTERFACE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
+
+# dl: block libraries loaded at run time (plugin.cpp).
 blocksim_framework_layer(api .
-  PRIVATE PkgConfig::MUPARSER)
+  PRIVATE PkgConfig::MUPARSER ${CMAKE_DL_LIBS} blocksim::version)
 blocksim_framework_layer(model model
   PUBLIC blocksim::api
   PRIVATE Boost::graph)
+# CVODE (dense, band and KLU linear solvers, libsuitesparse-dev) and IDA; public
+# because the installed solvers/sundials_support.h includes SUNDIALS' headers.
 blocksim_framework_layer(solvers solvers
   PUBLIC blocksim::api
-  # CVODE (dense, band and KLU linear solvers, libsuitesparse-dev) and IDA.
-  PRIVATE SUNDIALS::cvode_shared SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
+         SUNDIALS::cvode_shared SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared
           SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunlinsolklu_shared)
@@ -47,13 +63,17 @@ blocksim_framework_layer(io io
 blocksim_framework_layer(studies studies
   PUBLIC blocksim::loader blocksim::io blocksim::simulation
   PRIVATE Threads::Threads NLopt::nlopt)
+blocksim_framework_layer(embed embed
+  PUBLIC blocksim::studies)
 
 # Everything above, for programs that use the whole framework.
 add_library(blocksim_framework INTERFACE)
 add_library(blocksim::framework ALIAS blocksim_framework)
-target_link_libraries(blocksim_framework INTERFACE blocksim::studies)
+set_target_properties(blocksim_framework PROPERTIES EXPORT_NAME framework)
+target_link_libraries(blocksim_framework INTERFACE blocksim::embed)
 
 # Test support: runs one block alone (framework/testing/).
-add_library(blocksim_testing STATIC testing/block_harness.cpp testing/partials_check.cpp)
+add_library(blocksim_testing SHARED testing/block_harness.cpp testing/partials_check.cpp)
 add_library(blocksim::testing ALIAS blocksim_testing)
+blocksim_shared_library(blocksim_testing testing)
 target_link_libraries(blocksim_testing PUBLIC blocksim::framework PRIVATE blocksim::warnings)

@@ -1,5 +1,7 @@
 // The registry of block types by name: factory, parameter schema and doc. The XML
-// loader, `blocksim blocks` and the generated docs all read it.
+// loader, `blocksim blocks` and the generated docs all read it. Built-in blocks
+// register from static initialisers; a block library loaded at run time hands its
+// types over once its ABI tag has been checked (framework/plugin.h).
 #pragma once
 
 #include <functional>
@@ -19,6 +21,14 @@ struct BlockType {
   std::string doc;      // one sentence
   ParamSchema schema;
   std::function<std::unique_ptr<Block>(const Params&)> create;
+  std::string source;   // the block library file it was loaded from; "" when built in
+};
+
+// Where a block library's types go once blocksim has accepted the library.
+class BlockTypeSink {
+ public:
+  virtual ~BlockTypeSink() = default;
+  virtual void add(BlockType type) = 0;
 };
 
 class Registry {
@@ -35,9 +45,18 @@ class Registry {
 };
 
 namespace detail {
+#ifdef BLOCKSIM_PLUGIN
+// In a block library (built with blocksim_add_block_library): the library's own list,
+// handed to blocksim by blocksim_plugin_register (cmake/blocksim_plugin_entry.cpp).
+__attribute__((visibility("hidden"))) std::vector<BlockType>& plugin_pending_types();
+struct Registrar {
+  explicit Registrar(BlockType type) { plugin_pending_types().push_back(std::move(type)); }
+};
+#else
 struct Registrar {
   explicit Registrar(BlockType type) { Registry::instance().add(std::move(type)); }
 };
+#endif
 template <class B>
 BlockType make_block_type(std::string name, std::string library, std::string doc) {
   BlockType t;

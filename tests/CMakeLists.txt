@@ -1,4 +1,5 @@
 include(GoogleTest)
+add_subdirectory(plugins)
 # One test executable per source area; each file there is a suite.
 foreach(area framework blocks models diagrams tools)
   file(GLOB_RECURSE area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
@@ -8,6 +9,7 @@ foreach(area framework blocks models diagrams tools)
                           GTest::gmock blocksim::warnings)
     target_compile_definitions(${area}_tests PRIVATE
       BLOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BLOCKSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    add_dependencies(${area}_tests test_plugins)
     if(area STREQUAL "tools")
       target_link_libraries(${area}_tests PRIVATE blocksim::baseline blocksim::paper)
       # cli_test runs the `blocksim` command itself.
@@ -17,6 +19,11 @@ foreach(area framework blocks models diagrams tools)
   endif()
 endforeach()
 
+# The plugin suites find the test block libraries (tests/plugins/) here.
+set_property(SOURCE framework/plugin_test.cpp tools/plugin_cli_test.cpp APPEND PROPERTY
+             COMPILE_DEFINITIONS BLOCKSIM_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins")
+set_property(SOURCE tools/plugin_cli_test.cpp APPEND PROPERTY INCLUDE_DIRECTORIES ${PROJECT_BINARY_DIR}/generated)
+
 # The benchmarks are not tests; this only checks that bench_actuator still runs (one
 # short case, one repetition: a few milliseconds).
 add_test(NAME BenchActuatorSmoke COMMAND bench_actuator --reps 1 --case E1a)
@@ -24,3 +31,9 @@ add_test(NAME BenchActuatorSmoke COMMAND bench_actuator --reps 1 --case E1a)
 # framework/README.md's layers: no include goes up the stack.
 add_test(NAME LayeringCheck COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
          -P ${PROJECT_SOURCE_DIR}/tools/checks/layering.cmake)
+
+# docs/extending.md's out-of-tree flow against an installed prefix (a minute or so:
+# it builds the example and the new-block skeleton).
+add_test(NAME OutOfTreeExample COMMAND ${PROJECT_SOURCE_DIR}/tools/checks/out_of_tree.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(OutOfTreeExample PROPERTIES TIMEOUT 900)

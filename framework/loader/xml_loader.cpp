@@ -16,6 +16,7 @@
 #include "framework/loader/override_check.h"
 #include "framework/model/param_binding.h"
 #include "framework/loader/parameter_scope.h"
+#include "framework/plugin.h"
 #include "framework/registry.h"
 
 namespace blocksim {
@@ -133,8 +134,19 @@ class Loader {
         include(fs::path(file).parent_path() / rel, {file, c->GetLineNum()});
       } else if (tag == "define") {
         add_definition(c, file);
+      } else if (tag == "plugin") {
+        load_plugin_element(c, file);
       }
     }
+  }
+
+  // <plugin file="libx.so"/>: a block library, relative to the file that names it.
+  void load_plugin_element(const XMLElement* el, const std::string& file) {
+    check_attributes(el, file, {"file"});
+    const SourceLocation where{file, el->GetLineNum()};
+    const char* rel = el->Attribute("file");
+    if (!rel || !*rel) throw InputError(where, "<plugin> needs a file attribute (a block library, libNAME.so)");
+    load_plugin(resolve_plugin_file(rel, fs::path(file).parent_path().string()), where);
   }
 
   void include(const fs::path& path, const SourceLocation& where) {
@@ -157,8 +169,8 @@ class Loader {
     include_stack_.push_back(canonical);
     for (const XMLElement* c = root->FirstChildElement(); c; c = c->NextSiblingElement()) {
       std::string tag = c->Name();
-      if (tag != "include" && tag != "define")
-        throw InputError({file, c->GetLineNum()}, "unexpected <" + tag + "> in a library (it holds <define> and <include>)");
+      if (tag != "include" && tag != "define" && tag != "plugin")
+        throw InputError({file, c->GetLineNum()}, "unexpected <" + tag + "> in a library (it holds <define>, <include> and <plugin>)");
     }
     collect_definitions(root, file);
     include_stack_.pop_back();
@@ -266,7 +278,7 @@ class Loader {
         if (!level.definition) throw InputError({file, c->GetLineNum()}, "<" + tag + "> belongs in a <define>");
         check_attributes(c, file, tag == "inport" ? std::vector<std::string>{"name", "unit", "doc"}
                                                   : std::vector<std::string>{"name", "from", "unit", "doc"});
-      } else if (tag == "parameters" || tag == "include" || tag == "define" || tag == "connect" ||
+      } else if (tag == "parameters" || tag == "include" || tag == "define" || tag == "plugin" || tag == "connect" ||
                  tag == "log" || tag == "description") {
       } else if (tag == "simulation") {
         if (level.definition) throw InputError({file, c->GetLineNum()}, "<simulation> belongs at the top of a <diagram>");

@@ -23,7 +23,8 @@ void SimulationOverrides::apply(SimulationOptions& o) const {
 RunOutcome run_diagram(const RunRequest& request) {
   using Clock = std::chrono::steady_clock;
   auto start = Clock::now();
-  LoadedDiagram loaded = load_diagram(request.diagram, request.load);
+  LoadedDiagram loaded = request.text.empty() ? load_diagram(request.diagram, request.load)
+                                               : load_diagram_text(request.text, request.diagram, request.load);
   RunOutcome out;
   out.diagram_name = loaded.diagram.name();
   out.file = loaded.file;

@@ -27,7 +27,8 @@ struct SimulationOverrides {
 };
 
 struct RunRequest {
-  std::string diagram;  // path
+  std::string diagram;  // path (with `text`: the name it goes by, anchoring relative files)
+  std::string text;     // the diagram's XML, when it comes from a string rather than the file
   LoadOptions load;
   SimulationOverrides simulation;
 };

@@ -34,7 +34,7 @@ std::string width_text(const Width& w) {
 std::string default_text(const ParamSpec& s) { return s.default_text ? *s.default_text : "(required)"; }
 
 void print_text(const BlockType& t) {
-  std::cout << t.name << "  [" << t.library << "]  " << t.doc << "\n";
+  std::cout << t.name << "  [" << t.library << (t.source.empty() ? "" : ", from " + t.source) << "]  " << t.doc << "\n";
   if (auto b = example_instance(t)) {
     std::cout << "  inputs: ";
     if (b->inputs().empty()) std::cout << "none";
@@ -63,7 +63,8 @@ void print_text(const BlockType& t) {
 }
 
 void print_markdown(const BlockType& t) {
-  std::cout << "### " << t.name << "\n\n" << t.doc << " (library: " << t.library << ")\n\n";
+  std::cout << "### " << t.name << "\n\n" << t.doc << " (library: " << t.library
+            << (t.source.empty() ? "" : ", from " + t.source) << ")\n\n";
   if (auto b = example_instance(t)) {
     std::cout << "| port | direction | width | unit |\n|---|---|---|---|\n";
     for (const auto& i : b->inputs()) std::cout << "| " << i.name << " | in | " << width_text(i.width) << " | " << i.unit << " |\n";

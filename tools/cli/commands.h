@@ -16,5 +16,6 @@ Action add_blocks_command(CLI::App& app);
 Action add_reproduce_paper_command(CLI::App& app);
 Action add_tune_command(CLI::App& app);
 Action add_sweep_command(CLI::App& app);
+Action add_new_block_command(CLI::App& app);
 
 }  // namespace blocksim::cli

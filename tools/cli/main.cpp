@@ -4,12 +4,14 @@
 #include <map>
 
 #include "framework/error.h"
+#include "framework/version.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/plugin_options.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"blocksim: block-diagram simulation of physical control systems"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "blocksim 0.1");
+  app.set_version_flag("--version", "blocksim " BLOCKSIM_VERSION_STRING);
   std::map<CLI::App*, blocksim::cli::Action> actions;
   auto add = [&](blocksim::cli::Action (*make)(CLI::App&)) {
     blocksim::cli::Action action = make(app);
@@ -21,6 +23,9 @@ int main(int argc, char** argv) {
   add(blocksim::cli::add_reproduce_paper_command);
   add(blocksim::cli::add_tune_command);
   add(blocksim::cli::add_sweep_command);
+  add(blocksim::cli::add_new_block_command);
+  std::vector<std::string> plugins;
+  blocksim::cli::add_plugin_options(app, plugins);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -29,6 +34,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    blocksim::cli::load_plugins(plugins);
     for (auto* sub : app.get_subcommands())
       if (auto it = actions.find(sub); it != actions.end()) return it->second();
     return 2;

@@ -1,0 +1,32 @@
+# How blocksim builds its own shared libraries (not installed: the package's users
+# get the targets, not these helpers).
+#
+# blocksim_shared_library(TARGET EXPORT_NAME): libblocksim_<x>.so.<major>.<minor>
+# with that SONAME (0.x releases may change the ABI at every minor version), exported
+# as blocksim::EXPORT_NAME, and linked with --no-undefined so a call into a layer the
+# library does not link (a layering violation) fails at that library's link.
+function(blocksim_shared_library target export_name)
+  set_target_properties(${target} PROPERTIES
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+    EXPORT_NAME ${export_name})
+  target_link_options(${target} PRIVATE LINKER:--no-undefined)
+  # Calls inside the library need not go through the PLT, nor may a program replace
+  # them: GCC can then inline across its functions as in a static build.
+  target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+  target_link_options(${target} PRIVATE LINKER:-Bsymbolic-functions)
+endfunction()
+
+# blocksim_block_library_visibility(TARGET ANCHOR): a built-in block library (blocks/,
+# models/) registers its types from static initialisers and nobody calls into it by
+# name, so everything in it is hidden (smaller dynamic symbol table, calls bound
+# inside the library) but the C function ANCHOR (cmake/registration_anchor.cpp).
+# Whoever links the library gets `--undefined=ANCHOR`: that reference makes the
+# linker keep the library as needed even under --as-needed, so its blocks are
+# registered when the program starts.
+function(blocksim_block_library_visibility target anchor)
+  set_target_properties(${target} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/cmake/registration_anchor.cpp)
+  target_compile_definitions(${target} PRIVATE BLOCKSIM_LIBRARY_ANCHOR=${anchor})
+  target_link_options(${target} INTERFACE LINKER:--undefined=${anchor})
+endfunction()

@@ -1,0 +1,18 @@
+# `tools/package`: a Debian package of the installed tree (CPack, DEB generator),
+# blocksim_<version>_amd64.deb. Depends: the shared libraries the binaries use
+# (dpkg-shlibdeps) and the -dev packages the CMake package needs again
+# (find_dependency in blocksimConfig.cmake), so find_package(blocksim) works on a
+# machine that installed only this package.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME blocksim)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_VENDOR "blocksim")
+set(CPACK_PACKAGE_CONTACT "blocksim maintainers <blocksim@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "block-diagram simulator for physical control systems (C++ library and command)")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# find_dependency(SUNDIALS), plus the compiler and CMake a block library is built with.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libsundials-dev, libsuitesparse-dev, cmake (>= 3.24), g++")
+include(CPack)

@@ -1,0 +1,133 @@
+#include "framework/embed/blocksim.h"
+
+#include <cstdio>
+
+#include "framework/plugin.h"
+#include "framework/studies/metrics.h"
+
+namespace blocksim::embed {
+namespace {
+
+std::string column_list(const std::vector<std::string>& columns) {
+  std::string list;
+  for (const auto& c : columns) list += (list.empty() ? "" : ", ") + c;
+  return list;
+}
+
+std::map<std::string, double> statistics_of(const RunOutcome& o) {
+  const SimulationResult& r = o.result;
+  const SolverStats& s = r.stats;
+  return {{"steps", s.steps},
+          {"rhs_evals", s.rhs_evals},
+          {"jac_evals", s.jac_evals},
+          {"error_test_failures", s.error_test_failures},
+          {"nonlinear_failures", s.nonlinear_failures},
+          {"restarts", s.restarts},
+          {"root_evals", s.root_evals},
+          {"crossings", static_cast<double>(r.events.size())},
+          {"sample_hits", static_cast<double>(r.sample_hits)},
+          {"mode_repairs", static_cast<double>(r.mode_repairs)},
+          {"load_s", o.load_seconds},
+          {"solve_s", r.solve_seconds},
+          {"jac_s", s.jac_seconds}};
+}
+
+std::map<std::string, std::optional<double>> step_metrics_of(const std::vector<double>& t,
+                                                             const std::vector<double>& x,
+                                                             const std::vector<double>& ref) {
+  const metrics::StepMetrics m = metrics::step_metrics(t, x, ref.back(), x.front());
+  return {{"rise_time_s", m.rise_time},
+          {"settling_time_s", m.settling_time},
+          {"overshoot_percent", m.overshoot_percent},
+          {"steady_state_error", m.steady_state_error},
+          {"peak_time_s", m.peak_time}};
+}
+
+std::map<std::string, std::optional<double>> tracking_metrics_of(const std::vector<double>& t,
+                                                                 const std::vector<double>& x,
+                                                                 const std::vector<double>& ref) {
+  std::vector<double> e(t.size());
+  for (size_t i = 0; i < t.size(); ++i) e[i] = ref[i] - x[i];
+  return {{"rmse", metrics::rmse(t, e)}, {"ise", metrics::ise(t, e)}, {"iae", metrics::iae(t, e)},
+          {"itae", metrics::itae(t, e)}};
+}
+
+}  // namespace
+
+Result::Result(RunOutcome outcome) : outcome_(std::move(outcome)), statistics_(statistics_of(outcome_)) {
+  const SimulationResult& r = outcome_.result;
+  for (const auto& name : r.columns) columns_.emplace(name, r.column(name));
+  if (r.failure) failure_ = Failure{r.failure_time, *r.failure};
+}
+
+const std::vector<double>& Result::column(const std::string& name) const {
+  auto it = columns_.find(name);
+  if (it == columns_.end())
+    throw InputError("no logged column '" + name + "' (columns: " + column_list(column_names()) + ")");
+  return it->second;
+}
+
+const std::string& Result::unit(const std::string& name) const {
+  const auto& names = column_names();
+  for (size_t c = 0; c < names.size() && c < outcome_.units.size(); ++c)
+    if (names[c] == name) return outcome_.units[c];
+  throw InputError("no logged column '" + name + "' (columns: " + column_list(names) + ")");
+}
+
+double Result::statistic(const std::string& name) const {
+  auto it = statistics_.find(name);
+  if (it != statistics_.end()) return it->second;
+  std::vector<std::string> names;
+  for (const auto& [n, v] : statistics_) names.push_back(n);
+  throw InputError("no statistic '" + name + "' (there are: " + column_list(names) + ")");
+}
+
+std::map<std::string, std::optional<double>> Result::metrics(const std::string& kind, const std::string& signal,
+                                                             const std::string& reference) const {
+  if (kind != "step" && kind != "tracking")
+    throw InputError("metrics kind must be 'step' or 'tracking', got '" + kind + "'");
+  const auto& t = column("time");
+  const auto& x = column(signal);
+  const auto& ref = column(reference);
+  if (t.empty()) throw InputError("no rows to compute metrics on");
+  return kind == "step" ? step_metrics_of(t, x, ref) : tracking_metrics_of(t, x, ref);
+}
+
+Simulation Simulation::from_file(std::string path) {
+  Simulation s;
+  s.path_ = std::move(path);
+  return s;
+}
+
+Simulation Simulation::from_string(std::string xml, std::string name) {
+  Simulation s;
+  s.path_ = std::move(name);
+  s.xml_ = std::move(xml);
+  return s;
+}
+
+Simulation& Simulation::set(const std::string& name, const std::string& value) {
+  overrides_.emplace_back(name, value);
+  return *this;
+}
+
+Simulation& Simulation::set(const std::string& name, double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);  // round-trips exactly
+  return set(name, std::string(text));
+}
+
+Result Simulation::run() const {
+  RunRequest request;
+  request.diagram = path_;
+  if (xml_) request.text = *xml_;
+  request.load.overrides = overrides_;
+  request.simulation = options_;
+  return Result(run_diagram(request));
+}
+
+void load_block_library(const std::string& file) { load_plugin(file); }
+
+void load_block_libraries_from_search_path() { load_plugins_from_search_path(); }
+
+}  // namespace blocksim::embed

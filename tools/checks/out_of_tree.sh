@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# The out-of-tree flow of docs/extending.md, as a user of an installed blocksim goes
+# through it (the OutOfTreeExample test):
+#   1. install the build into a temporary prefix;
+#   2. configure examples/out_of_tree against that prefix only (not the build tree),
+#      build it, run its tests (the Backlash unit test, the embedding program);
+#   3. run its diagram, which loads the block library with <plugin>, through the
+#      installed `blocksim`;
+#   4. `blocksim new-block`, then configure, build and test the skeleton as written.
+#
+#   tools/checks/out_of_tree.sh SOURCE_DIR BUILD_DIR
+set -euo pipefail
+src=$(cd "$1" && pwd)
+build=$(cd "$2" && pwd)
+work=$(mktemp -d "${TMPDIR:-/tmp}/blocksim_out_of_tree_XXXXXX")
+trap 'rm -rf "$work"' EXIT
+prefix=$work/prefix
+
+step() { echo "out_of_tree: $*"; }
+
+step "install into $prefix"
+cmake --install "$build" --prefix "$prefix" >/dev/null
+blocksim=$prefix/bin/blocksim
+# The installed command must use the installed libraries, not the build tree's.
+if ldd "$blocksim" | grep libblocksim_ | grep -v "$prefix/" ; then
+  echo "out_of_tree: $blocksim links libraries outside the prefix" >&2; exit 1
+fi
+
+# Only the prefix: no package registry, so the build tree cannot be found by accident.
+configure() {
+  cmake -S "$1" -B "$2" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_PREFIX_PATH="$prefix" \
+        -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF >/dev/null
+  local found
+  found=$(grep '^blocksim_DIR:' "$2/CMakeCache.txt" | cut -d= -f2)
+  [ "$found" = "$prefix/lib/cmake/blocksim" ] || { echo "out_of_tree: found blocksim at '$found'" >&2; exit 1; }
+}
+
+step "build examples/out_of_tree against the prefix"
+configure "$src/examples/out_of_tree" "$work/backlash"
+cmake --build "$work/backlash" >/dev/null
+ctest --test-dir "$work/backlash" --output-on-failure | tail -n 3
+
+step "run its diagram through the installed blocksim"
+"$blocksim" run "$work/backlash/backlash_demo.xml" --out "$work/backlash.csv" --quiet
+head -n 1 "$work/backlash.csv" | grep -qx 'time,u,y'
+"$blocksim" blocks --plugin "$work/backlash/libbacklash_blocks.so" | grep -F "Backlash  [mechanics, from $work/backlash/libbacklash_blocks.so]"
+
+step "new-block skeleton: generate, build, test"
+"$blocksim" new-block FirstOrderLag --dir "$work/skeleton" >/dev/null
+configure "$work/skeleton" "$work/skeleton/build"
+cmake --build "$work/skeleton/build" >/dev/null
+ctest --test-dir "$work/skeleton/build" --output-on-failure | tail -n 3
+step "ok"
