@@ -21,12 +21,19 @@ endfunction()
 # models/) registers its types from static initialisers and nobody calls into it by
 # name, so everything in it is hidden (smaller dynamic symbol table, calls bound
 # inside the library) but the C function ANCHOR (cmake/registration_anchor.cpp).
-# Whoever links the library gets `--undefined=ANCHOR`: that reference makes the
-# linker keep the library as needed even under --as-needed, so its blocks are
-# registered when the program starts.
+# Whoever links the library compiles a reference to ANCHOR into one of its own
+# objects (the library's INTERFACE_SOURCES, cmake/registration_anchor_ref.cpp.in):
+# the linker then keeps the library as needed even under --as-needed (the default
+# here), so its blocks are registered when the program starts.
 function(blocksim_block_library_visibility target anchor)
   set_target_properties(${target} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/cmake/registration_anchor.cpp)
   target_compile_definitions(${target} PRIVATE BLOCKSIM_LIBRARY_ANCHOR=${anchor})
-  target_link_options(${target} INTERFACE LINKER:--undefined=${anchor})
+  set(LIBRARY ${target})
+  set(ANCHOR ${anchor})
+  set(reference ${PROJECT_BINARY_DIR}/generated/${anchor}_reference.cpp)
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/registration_anchor_ref.cpp.in ${reference} @ONLY)
+  target_sources(${target} INTERFACE $<BUILD_INTERFACE:${reference}>
+                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_LIBDIR}/cmake/blocksim/${anchor}_reference.cpp>)
+  install(FILES ${reference} DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/blocksim)
 endfunction()

@@ -14,14 +14,12 @@
 #  - the blocks' static registrations wait in the library's own list until blocksim
 #    has checked that tag and asks for them (framework/plugin.h): a library built for
 #    another blocksim registers nothing.
-set(_blocksim_plugin_entry "${CMAKE_CURRENT_LIST_DIR}/blocksim_plugin_entry.cpp")
-
 function(blocksim_add_block_library name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "OUTPUT_DIRECTORY" "SOURCES")
   if(NOT arg_SOURCES)
     message(FATAL_ERROR "blocksim_add_block_library(${name}): no SOURCES given")
   endif()
-  add_library(${name} MODULE ${arg_SOURCES} ${_blocksim_plugin_entry})
+  add_library(${name} MODULE ${arg_SOURCES} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/blocksim_plugin_entry.cpp)
   target_link_libraries(${name} PRIVATE blocksim::framework)
   if(TARGET blocksim::version)  # blocksim's own build tree: the generated version.h
     target_link_libraries(${name} PRIVATE blocksim::version)

@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "framework/plugin_abi.h"
 #include "framework/registry.h"
@@ -62,12 +63,17 @@ void check_new_types(const std::vector<BlockType>& types, const std::string& fil
   }
 }
 
+// " FILE" when the message's location is another file (a diagram's <plugin>), else "".
+std::string named(const std::string& file, const SourceLocation& where) {
+  return where.file == file ? "" : " " + file;
+}
+
 void* open_library(const std::string& file, const SourceLocation& where) {
   dlerror();
   void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* why = dlerror();
-    throw InputError(where, "cannot load block library " + file + ": " + (why ? why : "unknown dlopen error"));
+    throw InputError(where, "cannot load block library" + named(file, where) + ": " + (why ? why : "unknown dlopen error"));
   }
   return handle;
 }
@@ -75,10 +81,10 @@ void* open_library(const std::string& file, const SourceLocation& where) {
 void check_abi_tag(void* handle, const std::string& file, const SourceLocation& where) {
   const auto* tag = static_cast<const char*>(dlsym(handle, BLOCKSIM_PLUGIN_ABI_TAG_SYMBOL));
   if (!tag)
-    throw InputError(where, file + " is not a blocksim block library (it has no " BLOCKSIM_PLUGIN_ABI_TAG_SYMBOL
-                            "; build it with blocksim_add_block_library)");
+    throw InputError(where, "not a blocksim block library" + named(file, where) +
+                                " (it has no " BLOCKSIM_PLUGIN_ABI_TAG_SYMBOL "; build it with blocksim_add_block_library)");
   if (plugin_abi_tag() != tag)
-    throw InputError(where, "block library " + file + " was built for '" + tag + "', this blocksim is '" +
+    throw InputError(where, "block library" + named(file, where) + " was built for '" + tag + "', this blocksim is '" +
                                 plugin_abi_tag() + "': rebuild it against this blocksim");
 }
 
@@ -105,7 +111,8 @@ const LoadedPlugin& load_plugin(const std::string& file, const SourceLocation& r
   check_abi_tag(library.handle, path, where);
   auto register_types = reinterpret_cast<RegisterFunction>(dlsym(library.handle, BLOCKSIM_PLUGIN_REGISTER_SYMBOL));
   if (!register_types)
-    throw InputError(where, path + " is not a blocksim block library (it has no " BLOCKSIM_PLUGIN_REGISTER_SYMBOL ")");
+    throw InputError(where, "not a blocksim block library" + named(path, where) +
+                                " (it has no " BLOCKSIM_PLUGIN_REGISTER_SYMBOL ")");
   CollectingSink sink;
   register_types(sink);
   check_new_types(sink.types, path, where);

@@ -60,6 +60,13 @@ TEST(Plugin, AMissingFileNamesItWithTheLoadersMessage) {
   EXPECT_NE(text.find("No such file or directory"), std::string::npos) << text;
 }
 
+TEST(Plugin, ASharedLibraryThatIsNoBlockLibraryIsRefused) {
+  const std::string api = fs::canonical(kPlugins / ".." / ".." / "lib" / "libblocksim_api.so").string();
+  const std::string text = message_of([&] { load_plugin(api); });
+  EXPECT_NE(text.find(api + ": error: not a blocksim block library (it has no blocksim_plugin_abi_tag"), std::string::npos)
+      << text;
+}
+
 TEST(Plugin, AnotherBlocksimsLibraryIsRefusedBeforeItRegistersAnything) {
   const size_t count = loaded_plugins().size();
   const std::string text = message_of([&] { load_plugin(kOldAbi); });

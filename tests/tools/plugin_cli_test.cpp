@@ -73,7 +73,7 @@ TEST_F(PluginCli, AMissingPluginIsBadInputAndWritesNothing) {
 TEST_F(PluginCli, AnotherBlocksimsLibraryIsRefused) {
   const Result r = run({"check", "--plugin", kOldAbi, BLOCKSIM_SOURCE_DIR "/diagrams/examples/first_order_lag.xml"});
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find(kOldAbi + ": error: block library " + kOldAbi + " was built for 'blocksim 0.1;"),
+  EXPECT_NE(r.err.find(kOldAbi + ": error: block library was built for 'blocksim 0.1;"),
             std::string::npos)
       << r.err;
 }

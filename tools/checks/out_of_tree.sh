@@ -26,6 +26,12 @@ if ldd "$blocksim" | grep libblocksim_ | grep -v "$prefix/" ; then
   echo "out_of_tree: $blocksim links libraries outside the prefix" >&2; exit 1
 fi
 
+for f in share/blocksim/diagrams/closed_loop_cascade.xml share/blocksim/diagrams/lib/pneumatic_actuator.xml \
+         include/blocksim/framework/embed/blocksim.h include/blocksim/framework/testing/block_harness.h \
+         include/blocksim/framework/version.h lib/cmake/blocksim/blocksimConfigVersion.cmake; do
+  [ -f "$prefix/$f" ] || { echo "out_of_tree: $f is not installed" >&2; exit 1; }
+done
+
 # Only the prefix: no package registry, so the build tree cannot be found by accident.
 configure() {
   cmake -S "$1" -B "$2" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_PREFIX_PATH="$prefix" \

@@ -6,13 +6,14 @@
 
 #include "framework/io/output_files.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/installed_paths.h"
 #include "tools/paper/paper_experiments.h"
 
 namespace blocksim::cli {
 
 namespace {
 struct PaperArgs {
-  std::string out_dir, json, diagrams = BLOCKSIM_DIAGRAM_DIR, gains = "paper";
+  std::string out_dir, json, diagrams = shipped_diagram_dir(), gains = "paper";
   int jobs = 0;
 };
 
