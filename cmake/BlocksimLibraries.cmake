@@ -17,16 +17,18 @@ function(blocksim_shared_library target export_name)
   target_link_options(${target} PRIVATE LINKER:-Bsymbolic-functions)
 endfunction()
 
-# blocksim_block_library_visibility(TARGET ANCHOR): a built-in block library (blocks/,
-# models/) registers its types from static initialisers and nobody calls into it by
-# name, so everything in it is hidden (smaller dynamic symbol table, calls bound
-# inside the library) but the C function ANCHOR (cmake/registration_anchor.cpp).
-# Whoever links the library compiles a reference to ANCHOR into one of its own
+# blocksim_block_anchor(TARGET ANCHOR): a built-in block library (blocks/, models/)
+# registers its types from static initialisers, and a program need not call into it
+# by name, so the linker (--as-needed, the default here) would drop it. It defines
+# the C function ANCHOR (cmake/registration_anchor.cpp); whoever links the library
+# compiles a reference to ANCHOR into one of its own
 # objects (the library's INTERFACE_SOURCES, cmake/registration_anchor_ref.cpp.in):
 # the linker then keeps the library as needed even under --as-needed (the default
 # here), so its blocks are registered when the program starts.
-function(blocksim_block_library_visibility target anchor)
-  set_target_properties(${target} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# Not hidden visibility: the unit tests call block-internal functions (the pneumatic
+# formulas, Fcn's name rules), and calls inside the library are bound there anyway
+# (-Bsymbolic-functions above).
+function(blocksim_block_anchor target anchor)
   target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/cmake/registration_anchor.cpp)
   target_compile_definitions(${target} PRIVATE BLOCKSIM_LIBRARY_ANCHOR=${anchor})
   set(LIBRARY ${target})

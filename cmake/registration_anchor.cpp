@@ -1,4 +1,4 @@
-// The one exported symbol of a built-in block library (see blocksim_block_library_visibility
+// The anchor of a built-in block library (see blocksim_block_anchor
 // in cmake/BlocksimLibraries.cmake): programs reference it so the library, whose
 // blocks register themselves when it is loaded, is never dropped as unused.
 extern "C" __attribute__((visibility("default"))) void BLOCKSIM_LIBRARY_ANCHOR() {}
