@@ -46,12 +46,12 @@ class Registry {
 
 namespace detail {
 #ifdef BLOCKSIM_PLUGIN
-// In a block library (built with blocksim_add_block_library): the library's own list,
-// handed to blocksim by blocksim_plugin_register (cmake/blocksim_plugin_entry.cpp).
+// In a block library (blocksim_add_block_library): the library's own list, handed over by
+// blocksim_plugin_register. Unnamed namespace: blocksim's own Registrar never interposes.
 __attribute__((visibility("hidden"))) std::vector<BlockType>& plugin_pending_types();
-struct Registrar {
-  explicit Registrar(BlockType type) { plugin_pending_types().push_back(std::move(type)); }
-};
+namespace {
+struct Registrar { explicit Registrar(BlockType type) { plugin_pending_types().push_back(std::move(type)); } };
+}  // namespace
 #else
 struct Registrar {
   explicit Registrar(BlockType type) { Registry::instance().add(std::move(type)); }
