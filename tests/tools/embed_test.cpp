@@ -65,9 +65,10 @@ TEST_F(Embed, ColumnsEventsAndStatisticsMatchBlocksimRun) {
     EXPECT_DOUBLE_EQ(std::stod(events[k + 1][0]), result.events()[k].time);
 
   const auto json = nlohmann::json::parse(slurp(path("ball.json")));
-  for (const char* name : {"steps", "rhs_evals", "jac_evals", "restarts", "root_evals"})
+  for (const char* name : {"steps", "rhs_evals", "jac_evals", "restarts"})
     EXPECT_EQ(result.statistic(name), json["solver"][name].get<double>()) << name;
-  EXPECT_EQ(result.statistic("crossings"), json["events"]["crossings"].get<double>());
+  for (const char* name : {"crossings", "root_evals", "sample_hits"})
+    EXPECT_EQ(result.statistic(name), json["events"][name].get<double>()) << name;
 }
 
 TEST_F(Embed, FirstBounceIsWhereFreeFallReachesTheFloor) {
@@ -88,8 +89,9 @@ TEST_F(Embed, MetricsAreTheCliMetrics) {
     if (value) EXPECT_DOUBLE_EQ(*value, expected[name].get<double>()) << name;
     else EXPECT_TRUE(expected[name].is_null()) << name;
   }
-  // K (1 - exp(-t/tau)) from 10 % to 90 %: rise time tau ln 9, K = 2 against a unit step.
-  EXPECT_NEAR(*metrics.at("rise_time_s"), 0.5 * std::log(9.0), 2e-2);
+  // y = K (1 - exp(-t/tau)), K = 2, judged against the unit step u: 10 % and 90 % of
+  // it are y = 0.1 and 0.9, reached at tau ln(1/0.95) and tau ln(1/0.55) after the step.
+  EXPECT_NEAR(*metrics.at("rise_time_s"), 0.5 * std::log(0.95 / 0.55), 2e-3);
 }
 
 TEST_F(Embed, ABadDiagramThrowsTheCliMessage) {
@@ -104,7 +106,7 @@ TEST_F(Embed, ABadDiagramThrowsTheCliMessage) {
     FAIL() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()) + "\n", cli.err);
-    EXPECT_NE(cli.err.find("bad.xml:2: error: unknown block type 'Gian'"), std::string::npos) << cli.err;
+    EXPECT_NE(cli.err.find("bad.xml:2: error: block 'g': unknown block type 'Gian'"), std::string::npos) << cli.err;
   }
 }
 
