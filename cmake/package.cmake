@@ -13,6 +13,6 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-# find_dependency(SUNDIALS), plus the compiler and CMake a block library is built with.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libsundials-dev, libsuitesparse-dev, cmake (>= 3.24), g++")
+# find_dependency(SUNDIALS) and (Eigen3), plus the compiler and CMake a block library is built with.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libsundials-dev, libsuitesparse-dev, libeigen3-dev, cmake (>= 3.24), g++")
 include(CPack)

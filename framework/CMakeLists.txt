@@ -10,6 +10,7 @@
 #   loader     -> model, simulation
 #   io         -> simulation
 #   studies    -> loader, io, simulation
+#   analysis   -> studies (operating points, linearisation, frequency response)
 #   embed      -> studies   (the embedding API, framework/embed/blocksim.h)
 #
 # blocksim_framework_layer(NAME DIR [PUBLIC deps...] [PRIVATE deps...]): every .cpp
@@ -66,11 +67,14 @@ blocksim_framework_layer(studies studies
 blocksim_framework_layer(embed embed
   PUBLIC blocksim::studies)
 
+blocksim_framework_layer(analysis analysis
+  PUBLIC blocksim::studies Eigen3::Eigen)
+
 # Everything above, for programs that use the whole framework.
 add_library(blocksim_framework INTERFACE)
 add_library(blocksim::framework ALIAS blocksim_framework)
 set_target_properties(blocksim_framework PROPERTIES EXPORT_NAME framework)
-target_link_libraries(blocksim_framework INTERFACE blocksim::embed)
+target_link_libraries(blocksim_framework INTERFACE blocksim::analysis blocksim::embed)
 
 # Test support: runs one block alone (framework/testing/).
 add_library(blocksim_testing SHARED testing/block_harness.cpp testing/partials_check.cpp)

@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
   add(blocksim::cli::add_reproduce_paper_command);
   add(blocksim::cli::add_tune_command);
   add(blocksim::cli::add_sweep_command);
+  add(blocksim::cli::add_trim_command);
+  add(blocksim::cli::add_linearize_command);
+  add(blocksim::cli::add_bode_command);
   add(blocksim::cli::add_new_block_command);
   std::vector<std::string> plugins;
   blocksim::cli::add_plugin_options(app, plugins);
