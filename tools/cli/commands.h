@@ -19,5 +19,6 @@ Action add_sweep_command(CLI::App& app);
 Action add_trim_command(CLI::App& app);
 Action add_linearize_command(CLI::App& app);
 Action add_bode_command(CLI::App& app);
+Action add_new_block_command(CLI::App& app);
 
 }  // namespace blocksim::cli
