@@ -20,7 +20,7 @@ namespace blocksim {
 namespace {
 
 // Constant c -> Integrator x (x0): x(t) = x0 + c t. A Saturation of a sine adds
-// modes and surfaces; a UnitDelay of a clock adds a discrete rate.
+// modes and surfaces; a UnitDelay of a sampled clock adds a discrete rate.
 Diagram ramp(const std::string& c, const std::string& x0) {
   Diagram d("ramp");
   d.add("Constant", "c", {{"value", c}});
@@ -29,9 +29,11 @@ Diagram ramp(const std::string& c, const std::string& x0) {
   d.add("Saturation", "sat", {{"lower", "-1"}, {"upper", "1"}});
   d.add("Clock", "t");
   d.add("UnitDelay", "delay", {{"Ts", "0.1"}});
+  d.add("ZeroOrderHold", "sampled", {{"Ts", "0.1"}});  // the explicit rate transition
   d.connect("c", "x");
   d.connect("s.y", "sat");
-  d.connect("t", "delay");
+  d.connect("t", "sampled");
+  d.connect("sampled", "delay");
   d.log("x", "x");
   d.log("sat", "sat");
   d.log("delay", "delay");
