@@ -6,20 +6,16 @@
 #include "framework/analysis/analysis_points.h"
 #include "framework/analysis/linearizer.h"
 #include "framework/error.h"
-#include "framework/near_names.h"
+#include "framework/simulation/state_values.h"
 
 namespace blocksim::analysis {
 
 namespace {
 
 int index_of(const std::vector<std::string>& names, const std::string& name, const std::string& what) {
-  auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) {
-    auto near = near_names(name, names);
-    throw InputError(what + ": no state '" + name + "'" +
-                     (near.empty() ? " (states: " + quoted_list(names) + ")" : " (did you mean " + quoted_list(near) + "?)"));
-  }
-  return static_cast<int>(it - names.begin());
+  const int i = find_state(names, name);
+  if (i < 0) throw InputError(what + ": no state '" + name + "'" + state_suggestions(names, name));
+  return i;
 }
 
 // The problem in index form: which states are unknowns, which derivatives residuals.
