@@ -51,4 +51,19 @@ add_subdirectory(tools)
 enable_testing()
 add_subdirectory(tests)
 
+# The Python module (python/, docs/python.md): built when pybind11 and Python's
+# development files are there (tools/bootstrap installs them), skipped otherwise.
+option(BLOCKSIM_PYTHON "build the blocksim Python module (needs pybind11-dev, python3-dev)" ON)
+if(BLOCKSIM_PYTHON)
+  if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(PYTHON_EXECUTABLE /usr/bin/python3)  # Debian's, whose NumPy the module uses (DESIGN.md)
+  endif()
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "blocksim: pybind11 or Python development files not found; the Python module is not built")
+  endif()
+endif()
+
 include(cmake/install.cmake)

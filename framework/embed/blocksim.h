@@ -33,6 +33,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -40,6 +41,7 @@
 
 #include "framework/error.h"
 #include "framework/simulation/result.h"
+#include "framework/embed/studies.h"
 #include "framework/studies/runner.h"
 
 namespace blocksim::embed {
@@ -107,8 +109,21 @@ class Simulation {
 
   Result run() const;
 
+  // Every parameter of the diagram (its own, scope "", then each subsystem
+  // instance's) with the overrides applied: name, scope, value, text, unit, doc.
+  std::vector<ParameterRecord> parameters() const;
+  // `blocksim sweep`: the spec's grid and samples over this simulation (its overrides
+  // below each run's, its options in every run; the spec's own simulation settings
+  // are replaced). InputError for a parameter the diagram lacks, a metric column it
+  // does not log, or a simulation made from a string. A failing run is a row.
+  SweepTable sweep(SweepSpec spec) const;
+  // `blocksim tune`: minimises the objective over the varied parameters. InputError
+  // for bad names, bounds or objectives; a result with !feasible when every run failed.
+  TuneOutcome tune(const TuneRequest& request) const;
+
  private:
   Simulation() = default;
+  std::shared_ptr<const DiagramTemplate> load_template(const std::string& what) const;
   std::string path_;
   std::optional<std::string> xml_;
   std::vector<std::pair<std::string, std::string>> overrides_;

@@ -22,6 +22,7 @@ struct DiagramRecipe {
     std::string name, text, unit;
     SourceLocation where;
     int eval_scope = -1;  // scope the text is evaluated in; -1: its own
+    std::string doc;      // the <param>'s doc attribute
   };
   struct Scope {
     std::string path;   // "" for the diagram, "plant", "ctrl/position" for instances

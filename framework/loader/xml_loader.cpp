@@ -110,8 +110,12 @@ class Loader {
     check_overrides(recipe_, file, override_list_, overrides_origin_);
     resolve_pending();
 
-    for (const auto& [entry, value] : scope.evaluated())
-      out.parameters.push_back({entry.name, entry.text, entry.unit, value});
+    const auto& recorded = recipe_.scopes.front().entries;  // the same names, in the same order
+    for (const auto& [entry, value] : scope.evaluated()) {
+      out.parameters.push_back({entry.name, entry.text, entry.unit, value, "", ""});
+      for (const auto& r : recorded)
+        if (r.name == entry.name) out.parameters.back().doc = r.doc;
+    }
     read_simulation(root, file, scope, out.simulation);
     out.recipe = std::make_shared<const DiagramRecipe>(std::move(recipe_));
     return out;
@@ -205,10 +209,10 @@ class Loader {
 
   // Defines a parameter and records it for DiagramTemplate.
   void define(ParameterScope& scope, const std::string& name, const std::string& text, const std::string& unit,
-              const SourceLocation& where, const ParameterScope* eval_scope = nullptr) {
+              const std::string& doc, const SourceLocation& where, const ParameterScope* eval_scope = nullptr) {
     scope.define(name, text, unit, where, eval_scope);
     recipe_.scopes[scope_index_.at(&scope)].entries.push_back(
-        {name, text, unit, where, eval_scope ? scope_index_.at(eval_scope) : -1});
+        {name, text, unit, where, eval_scope ? scope_index_.at(eval_scope) : -1, doc});
   }
 
   // <parameters><param name value unit doc/></parameters>. For a subsystem instance,
@@ -229,11 +233,13 @@ class Loader {
         if (!valid_name(name)) throw InputError({file, p->GetLineNum()}, "invalid parameter name '" + name + "'");
         std::string value = required(p, file, "value");
         std::string unit = p->Attribute("unit") ? p->Attribute("unit") : "";
+        std::string doc = p->Attribute("doc") ? p->Attribute("doc") : "";
         declared.insert(name);
         if (instance && instance->Attribute(name.c_str()))
-          define(scope, name, instance->Attribute(name.c_str()), unit, {instance_file, instance->GetLineNum()}, enclosing);
+          define(scope, name, instance->Attribute(name.c_str()), unit, doc, {instance_file, instance->GetLineNum()},
+                 enclosing);
         else
-          define(scope, name, value, unit, {file, p->GetLineNum()});
+          define(scope, name, value, unit, doc, {file, p->GetLineNum()});
       }
     }
     if (instance) {

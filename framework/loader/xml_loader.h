@@ -32,6 +32,8 @@ struct ParameterRecord {
   std::string text;  // the expression as given (after the overrides)
   std::string unit;
   double value = 0;
+  std::string doc;    // the <param>'s doc attribute
+  std::string scope;  // "" for the diagram's, the instance path ("plant") for a subsystem's
 };
 
 struct LoadedDiagram {

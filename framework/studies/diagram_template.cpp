@@ -1,6 +1,8 @@
 #include "framework/studies/diagram_template.h"
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include "framework/expression.h"
 #include "framework/loader/override_check.h"
@@ -290,6 +292,27 @@ double DiagramTemplate::parameter_value(const std::string& name, const Overrides
   std::unique_ptr<Scopes> scopes = evaluate_scopes(overrides);
   const DiagramRecipe::Scope* s = find_scope(*recipe_, path);
   return *scopes->scopes[static_cast<size_t>(s - recipe_->scopes.data())]->lookup(param);
+}
+
+std::vector<ParameterRecord> DiagramTemplate::parameter_table(const Overrides& overrides) const {
+  std::unique_ptr<Scopes> scopes = evaluate_scopes(overrides);
+  std::vector<ParameterRecord> table;
+  for (size_t i = 0; i < recipe_->scopes.size(); ++i) {
+    const ParameterScope& scope = *scopes->scopes[i];
+    for (const auto& e : recipe_->scopes[i].entries) {
+      double value = std::numeric_limits<double>::quiet_NaN();  // a default no block uses may not evaluate
+      try {
+        value = *scope.lookup(e.name);
+      } catch (const std::exception&) {
+      }
+      auto set = std::find_if(overrides.begin(), overrides.end(), [&](const auto& o) {
+        return o.first == (recipe_->scopes[i].path.empty() ? e.name : recipe_->scopes[i].path + "/" + e.name);
+      });
+      table.push_back({e.name, set == overrides.end() ? e.text : set->second, e.unit, value, e.doc,
+                       recipe_->scopes[i].path});
+    }
+  }
+  return table;
 }
 
 std::vector<std::string> DiagramTemplate::top_level_parameters() const {

@@ -85,6 +85,10 @@ class DiagramTemplate {
   double parameter_value(const std::string& name, const Overrides& overrides = {}) const;
   // The logged columns every instance has (without "time").
   const std::vector<std::string>& log_columns() const { return layout_->log_columns(); }
+  // Every parameter of every scope (the diagram's, then each subsystem instance's, in
+  // definition order) with its value, text, unit and doc under the base overrides and
+  // `overrides`; a default that does not evaluate (no block uses it) has value NaN.
+  std::vector<ParameterRecord> parameter_table(const Overrides& overrides = {}) const;
   // The diagram's own parameter names, for messages.
   std::vector<std::string> top_level_parameters() const;
 

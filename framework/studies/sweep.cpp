@@ -104,18 +104,41 @@ std::vector<SweepRow> run_sweep(const DiagramTemplate& diagram, const SweepSpec&
   return rows;
 }
 
-void write_sweep_csv(const std::string& path, const SweepSpec& spec, const std::vector<SweepRow>& rows) {
-  AtomicFile file(path);
-  std::ostream& out = file.stream();
+std::vector<std::string> swept_names(const SweepSpec& spec) {
   std::vector<std::string> names;
   for (const auto& a : spec.grid) names.push_back(a.name);
   for (const auto& d : spec.distributions) names.push_back(d.name);
-  out << "run";
-  for (const auto& n : names) out << "," << csv_field(n);
-  out << ",status,error";
+  return names;
+}
+
+std::vector<std::string> sweep_columns(const SweepSpec& spec) {
+  std::vector<std::string> columns{"run"};
+  for (const auto& n : swept_names(spec)) columns.push_back(n);
+  columns.insert(columns.end(), {"status", "error"});
   if (!spec.metrics.empty())
-    for (const auto& m : metric_names(spec.metrics)) out << "," << m;
-  out << ",steps,rhs_evals,jac_evals,error_test_failures,nonlinear_failures,restarts\n";
+    for (const auto& m : metric_names(spec.metrics)) columns.push_back(m);
+  for (const char* s : solver_statistic_names()) columns.push_back(s);
+  return columns;
+}
+
+const std::vector<const char*>& solver_statistic_names() {
+  static const std::vector<const char*> names{"steps",        "rhs_evals",          "jac_evals",
+                                              "error_test_failures", "nonlinear_failures", "restarts"};
+  return names;
+}
+
+std::vector<double> solver_statistic_values(const SolverStats& s) {
+  return {static_cast<double>(s.steps),       static_cast<double>(s.rhs_evals),
+          static_cast<double>(s.jac_evals),   static_cast<double>(s.error_test_failures),
+          static_cast<double>(s.nonlinear_failures), static_cast<double>(s.restarts)};
+}
+
+void write_sweep_csv(const std::string& path, const SweepSpec& spec, const std::vector<SweepRow>& rows) {
+  AtomicFile file(path);
+  std::ostream& out = file.stream();
+  const std::vector<std::string> columns = sweep_columns(spec);
+  for (size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << csv_field(columns[c]);
+  out << "\n";
   for (const auto& r : rows) {
     out << r.run.index;
     for (const auto& [name, value] : r.run.values) out << "," << csv_field(value);

@@ -68,6 +68,15 @@ std::vector<SweepRun> plan_sweep(const SweepSpec& spec);
 std::vector<SweepRow> run_sweep(const DiagramTemplate& diagram, const SweepSpec& spec,
                                 const std::function<void(size_t done, size_t total)>& done = {});
 
+// The parameters a run sets, in the order of its values: grid axes, then distributions.
+std::vector<std::string> swept_names(const SweepSpec& spec);
+// The columns of the sweep's table (and CSV header): run, the swept parameters,
+// status, error, the metrics, then the solver statistics.
+std::vector<std::string> sweep_columns(const SweepSpec& spec);
+// The solver statistics of the table, by name and value, in its order.
+const std::vector<const char*>& solver_statistic_names();
+std::vector<double> solver_statistic_values(const SolverStats& stats);
+
 // CSV: run, the swept parameters, status, error, the metrics, then the solver
 // statistics. Wall times are left out so the file depends only on the inputs.
 void write_sweep_csv(const std::string& path, const SweepSpec& spec, const std::vector<SweepRow>& rows);

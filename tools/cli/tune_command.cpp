@@ -15,6 +15,7 @@
 
 #include "framework/error.h"
 #include "framework/studies/objective.h"
+#include "framework/studies/score_log.h"
 #include "framework/io/output_files.h"
 #include "framework/io/parameter_file.h"
 #include "framework/studies/tuner.h"
@@ -202,26 +203,6 @@ TuneProblem tune_problem(const TuneArgs& a) {
   }
   return p;
 }
-
-// The scores of the start point and of the best feasible point the tuner visited.
-class ScoreLog {
- public:
-  explicit ScoreLog(const ExperimentObjective& objective) : objective_(objective) {}
-  std::pair<double, bool> evaluate(const std::vector<double>& x) {
-    last_ = objective_.evaluate(x);
-    if (++calls_ == 1) start_ = best_ = last_;
-    if (last_.feasible && (!best_.feasible || last_.total < best_.total)) best_ = last_;
-    return {last_.total, last_.feasible};
-  }
-  const Score& last() const { return last_; }
-  const Score& start() const { return start_; }
-  const Score& best() const { return best_; }
-
- private:
-  const ExperimentObjective& objective_;
-  Score last_, start_, best_;
-  int calls_ = 0;
-};
 
 TunerOptions tuner_options(const TuneArgs& a) {
   TunerOptions o;
