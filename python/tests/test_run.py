@@ -78,9 +78,10 @@ def test_stats_units_and_metrics_match_the_cli_json(cli, tmp_path):
             assert m[name] is None
         else:
             assert m[name] == pytest.approx(value, rel=1e-12), name
-    # An independent check of one figure: the overshoot from the column itself.
+    # An independent check of one figure: the overshoot of the step from x(0) to the
+    # final reference, from the column itself.
     x, ref = r["x"], r["x_ref"][-1]
-    assert m["overshoot_percent"] == pytest.approx(max(0.0, 100 * (x.max() - ref) / ref), rel=1e-9, abs=1e-12)
+    assert m["overshoot_percent"] == pytest.approx(100 * (x.max() - ref) / (ref - x[0]), rel=1e-9)
 
 
 def test_events_as_the_cli_event_log(cli, tmp_path):
