@@ -54,11 +54,17 @@ py::dict sweep_columns(const embed::SweepTable& t) {
   const size_t n = t.rows.size();
   const std::vector<std::string> swept = swept_names(t.spec);
   const std::vector<std::string> metrics = t.spec.metrics.empty() ? std::vector<std::string>{} : metric_names(t.spec.metrics);
+  // One new array each (a vector filled with copies of one handle would share it).
+  auto arrays = [n](size_t count, auto element) {
+    std::vector<py::array_t<decltype(element)>> out;
+    for (size_t k = 0; k < count; ++k) out.emplace_back(static_cast<py::ssize_t>(n));
+    return out;
+  };
   py::array_t<long long> run(static_cast<py::ssize_t>(n));
-  std::vector<py::array_t<double>> values(swept.size(), py::array_t<double>(static_cast<py::ssize_t>(n)));
-  std::vector<py::array_t<double>> figures(metrics.size(), py::array_t<double>(static_cast<py::ssize_t>(n)));
+  std::vector<py::array_t<double>> values = arrays(swept.size(), 0.0);
+  std::vector<py::array_t<double>> figures = arrays(metrics.size(), 0.0);
   const auto& stat_names = solver_statistic_names();
-  std::vector<py::array_t<long long>> stats(stat_names.size(), py::array_t<long long>(static_cast<py::ssize_t>(n)));
+  std::vector<py::array_t<long long>> stats = arrays(stat_names.size(), 0LL);
   py::list status, error;
   const auto constant = [](const std::string&) -> std::optional<double> { return std::nullopt; };
   for (size_t i = 0; i < n; ++i) {
