@@ -6,7 +6,9 @@
 #      build it, run its tests (the Backlash unit test, the embedding program);
 #   3. run its diagram, which loads the block library with <plugin>, through the
 #      installed `blocksim`;
-#   4. `blocksim new-block`, then configure, build and test the skeleton as written.
+#   4. `blocksim new-block`, then configure, build and test the skeleton as written;
+#   5. when the build has the Python module, import it from the prefix's site-packages
+#      (linking the prefix's libraries) and run a diagram.
 #
 #   tools/checks/out_of_tree.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
@@ -56,4 +58,19 @@ step "new-block skeleton: generate, build, test"
 configure "$work/skeleton" "$work/skeleton/build"
 cmake --build "$work/skeleton/build" >/dev/null
 ctest --test-dir "$work/skeleton/build" --output-on-failure | tail -n 3
+if [ -d "$build/python/blocksim" ]; then
+  step "the Python module from the prefix's site-packages"
+  init=$(find "$prefix/lib" -path '*-packages/blocksim/__init__.py' | head -n 1)
+  [ -n "$init" ] || { echo "out_of_tree: the Python package is not installed" >&2; exit 1; }
+  core=$(find "$(dirname "$init")" -name '_core*.so')
+  if ldd "$core" | grep libblocksim_ | grep -v "$prefix/" ; then
+    echo "out_of_tree: $core links libraries outside the prefix" >&2; exit 1
+  fi
+  (cd "$work" && PYTHONPATH=$(dirname "$(dirname "$init")") /usr/bin/python3 -c "
+import blocksim, sys
+assert blocksim.__file__.startswith('$prefix/'), blocksim.__file__
+r = blocksim.load('$prefix/share/blocksim/diagrams/closed_loop_cascade.xml').run(t_end=0.5)
+assert r['x'][0] == 0.25 and r.time[-1] == 0.5
+print('out_of_tree: python', blocksim.__version__, len(r), 'rows')")
+fi
 step "ok"
