@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "framework/plugin.h"
-#include "framework/studies/metrics.h"
+#include "framework/studies/run_metrics.h"
 
 namespace blocksim::embed {
 namespace {
@@ -30,26 +30,6 @@ std::map<std::string, double> statistics_of(const RunOutcome& o) {
           {"load_s", o.load_seconds},
           {"solve_s", r.solve_seconds},
           {"jac_s", s.jac_seconds}};
-}
-
-std::map<std::string, std::optional<double>> step_metrics_of(const std::vector<double>& t,
-                                                             const std::vector<double>& x,
-                                                             const std::vector<double>& ref) {
-  const metrics::StepMetrics m = metrics::step_metrics(t, x, ref.back(), x.front());
-  return {{"rise_time_s", m.rise_time},
-          {"settling_time_s", m.settling_time},
-          {"overshoot_percent", m.overshoot_percent},
-          {"steady_state_error", m.steady_state_error},
-          {"peak_time_s", m.peak_time}};
-}
-
-std::map<std::string, std::optional<double>> tracking_metrics_of(const std::vector<double>& t,
-                                                                 const std::vector<double>& x,
-                                                                 const std::vector<double>& ref) {
-  std::vector<double> e(t.size());
-  for (size_t i = 0; i < t.size(); ++i) e[i] = ref[i] - x[i];
-  return {{"rmse", metrics::rmse(t, e)}, {"ise", metrics::ise(t, e)}, {"iae", metrics::iae(t, e)},
-          {"itae", metrics::itae(t, e)}};
 }
 
 }  // namespace
@@ -84,13 +64,10 @@ double Result::statistic(const std::string& name) const {
 
 std::map<std::string, std::optional<double>> Result::metrics(const std::string& kind, const std::string& signal,
                                                              const std::string& reference) const {
-  if (kind != "step" && kind != "tracking")
-    throw InputError("metrics kind must be 'step' or 'tracking', got '" + kind + "'");
-  const auto& t = column("time");
-  const auto& x = column(signal);
-  const auto& ref = column(reference);
-  if (t.empty()) throw InputError("no rows to compute metrics on");
-  return kind == "step" ? step_metrics_of(t, x, ref) : tracking_metrics_of(t, x, ref);
+  metric_set(kind);  // InputError naming the sets for another kind
+  if (rows() < 2) throw InputError("metrics need at least two rows, the run has " + std::to_string(rows()));
+  const auto keyed = keyed_metric_values(kind, outcome_.result, signal, reference);
+  return {keyed.begin(), keyed.end()};
 }
 
 Simulation Simulation::from_file(std::string path) {

@@ -51,4 +51,15 @@ std::vector<std::optional<double>> metric_values(const std::string& set, const S
   return {metrics::rmse(t, e), metrics::ise(t, e), metrics::iae(t, e), metrics::itae(t, e)};
 }
 
+std::string metric_key(const MetricName& metric) { return metric.name + (metric.unit == "s" ? "_s" : ""); }
+
+std::vector<std::pair<std::string, std::optional<double>>> keyed_metric_values(
+    const std::string& set, const SimulationResult& result, const std::string& signal, const std::string& reference) {
+  const auto values = metric_values(set, result, signal, reference);
+  const auto& names = metric_set(set);
+  std::vector<std::pair<std::string, std::optional<double>>> keyed;
+  for (size_t i = 0; i < names.size(); ++i) keyed.emplace_back(metric_key(names[i]), values[i]);
+  return keyed;
+}
+
 }  // namespace blocksim

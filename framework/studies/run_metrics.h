@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "framework/simulation/result.h"
@@ -28,6 +29,14 @@ std::vector<std::string> metric_names(const std::string& set);
 // is missing; std::invalid_argument for unusable samples (fewer than two rows).
 std::vector<std::optional<double>> metric_values(const std::string& set, const SimulationResult& result,
                                                  const std::string& signal, const std::string& reference);
+
+// The key a figure is written under (`run --json`, the embedding API, Python):
+// its name, with "_s" for one in seconds (rise_time_s, overshoot_percent).
+std::string metric_key(const MetricName& metric);
+
+// metric_values() keyed by metric_key(), in metric_set() order.
+std::vector<std::pair<std::string, std::optional<double>>> keyed_metric_values(
+    const std::string& set, const SimulationResult& result, const std::string& signal, const std::string& reference);
 
 // The logged column `name` of a result; InputError "no logged column 'NAME' for
 // NEEDED_BY (columns: ...)" when there is none.

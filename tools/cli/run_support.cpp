@@ -121,11 +121,9 @@ nlohmann::json summary_json(const RunOutcome& o) {
 
 nlohmann::json metrics_json(const SimulationResult& r, const std::string& set, const std::string& signal,
                             const std::string& ref) {
-  const auto values = for_option("--metrics " + set, [&] { return metric_values(set, r, signal, ref); });
-  const auto& names = metric_set(set);
+  const auto values = for_option("--metrics " + set, [&] { return keyed_metric_values(set, r, signal, ref); });
   nlohmann::json j = nlohmann::json::object();
-  for (size_t i = 0; i < names.size(); ++i)
-    j[names[i].name + (names[i].unit == "s" ? "_s" : "")] = optional_number(values[i]);
+  for (const auto& [key, value] : values) j[key] = optional_number(value);
   j["kind"] = set;
   j["signal"] = signal;
   j["reference"] = ref;
