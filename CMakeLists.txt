@@ -22,6 +22,10 @@ find_package(NLopt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 find_package(benchmark QUIET)
+# Open MPI (libopenmpi-dev, which tools/bootstrap installs): `sweep` and `tune` over
+# the ranks of an MPI job. Without it blocksim builds and runs as one rank.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, not the removed C++ bindings
+find_package(MPI COMPONENTS CXX)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 
 add_library(blocksim_warnings INTERFACE)

@@ -10,6 +10,7 @@
 #   loader     -> model, simulation
 #   io         -> simulation
 #   studies    -> loader, io, simulation
+#   cluster    -> studies (and MPI::MPI_CXX when Open MPI is there)
 #
 # blocksim_framework_layer(NAME DIR [PUBLIC deps...] [PRIVATE deps...]): every .cpp
 # in DIR is compiled into blocksim_NAME (alias blocksim::NAME).
@@ -48,10 +49,18 @@ blocksim_framework_layer(studies studies
   PUBLIC blocksim::loader blocksim::io blocksim::simulation
   PRIVATE Threads::Threads NLopt::nlopt)
 
+blocksim_framework_layer(cluster cluster
+  PUBLIC blocksim::studies
+  PRIVATE Threads::Threads)
+if(MPI_CXX_FOUND)
+  target_link_libraries(blocksim_cluster PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(blocksim_cluster PRIVATE BLOCKSIM_HAVE_MPI=1)
+endif()
+
 # Everything above, for programs that use the whole framework.
 add_library(blocksim_framework INTERFACE)
 add_library(blocksim::framework ALIAS blocksim_framework)
-target_link_libraries(blocksim_framework INTERFACE blocksim::studies)
+target_link_libraries(blocksim_framework INTERFACE blocksim::cluster)
 
 # Test support: runs one block alone (framework/testing/).
 add_library(blocksim_testing STATIC testing/block_harness.cpp testing/partials_check.cpp)

@@ -1,6 +1,6 @@
 include(GoogleTest)
 # One test executable per source area; each file there is a suite.
-foreach(area framework blocks models diagrams tools)
+foreach(area framework blocks models diagrams cluster tools)
   file(GLOB_RECURSE area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
   if(area_tests)
     add_executable(${area}_tests ${area_tests})
@@ -12,6 +12,10 @@ foreach(area framework blocks models diagrams tools)
       target_link_libraries(${area}_tests PRIVATE blocksim::baseline blocksim::paper)
       # cli_test runs the `blocksim` command itself.
       add_dependencies(${area}_tests blocksim)
+      # mpi_cli_test runs it under mpirun (skipped when Open MPI is absent).
+      if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+        target_compile_definitions(${area}_tests PRIVATE BLOCKSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+      endif()
     endif()
     gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
   endif()

@@ -95,26 +95,34 @@ ExperimentObjective::ExperimentObjective(std::vector<Experiment> experiments, st
     : experiments_(std::move(experiments)), names_(std::move(names)), combine_(combine), jobs_(jobs) {}
 
 Score ExperimentObjective::evaluate(const std::vector<double>& values) const {
-  Score s;
-  s.experiments.resize(experiments_.size());
-  parallel_for(experiments_.size(), jobs_, [&](size_t i) {
-    const Experiment& x = experiments_[i];
-    ExperimentScore& out = s.experiments[i];
-    try {
-      Overrides overrides = x.overrides;
-      for (size_t k = 0; k < names_.size(); ++k) overrides.emplace_back(names_[k], format_number(values[k]));
-      RunOutcome run = x.diagram->run(overrides, x.simulation);
-      if (run.result.failure) {
-        out.error = "solver failed at t = " + format_number(run.result.failure_time) + ": " + *run.result.failure;
-        return;
-      }
-      out.value = objective_value(x.objective, run.result);
-      out.ok = std::isfinite(out.value);
-      if (!out.ok) out.error = "objective is not finite";
-    } catch (const std::exception& e) {
-      out.error = e.what();
+  std::vector<ExperimentScore> scores(experiments_.size());
+  parallel_for(experiments_.size(), jobs_, [&](size_t i) { scores[i] = evaluate_experiment(i, values); });
+  return combine(std::move(scores));
+}
+
+ExperimentScore ExperimentObjective::evaluate_experiment(size_t i, const std::vector<double>& values) const {
+  const Experiment& x = experiments_[i];
+  ExperimentScore out;
+  try {
+    Overrides overrides = x.overrides;
+    for (size_t k = 0; k < names_.size(); ++k) overrides.emplace_back(names_[k], format_number(values[k]));
+    RunOutcome run = x.diagram->run(overrides, x.simulation);
+    if (run.result.failure) {
+      out.error = "solver failed at t = " + format_number(run.result.failure_time) + ": " + *run.result.failure;
+      return out;
     }
-  });
+    out.value = objective_value(x.objective, run.result);
+    out.ok = std::isfinite(out.value);
+    if (!out.ok) out.error = "objective is not finite";
+  } catch (const std::exception& e) {
+    out.error = e.what();
+  }
+  return out;
+}
+
+Score ExperimentObjective::combine(std::vector<ExperimentScore> scores) const {
+  Score s;
+  s.experiments = std::move(scores);
   s.feasible = std::all_of(s.experiments.begin(), s.experiments.end(), [](const auto& e) { return e.ok; });
   if (s.feasible)
     for (size_t i = 0; i < experiments_.size(); ++i) {

@@ -88,6 +88,10 @@ class ExperimentObjective {
   // Never throws for a failing run: a solver failure or a value some block rejects
   // makes the score infeasible and says why.
   Score evaluate(const std::vector<double>& values) const;
+  // The two halves of evaluate(), for evaluations spread over processes: experiment
+  // i alone at `values`, and the score of every experiment's result.
+  ExperimentScore evaluate_experiment(size_t i, const std::vector<double>& values) const;
+  Score combine(std::vector<ExperimentScore> scores) const;
   const std::vector<Experiment>& experiments() const { return experiments_; }
   const std::vector<std::string>& names() const { return names_; }
 

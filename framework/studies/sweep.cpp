@@ -73,32 +73,36 @@ std::vector<SweepRun> plan_sweep(const SweepSpec& spec) {
   return runs;
 }
 
+SweepRow run_sweep_row(const DiagramTemplate& diagram, const SweepSpec& spec, const SweepRun& run) {
+  SweepRow row;
+  row.run = run;
+  row.metrics.assign(spec.metrics.empty() ? 0 : metric_names(spec.metrics).size(), std::nullopt);
+  try {
+    RunOutcome o = diagram.run(row.run.values, spec.simulation);
+    row.stats = o.result.stats;
+    row.solve_seconds = o.result.solve_seconds;
+    row.load_seconds = o.load_seconds;
+    if (o.result.failure) {
+      row.status = "failed";
+      row.message = "solver failed at t = " + format_number(o.result.failure_time) + ": " + *o.result.failure;
+    } else {
+      row.status = "ok";
+      if (!row.metrics.empty()) row.metrics = metric_values(spec.metrics, o.result, spec.signal, spec.reference);
+    }
+  } catch (const std::exception& e) {
+    row.status = "error";
+    row.message = e.what();
+  }
+  return row;
+}
+
 std::vector<SweepRow> run_sweep(const DiagramTemplate& diagram, const SweepSpec& spec,
                                 const std::function<void(size_t, size_t)>& done) {
   std::vector<SweepRun> runs = plan_sweep(spec);
   std::vector<SweepRow> rows(runs.size());
-  size_t n_metrics = spec.metrics.empty() ? 0 : metric_names(spec.metrics).size();
   std::atomic<size_t> finished{0};
   parallel_for(runs.size(), spec.jobs, [&](size_t i) {
-    SweepRow& row = rows[i];
-    row.run = runs[i];
-    row.metrics.assign(n_metrics, std::nullopt);
-    try {
-      RunOutcome o = diagram.run(row.run.values, spec.simulation);
-      row.stats = o.result.stats;
-      row.solve_seconds = o.result.solve_seconds;
-      row.load_seconds = o.load_seconds;
-      if (o.result.failure) {
-        row.status = "failed";
-        row.message = "solver failed at t = " + format_number(o.result.failure_time) + ": " + *o.result.failure;
-      } else {
-        row.status = "ok";
-        if (n_metrics) row.metrics = metric_values(spec.metrics, o.result, spec.signal, spec.reference);
-      }
-    } catch (const std::exception& e) {
-      row.status = "error";
-      row.message = e.what();
-    }
+    rows[i] = run_sweep_row(diagram, spec, runs[i]);
     if (done) done(++finished, runs.size());
   });
   return rows;

@@ -63,6 +63,9 @@ struct SweepRow {
 // (common random numbers). A spec with neither gives one run.
 std::vector<SweepRun> plan_sweep(const SweepSpec& spec);
 
+// One planned run as its row; never throws for a failing run (the row says why).
+SweepRow run_sweep_row(const DiagramTemplate& diagram, const SweepSpec& spec, const SweepRun& run);
+
 // Runs the plan; never throws for a failing run (it becomes a row saying why).
 // `done` is called after each run with the number finished so far (from any thread).
 std::vector<SweepRow> run_sweep(const DiagramTemplate& diagram, const SweepSpec& spec,

@@ -18,10 +18,11 @@ set(allowed_simulation api model solvers jacobian simulation)
 set(allowed_loader     api model solvers jacobian simulation loader)
 set(allowed_io         api model solvers jacobian simulation io)
 set(allowed_studies    api model solvers jacobian simulation loader io studies)
+set(allowed_cluster    api model solvers jacobian simulation loader io studies cluster)
 set(allowed_testing    api model solvers jacobian simulation loader io studies testing)
 set(allowed_blocks     api)
 
-set(layers model solvers jacobian simulation loader io studies testing)
+set(layers model solvers jacobian simulation loader io studies cluster testing)
 set(violations "")
 
 function(check_file file layer)

@@ -1,15 +1,17 @@
 // blocksim sweep DIAGRAM.xml [--grid NAME=V1,V2,...]... [--monte-carlo N
 //   --dist NAME=normal(MU,SIGMA)|uniform(LO,HI)... --seed S] [--metrics step|tracking]
-//   --jobs J --out RESULTS.csv
-// One row per run, in a fixed order whatever J is; a failed run is a row saying why.
-// The diagram is read and compiled once; each run re-creates only its blocks.
+//   --jobs J --out RESULTS.csv [--resume] [--journal FILE]
+// One row per run, in a fixed order whatever J or the number of MPI ranks; a failed
+// run is a row saying why. The diagram is read and compiled once; each run re-creates
+// only its blocks. Under mpirun/srun the runs spread over the ranks (docs/cluster.md);
+// finished runs go to a journal that --resume continues.
 #include <chrono>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
-#include <mutex>
 #include <set>
 
+#include "framework/cluster/cluster_sweep.h"
 #include "framework/studies/batch.h"
 #include "framework/error.h"
 #include "framework/studies/objective.h"
@@ -30,8 +32,8 @@ struct SweepArgs {
   std::string metrics, signal = "x", ref = "x_ref";
   int jobs = 0;
   SimulationOverrides sim;
-  std::string output_times, out;
-  bool quiet = false;
+  std::string output_times, out, journal;
+  bool quiet = false, resume = false;
 };
 
 int sweep(const SweepArgs& a, bool seed_given) {
@@ -84,28 +86,35 @@ int sweep(const SweepArgs& a, bool seed_given) {
     }
 
   std::string out = a.out.empty() ? default_output_path(a.diagram, "_sweep.csv") : a.out;
-  size_t total = plan_sweep(spec).size();
-  int threads = std::min<int>(resolve_jobs(spec.jobs), static_cast<int>(std::max<size_t>(1, total)));
-  bool terminal = stderr_is_terminal() && !a.quiet;
-  std::mutex m;
+  cluster::ClusterSweepOptions distribution;
+  distribution.csv = out;
+  distribution.journal = a.journal.empty() ? out + ".journal" : a.journal;
+  distribution.identity = cluster::sweep_identity(*diagram, spec, base.overrides);
+  distribution.resume = a.resume;
+  cluster::Session session;  // MPI when mpirun or srun started us
+  bool terminal = session.is_root() && stderr_is_terminal() && !a.quiet;
   auto started = Clock::now();
-  std::vector<SweepRow> rows = run_sweep(*diagram, spec, [&](size_t done, size_t n) {
+  cluster::ClusterSweepResult result = cluster::run_cluster_sweep(session, *diagram, spec, distribution,
+                                                                  [&](size_t done, size_t n) {
     if (!terminal) return;
-    std::lock_guard<std::mutex> lock(m);
     std::fprintf(stderr, "\rsweep: %zu/%zu runs", done, n);
     std::fflush(stderr);
   });
   double wall = std::chrono::duration<double>(Clock::now() - started).count();
   if (terminal) std::fprintf(stderr, "\r%40s\r", "");
-  write_sweep_csv(out, spec, rows);
+  if (!session.is_root()) return 0;
+  const std::vector<SweepRow>& rows = result.rows;
+  int threads = std::min<int>(result.threads, static_cast<int>(std::max<size_t>(1, rows.size())));
 
   size_t ok = 0, failed = 0, errors = 0;
   for (const auto& r : rows) (r.status == "ok" ? ok : r.status == "failed" ? failed : errors)++;
   if (!a.quiet) {
     std::cout << "sweep: " << diagram->name() << ", " << rows.size() << " runs (" << ok << " ok, " << failed
-              << " solver failures, " << errors << " bad input) on " << threads << " thread" << (threads == 1 ? "" : "s")
-              << " in " << std::fixed << std::setprecision(2) << wall << " s, " << std::setprecision(1)
-              << (wall > 0 ? static_cast<double>(rows.size()) / wall : 0.0) << " runs/s (load and compile once: "
+              << " solver failures, " << errors << " bad input) on "
+              << (result.ranks > 1 ? std::to_string(result.ranks) + " ranks, " : "") << threads << " thread"
+              << (threads == 1 ? "" : "s")
+              << (result.resumed ? " (" + std::to_string(result.resumed) + " resumed from the journal)" : "") << " in " << std::fixed << std::setprecision(2) << wall << " s, " << std::setprecision(1)
+              << (wall > 0 ? static_cast<double>(rows.size() - result.resumed) / wall : 0.0) << " runs/s (load and compile once: "
               << std::setprecision(4) << load_seconds << " s) -> " << out << "\n"
               << std::defaultfloat;
     for (const auto& r : rows)
@@ -134,6 +143,8 @@ Action add_sweep_command(CLI::App& app) {
   sub->add_option("--set", a->sets, "override a parameter in every run: NAME=VALUE (repeatable)");
   add_simulation_options(*sub, a->sim, a->output_times);
   sub->add_option("--out", a->out, "results CSV (default out/<diagram>_sweep.csv)");
+  sub->add_flag("--resume", a->resume, "continue an interrupted sweep from its journal: run only what is missing");
+  sub->add_option("--journal", a->journal, "journal of finished runs (default RESULTS.csv.journal; removed when done)");
   sub->add_flag("--quiet,-q", a->quiet, "print nothing on success");
   return [a, seed]() { return sweep(*a, seed->count() > 0); };
 }

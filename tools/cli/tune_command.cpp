@@ -3,7 +3,8 @@
 //   [--max-evals N] [--out PARAMS.xml]
 // Minimises an objective over logged error signals across experiments (each a set
 // of overrides, optionally on another diagram with its own objective and weight),
-// the experiments of one evaluation in parallel. Writes the best values as a
+// the experiments of one evaluation in parallel (over the ranks too under mpirun or
+// srun, with the points of a batch: docs/cluster.md). Writes the best values as a
 // parameter file for `run --params` and `sweep --params`.
 #include <chrono>
 #include <cstdio>
@@ -13,6 +14,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "framework/cluster/batched_minimize.h"
+#include "framework/cluster/cluster_objective.h"
 #include "framework/error.h"
 #include "framework/studies/objective.h"
 #include "framework/io/output_files.h"
@@ -174,20 +177,22 @@ int tune(const TuneArgs& a) {
   }
 
   ExperimentObjective objective(experiments, names, combine, a.jobs);
+  cluster::Session session;  // MPI when mpirun or srun started us
+  cluster::ClusterObjective spread(session, objective, a.jobs);
+  if (!session.is_root()) {
+    session.guard([&] { spread.serve(); });
+    return 0;
+  }
   TuneProgress progress(names, a.quiet);
-  Score last, start_score, best_score;
-  int calls = 0;
-  double best_total = 0;
-  bool best_feasible = false;
-  TunerObjective f = [&](const std::vector<double>& x) {
-    last = objective.evaluate(x);
-    if (++calls == 1) start_score = best_score = last;
-    if (last.feasible && (!best_feasible || last.total < best_total)) {
-      best_total = last.total;
-      best_feasible = true;
-      best_score = last;
+  std::map<std::vector<double>, Score> scores;  // every point evaluated, by its values
+  cluster::BatchObjective f = [&](const std::vector<std::vector<double>>& points) {
+    std::vector<Score> batch = spread.evaluate(points);
+    std::vector<std::pair<double, bool>> values;
+    for (size_t k = 0; k < points.size(); ++k) {
+      values.emplace_back(batch[k].total, batch[k].feasible);
+      scores[points[k]] = std::move(batch[k]);
     }
-    return std::make_pair(last.total, last.feasible);
+    return values;
   };
   TunerOptions o;
   o.local = a.local;
@@ -196,9 +201,16 @@ int tune(const TuneArgs& a) {
   o.global_evals = a.global_evals;
   o.xtol = a.xtol;
   o.seed = a.seed;
-  o.progress = [&](const TunerProgress& p) { progress.update(p, last); };
-  TuneResult r = minimize(params, f, o);
+  o.progress = [&](const TunerProgress& p) { progress.update(p, scores[p.x]); };
+  TuneResult r = session.guard([&] {
+    TuneResult result = cluster::minimize_in_batches(params, f, o, spread.batch_points());
+    spread.finish();
+    return result;
+  });
   progress.finish();
+  // The tuner's best is the first feasible point of lowest value, as its start is the first.
+  const Score& start_score = scores[r.start];
+  const Score& best_score = scores[r.best];
   double wall = std::chrono::duration<double>(Clock::now() - started).count();
 
   std::ostream& out = std::cout;

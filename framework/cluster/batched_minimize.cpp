@@ -1,0 +1,60 @@
+#include "framework/cluster/batched_minimize.h"
+
+#include <algorithm>
+#include <map>
+
+namespace blocksim::cluster {
+
+namespace {
+
+struct BatchFull {};  // thrown through minimize(), which rethrows what its objective throws
+
+}  // namespace
+
+TuneResult minimize_in_batches(const std::vector<TunedParameter>& parameters, const BatchObjective& objective,
+                               const TunerOptions& options, size_t batch_size, BatchStats* stats) {
+  BatchStats local;
+  BatchStats& count = stats ? *stats : local;
+  if (batch_size <= 1) {
+    TunerObjective one = [&](const std::vector<double>& x) {
+      ++count.evaluated;
+      return objective({x}).front();
+    };
+    ++count.passes;
+    return minimize(parameters, one, options);
+  }
+  std::map<std::vector<double>, std::pair<double, bool>> known;
+  int reported = 0;  // evaluations passed to options.progress
+  for (;;) {
+    std::vector<std::vector<double>> unknown;
+    bool speculating = false;
+    std::pair<double, bool> guess{1.0, true};
+    TunerOptions pass = options;
+    pass.progress = [&](const TunerProgress& p) {
+      if (speculating || p.evaluation <= reported) return;
+      reported = p.evaluation;
+      if (options.progress) options.progress(p);
+    };
+    TunerObjective answer = [&](const std::vector<double>& x) {
+      if (auto it = known.find(x); it != known.end()) {
+        if (!speculating) guess = it->second;
+        return it->second;
+      }
+      speculating = true;
+      if (std::find(unknown.begin(), unknown.end(), x) == unknown.end()) unknown.push_back(x);
+      if (unknown.size() >= batch_size) throw BatchFull{};
+      return guess;
+    };
+    ++count.passes;
+    try {
+      TuneResult result = minimize(parameters, answer, pass);
+      if (unknown.empty()) return result;
+    } catch (const BatchFull&) {
+    }
+    std::vector<std::pair<double, bool>> values = objective(unknown);
+    count.evaluated += static_cast<int>(unknown.size());
+    for (size_t k = 0; k < unknown.size(); ++k) known.emplace(unknown[k], values[k]);
+  }
+}
+
+}  // namespace blocksim::cluster
