@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -50,15 +51,26 @@ std::string sweep_identity(const DiagramTemplate& diagram, const SweepSpec& spec
 namespace {
 
 // Rank 0's part: the journal read and continued, the rows gathered, the CSV written.
+// An error before the round (a journal of another sweep, one that cannot be written)
+// lets the other ranks go, then ends this one as usual; one during the round, while
+// the others compute, ends the job (WorkPool::run_round); the CSV is written after
+// the others are gone.
 void gather_sweep(WorkPool& pool, const std::vector<SweepRun>& plan, const SweepSpec& spec,
                   const ClusterSweepOptions& options, const std::function<void(size_t, size_t)>& done,
                   ClusterSweepResult& result) {
   JournalContents journalled;
-  if (options.resume && std::filesystem::exists(options.journal))
-    journalled = read_journal(options.journal, options.identity, plan.size());
+  std::unique_ptr<JournalWriter> journal;
+  try {
+    if (options.resume && std::filesystem::exists(options.journal))
+      journalled = read_journal(options.journal, options.identity, plan.size());
+    journal = std::make_unique<JournalWriter>(options.journal, options.identity, plan.size(),
+                                              options.resume ? &journalled : nullptr);
+  } catch (...) {
+    pool.finish();
+    throw;
+  }
   result.resumed = journalled.rows.size();
   result.torn_tail = journalled.torn_tail;
-  JournalWriter journal(options.journal, options.identity, plan.size(), options.resume ? &journalled : nullptr);
 
   std::vector<SweepRow> rows(plan.size());
   std::vector<size_t> todo;
@@ -75,15 +87,15 @@ void gather_sweep(WorkPool& pool, const std::vector<SweepRun>& plan, const Sweep
   pool.run_round("", todo, [&](size_t i, const std::string& line) {
     std::optional<SweepRow> row = parse_journal_line(line.substr(0, line.size() - 1));
     if (!row || row->run.index != i) throw std::runtime_error("cluster: a rank sent a garbled row");
-    journal.append(line);
+    journal->append(line);
     rows[i] = std::move(*row);
     rows[i].run = plan[i];
     if (done) done(++finished, plan.size());
   });
   pool.finish();
-  journal.close();
+  journal->close();
   write_sweep_csv(options.csv, spec, rows);
-  journal.remove();
+  journal->remove();
   result.rows = std::move(rows);
 }
 
@@ -102,11 +114,11 @@ ClusterSweepResult run_cluster_sweep(const Session& session, const DiagramTempla
   ClusterSweepResult result;
   result.ranks = session.size();
   if (!session.is_root()) {
-    session.guard([&] { pool.serve(); });
+    pool.serve();
     return result;
   }
   result.threads = pool.total_threads();
-  session.guard([&] { gather_sweep(pool, plan, spec, options, done, result); });
+  gather_sweep(pool, plan, spec, options, done, result);
   return result;
 }
 

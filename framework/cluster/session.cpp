@@ -64,7 +64,6 @@ Session::Session() {
 
 Session::~Session() {
   if (!mpi_) return;
-  if (std::uncaught_exceptions() > 0 && size_ > 1) MPI_Abort(MPI_COMM_WORLD, 4);
   MPI_Finalize();
 }
 

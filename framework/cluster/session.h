@@ -25,7 +25,7 @@ class Session {
  public:
   // Initialises MPI when launched by a launcher; otherwise a job of one rank.
   Session();
-  ~Session();  // MPI_Finalize, or MPI_Abort while an exception unwinds a job of several ranks
+  ~Session();  // MPI_Finalize: every rank must have left its exchanges (see guard())
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
 

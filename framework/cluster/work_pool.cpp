@@ -120,16 +120,20 @@ void WorkPool::run_round(const std::string& payload, const std::vector<size_t>& 
       round.next = items.size();
     }
   };
-  std::vector<std::thread> threads;
-  for (int t = 0; t < root_jobs_; ++t) threads.emplace_back(local);
-  try {
-    if (session_.size() > 1) coordinate(round);
-  } catch (...) {
+  // An error in the round ends the job (the other ranks are mid-exchange), so that
+  // what leaves run_round() always finds them waiting for the next round or finish().
+  session_.guard([&] {
+    std::vector<std::thread> threads;
+    for (int t = 0; t < root_jobs_; ++t) threads.emplace_back(local);
+    try {
+      if (session_.size() > 1) coordinate(round);
+    } catch (...) {
+      for (auto& t : threads) t.join();
+      throw;
+    }
     for (auto& t : threads) t.join();
-    throw;
-  }
-  for (auto& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
+    if (failure) std::rethrow_exception(failure);
+  });
 }
 
 // Rank 0's main thread: answers every rank's results with its next chunk until the
@@ -200,6 +204,10 @@ std::string WorkPool::run_chunk(const Compute& compute, const std::vector<size_t
 }
 
 void WorkPool::serve() {
+  session_.guard([&] { serve_rounds(); });
+}
+
+void WorkPool::serve_rounds() {
   for (;;) {
     int tag = 0;
     std::string payload = session_.receive(0, -1, nullptr, &tag);

@@ -43,7 +43,9 @@ class WorkPool {
   // job of one rank cannot do, so it then computes on `jobs`).
   WorkPool(const Session& session, int jobs, Prepare prepare, int root_jobs);
 
-  // Rank 0: computes every item of `items` once across the ranks.
+  // Rank 0: computes every item of `items` once across the ranks. An error during
+  // the round ends the whole job (Session::guard); one before or after it leaves the
+  // other ranks waiting for the next round, so the caller ends them with finish().
   void run_round(const std::string& payload, const std::vector<size_t>& items, const Absorb& absorb);
   // Rank 0: ends serve() on the other ranks.
   void finish();
@@ -57,6 +59,7 @@ class WorkPool {
  private:
   struct Round;
   void coordinate(Round& round);
+  void serve_rounds();
   std::string run_chunk(const Compute& compute, const std::vector<size_t>& items) const;
 
   const Session& session_;

@@ -142,8 +142,8 @@ TEST_F(MpiCli, TuneOnThreeRanksFindsWhatOneProcessFinds) {
     EXPECT_EQ(slurp(path("three.xml")), slurp(path("one.xml"))) << method;
     // The printed result too, from the first line's evaluation count to the parameters.
     auto result_of = [](const std::string& s) {
-      size_t from = s.find(": "), to = s.find("  parameters -> ");
-      return s.substr(from, to - from).erase(s.find(" in ") - from, s.find(" s\n") - s.find(" in "));
+      size_t end_of_first = s.find('\n');
+      return s.substr(0, s.find(" in ")) + s.substr(end_of_first, s.find("  parameters -> ") - end_of_first);
     };
     EXPECT_EQ(result_of(r3.out), result_of(r1.out)) << method;
     EXPECT_THAT(r3.out, HasSubstr("evaluations (0 infeasible)"));
@@ -151,8 +151,8 @@ TEST_F(MpiCli, TuneOnThreeRanksFindsWhatOneProcessFinds) {
 }
 
 TEST_F(MpiCli, ASweepWhoseRankZeroIsKilledResumesToTheUninterruptedCsv) {
-  // 240 runs of some milliseconds each: long enough to kill mid-way.
-  std::vector<std::string> args{"sweep", loop_, "--grid", "K=0.5,1,2", "--monte-carlo", "80", "--dist",
+  // 60 runs of some 20 ms each: long enough to kill mid-way.
+  std::vector<std::string> args{"sweep", loop_, "--grid", "K=0.5,2", "--monte-carlo", "30", "--dist",
                                 "x0=uniform(0.5,1.5)", "--metrics", "tracking", "--output-interval", "1e-4",
                                 "--jobs", "1", "-q"};
   auto with = [&](std::vector<std::string> extra) {
@@ -178,7 +178,7 @@ TEST_F(MpiCli, ASweepWhoseRankZeroIsKilledResumesToTheUninterruptedCsv) {
   }
   // Wait for a tenth of the runs in the journal, then kill rank 0 with SIGKILL.
   auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (lines_in(journal) < 1 + 24 && std::chrono::steady_clock::now() < deadline)
+  while (lines_in(journal) < 1 + 6 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   pid_t rank0 = child_with_rank(mpirun_pid, 0);
   ASSERT_GT(rank0, 0) << "rank 0 not found";
@@ -188,11 +188,11 @@ TEST_F(MpiCli, ASweepWhoseRankZeroIsKilledResumesToTheUninterruptedCsv) {
   EXPECT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the job ended well although rank 0 was killed";
   EXPECT_FALSE(fs::exists(out)) << "a CSV of a sweep that did not finish";
   int journalled = lines_in(journal) - 1;
-  ASSERT_GE(journalled, 24);
-  ASSERT_LT(journalled, 240) << "the sweep finished before the kill: make the runs longer";
+  ASSERT_GE(journalled, 6);
+  ASSERT_LT(journalled, 60) << "the sweep finished before the kill: make the runs longer";
 
   // A torn last line, as a kill in the middle of a write leaves it.
-  std::ofstream(journal, std::ios::app) << "241\tok\t\t4,0x1p+0";
+  std::ofstream(journal, std::ios::app) << "59\tok\t\t4,0x1p+0";
   Result resumed = mpirun(3, with({"--out", out.string(), "--resume"}));
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_EQ(slurp(out), slurp(path("whole.csv")));

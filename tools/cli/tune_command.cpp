@@ -180,7 +180,7 @@ int tune(const TuneArgs& a) {
   cluster::Session session;  // MPI when mpirun or srun started us
   cluster::ClusterObjective spread(session, objective, a.jobs);
   if (!session.is_root()) {
-    session.guard([&] { spread.serve(); });
+    spread.serve();
     return 0;
   }
   TuneProgress progress(names, a.quiet);
@@ -202,11 +202,14 @@ int tune(const TuneArgs& a) {
   o.xtol = a.xtol;
   o.seed = a.seed;
   o.progress = [&](const TunerProgress& p) { progress.update(p, scores[p.x]); };
-  TuneResult r = session.guard([&] {
-    TuneResult result = cluster::minimize_in_batches(params, f, o, spread.batch_points());
-    spread.finish();
-    return result;
-  });
+  TuneResult r;
+  try {
+    r = cluster::minimize_in_batches(params, f, o, spread.batch_points());
+  } catch (...) {
+    spread.finish();  // the other ranks wait between rounds: let them go
+    throw;
+  }
+  spread.finish();
   progress.finish();
   // The tuner's best is the first feasible point of lowest value, as its start is the first.
   const Score& start_score = scores[r.start];
