@@ -41,6 +41,8 @@ TuneResult minimize_in_batches(const std::vector<TunedParameter>& parameters, co
         return it->second;
       }
       speculating = true;
+      // NLopt may ask for more points after the stop (DIRECT ends its iteration first).
+      if (unknown.size() >= batch_size) throw BatchFull{};
       if (std::find(unknown.begin(), unknown.end(), x) == unknown.end()) unknown.push_back(x);
       if (unknown.size() >= batch_size) throw BatchFull{};
       return guess;
