@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <list>
 #include <stdexcept>
 #include <thread>
 
@@ -49,7 +50,11 @@ void wait_until(Ready ready) {
 
 }  // namespace
 
-Session::Session() {
+struct Session::Outbox {
+  std::list<std::pair<MPI_Request, std::string>> sends;
+};
+
+Session::Session() : outbox_(std::make_unique<Outbox>()) {
   if (!launched_by_mpi_launcher()) return;
   int initialised = 0;
   MPI_Initialized(&initialised);
@@ -64,6 +69,7 @@ Session::Session() {
 
 Session::~Session() {
   if (!mpi_) return;
+  complete_sends(true);
   MPI_Finalize();
 }
 
@@ -73,8 +79,20 @@ void Session::abort(int exit_code, const std::string& message) const {
   std::exit(exit_code);
 }
 
+void Session::complete_sends(bool wait) const {
+  for (auto it = outbox_->sends.begin(); it != outbox_->sends.end();) {
+    int done = 0;
+    if (wait) MPI_Wait(&it->first, MPI_STATUS_IGNORE), done = 1;
+    else MPI_Test(&it->first, &done, MPI_STATUS_IGNORE);
+    it = done ? outbox_->sends.erase(it) : std::next(it);
+  }
+}
+
 void Session::send(int to, int tag, const std::string& bytes) const {
-  check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD), "MPI_Send");
+  complete_sends(false);
+  auto& [request, buffer] = outbox_->sends.emplace_back(MPI_REQUEST_NULL, bytes);
+  check(MPI_Isend(buffer.data(), static_cast<int>(buffer.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD, &request),
+        "MPI_Isend");
 }
 
 std::string Session::receive(int from, int tag, int* source, int* got_tag) const {
@@ -106,6 +124,8 @@ bool Session::try_receive(int tag, std::string& bytes, int& source) const {
 
 #else  // a build without MPI: always one rank
 
+struct Session::Outbox {};
+
 Session::Session() {
   // Every rank would think it is alone and write the same files.
   if (launched_by_mpi_launcher())
@@ -113,6 +133,7 @@ Session::Session() {
                              "libopenmpi-dev and rebuild)");
 }
 Session::~Session() = default;
+void Session::complete_sends(bool) const {}
 
 void Session::abort(int exit_code, const std::string& message) const {
   std::cerr << message << std::endl;

@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <exception>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,9 @@ class Session {
   }
   static int exit_code_of(const std::exception& e);
 
-  // Point-to-point messages of bytes (only when size() > 1). receive() waits without
+  // Point-to-point messages of bytes (only when size() > 1). send() does not wait:
+  // two ranks that send each other a large message at once (rank 0 a chunk, a worker
+  // its results) would otherwise both wait for the other's receive. receive() waits without
   // spinning a core: it polls and sleeps, so idle ranks leave the cores to the
   // simulation threads of the ranks that share the machine.
   void send(int to, int tag, const std::string& bytes) const;
@@ -63,8 +66,11 @@ class Session {
   bool try_receive(int tag, std::string& bytes, int& source) const;
 
  private:
+  struct Outbox;  // sends under way, with their bytes
+  void complete_sends(bool wait) const;
   int rank_ = 0, size_ = 1;
   bool mpi_ = false;
+  std::unique_ptr<Outbox> outbox_;
 };
 
 }  // namespace blocksim::cluster

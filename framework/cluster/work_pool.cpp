@@ -149,7 +149,8 @@ void WorkPool::coordinate(Round& round) {
     std::vector<size_t> chunk;
     {
       std::lock_guard<std::mutex> lock(round.mutex);
-      chunk = round.take(round.chunk_size(threads_of_rank_[static_cast<size_t>(rank)], total));
+      size_t n = round.chunk_size(threads_of_rank_[static_cast<size_t>(rank)], total);
+      chunk = round.take(chunk_limit_ ? std::min(n, chunk_limit_) : n);
     }
     if (chunk.empty()) round.ended[static_cast<size_t>(rank)] = true;
     else ++round.in_flight[static_cast<size_t>(rank)], ++stats_.chunks, stats_.remote_items += chunk.size();

@@ -52,6 +52,10 @@ class WorkPool {
   // Other ranks: compute what rank 0 hands out until it calls finish().
   void serve();
 
+  // Rank 0: at most this many items per chunk (default: no limit but the time cap);
+  // for measuring rank 0's cost per message.
+  void set_chunk_limit(size_t items) { chunk_limit_ = items; }
+
   // Threads that compute, over all ranks (known on rank 0).
   int total_threads() const;
   const PoolStats& stats() const { return stats_; }
@@ -67,6 +71,7 @@ class WorkPool {
   Prepare prepare_;
   std::vector<int> threads_of_rank_;
   PoolStats stats_;
+  size_t chunk_limit_ = 0;
 };
 
 }  // namespace blocksim::cluster

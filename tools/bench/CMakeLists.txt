@@ -30,3 +30,8 @@ target_compile_definitions(bench_scaling PRIVATE BLOCKSIM_DIAGRAM_DIR="${PROJECT
 add_executable(bench_sweep bench_sweep.cpp)
 target_link_libraries(bench_sweep PRIVATE blocksim::all blocksim::warnings Threads::Threads)
 target_compile_definitions(bench_sweep PRIVATE BLOCKSIM_DIAGRAM_DIR="${PROJECT_SOURCE_DIR}/diagrams")
+
+# Rank 0's capacity as an MPI coordinator (docs/cluster.md's scaling model); run it
+# under mpirun. bench_mpi.sh adds the sweep throughput with one and two ranks.
+add_executable(bench_mpi bench_mpi.cpp)
+target_link_libraries(bench_mpi PRIVATE blocksim::cluster blocksim::warnings)
