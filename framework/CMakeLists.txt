@@ -10,6 +10,7 @@
 #   loader     -> model, simulation
 #   io         -> simulation
 #   studies    -> loader, io, simulation
+#   analysis   -> studies (operating points, linearisation, frequency response)
 #   cluster    -> studies (and MPI::MPI_CXX when Open MPI is there)
 #
 # blocksim_framework_layer(NAME DIR [PUBLIC deps...] [PRIVATE deps...]): every .cpp
@@ -49,6 +50,8 @@ blocksim_framework_layer(studies studies
   PUBLIC blocksim::loader blocksim::io blocksim::simulation
   PRIVATE Threads::Threads NLopt::nlopt)
 
+blocksim_framework_layer(analysis analysis
+  PUBLIC blocksim::studies Eigen3::Eigen)
 blocksim_framework_layer(cluster cluster
   PUBLIC blocksim::studies
   PRIVATE Threads::Threads)
@@ -60,7 +63,7 @@ endif()
 # Everything above, for programs that use the whole framework.
 add_library(blocksim_framework INTERFACE)
 add_library(blocksim::framework ALIAS blocksim_framework)
-target_link_libraries(blocksim_framework INTERFACE blocksim::cluster)
+target_link_libraries(blocksim_framework INTERFACE blocksim::analysis blocksim::cluster)
 
 # Test support: runs one block alone (framework/testing/).
 add_library(blocksim_testing STATIC testing/block_harness.cpp testing/partials_check.cpp)
