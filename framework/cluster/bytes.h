@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "framework/error.h"
+
 namespace blocksim::cluster {
 
 class ByteWriter {
@@ -61,7 +63,7 @@ class ByteReader {
 
  private:
   void need(size_t n) const {
-    if (bytes_.size() - at_ < n) throw std::runtime_error("cluster: a message ended early (ranks of different builds?)");
+    if (bytes_.size() - at_ < n) throw IoError("cluster: a message ended early (ranks of different builds?)");
   }
   const std::string& bytes_;
   size_t at_ = 0;

@@ -5,9 +5,12 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "framework/cluster/sweep_journal.h"
 #include "framework/cluster/work_pool.h"
+#include "framework/error.h"
+#include "framework/solvers/solver_choices.h"
 
 namespace blocksim::cluster {
 
@@ -15,7 +18,11 @@ namespace {
 
 template <class T>
 void describe(std::ostream& out, const char* name, const std::optional<T>& v) {
-  if (v) out << name << "=" << *v << "\n";
+  if (!v) return;
+  if constexpr (std::is_enum_v<T>)
+    out << name << "=" << name_of(*v) << "\n";
+  else
+    out << name << "=" << *v << "\n";
 }
 
 }  // namespace
@@ -45,6 +52,7 @@ std::string sweep_identity(const DiagramTemplate& diagram, const SweepSpec& spec
   if (sim.output_times)
     for (double t : *sim.output_times) d << "output_time " << t << "\n";
   d << "zero_crossing " << !sim.no_zero_crossing << "\n";
+  for (const auto& state : sim.initial_values) d << "initial " << state.name << "=" << state.value << "\n";
   return journal_identity(d.str());
 }
 
@@ -86,7 +94,7 @@ void gather_sweep(WorkPool& pool, const std::vector<SweepRun>& plan, const Sweep
   size_t finished = result.resumed;
   pool.run_round("", todo, [&](size_t i, const std::string& line) {
     std::optional<SweepRow> row = parse_journal_line(line.substr(0, line.size() - 1));
-    if (!row || row->run.index != i) throw std::runtime_error("cluster: a rank sent a garbled row");
+    if (!row || row->run.index != i) throw IoError("cluster: a rank sent a garbled row");
     journal->append(line);
     rows[i] = std::move(*row);
     rows[i].run = plan[i];

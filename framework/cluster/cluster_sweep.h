@@ -36,7 +36,7 @@ struct ClusterSweepResult {
 std::string sweep_identity(const DiagramTemplate& diagram, const SweepSpec& spec, const Overrides& base);
 
 // Collective: every rank calls it. Never throws for a failing run (a row says why);
-// InputError for a journal of another sweep, std::runtime_error when a file cannot be
+// InputError for a journal of another sweep, IoError when a file cannot be
 // written. `done(finished, total)` is called on rank 0 as rows arrive.
 ClusterSweepResult run_cluster_sweep(const Session& session, const DiagramTemplate& diagram, const SweepSpec& spec,
                                      const ClusterSweepOptions& options,

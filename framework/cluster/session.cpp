@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <list>
 #include <stdexcept>
@@ -16,10 +17,11 @@
 
 namespace blocksim::cluster {
 
+// As tools/cli/exit_codes.cpp maps what ends a command (README "Exit codes").
 int Session::exit_code_of(const std::exception& e) {
-  if (dynamic_cast<const InputError*>(&e)) return 2;
   if (dynamic_cast<const SolverError*>(&e)) return 3;
-  return 4;
+  if (dynamic_cast<const IoError*>(&e) || dynamic_cast<const std::filesystem::filesystem_error*>(&e)) return 4;
+  return 2;  // InputError, or a value the engine rejected
 }
 
 bool launched_by_mpi_launcher() {
@@ -33,7 +35,7 @@ bool launched_by_mpi_launcher() {
 namespace {
 
 void check(int code, const char* what) {
-  if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
+  if (code != MPI_SUCCESS) throw IoError(std::string("MPI: ") + what + " failed");
 }
 
 // Polls with a sleep that grows from 20 us to 1 ms while nothing comes: Open MPI's
@@ -129,7 +131,7 @@ struct Session::Outbox {};
 Session::Session() {
   // Every rank would think it is alone and write the same files.
   if (launched_by_mpi_launcher())
-    throw std::runtime_error("started by an MPI launcher, but this blocksim was built without MPI (install "
+    throw IoError("started by an MPI launcher, but this blocksim was built without MPI (install "
                              "libopenmpi-dev and rebuild)");
 }
 Session::~Session() = default;

@@ -41,7 +41,7 @@ class Session {
 
   // Runs `work`; in a job of several ranks an exception from it ends every rank,
   // after printing its message, with the exit code of its kind (2 bad input, 3
-  // solver, 4 other), instead of leaving the other ranks waiting for this one.
+  // solver, 4 I/O or MPI), instead of leaving the other ranks waiting for this one.
   template <class Work>
   decltype(auto) guard(Work&& work) const {
     if (size_ == 1) return work();

@@ -176,11 +176,11 @@ JournalWriter::JournalWriter(const std::string& path, const std::string& identit
   if (auto dir = std::filesystem::path(path).parent_path(); !dir.empty()) std::filesystem::create_directories(dir);
   bool continuing = resume && resume->valid_bytes > 0;
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | (continuing ? 0 : O_TRUNC), 0644);
-  if (fd_ < 0) throw std::runtime_error("cannot write the journal " + path + ": " + std::strerror(errno));
+  if (fd_ < 0) throw IoError("cannot write the journal " + path + ": " + std::strerror(errno));
   if (continuing) {
     if (::ftruncate(fd_, static_cast<off_t>(resume->valid_bytes)) != 0 ||
         ::lseek(fd_, 0, SEEK_END) < 0)
-      throw std::runtime_error("cannot continue the journal " + path + ": " + std::strerror(errno));
+      throw IoError("cannot continue the journal " + path + ": " + std::strerror(errno));
   } else {
     write_all(header(identity, runs));
   }
@@ -196,7 +196,7 @@ void JournalWriter::write_all(const std::string& text) {
   while (left > 0) {
     ssize_t n = ::write(fd_, p, left);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw std::runtime_error("cannot write the journal " + path_ + ": " + std::strerror(errno));
+    if (n < 0) throw IoError("cannot write the journal " + path_ + ": " + std::strerror(errno));
     p += n;
     left -= static_cast<size_t>(n);
   }

@@ -39,7 +39,7 @@ JournalContents read_journal(const std::string& path, const std::string& identit
 class JournalWriter {
  public:
   // Starts a new journal (replacing one), or, with `resume`, continues `contents`'
-  // file after its valid part. Throws std::runtime_error when it cannot be written.
+  // file after its valid part. Throws IoError when it cannot be written.
   JournalWriter(const std::string& path, const std::string& identity, size_t runs,
                 const JournalContents* resume = nullptr);
   ~JournalWriter();

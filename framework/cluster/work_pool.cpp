@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "framework/cluster/bytes.h"
+#include "framework/error.h"
 #include "framework/studies/batch.h"
 
 namespace blocksim::cluster {
@@ -213,7 +214,7 @@ void WorkPool::serve_rounds() {
     int tag = 0;
     std::string payload = session_.receive(0, -1, nullptr, &tag);
     if (tag == kFinish) return;
-    if (tag != kRound) throw std::runtime_error("cluster: unexpected message from rank 0");
+    if (tag != kRound) throw IoError("cluster: unexpected message from rank 0");
     Compute compute = prepare_(payload);
     ByteWriter ready;
     ready.put<std::uint8_t>(kReady);

@@ -17,7 +17,9 @@ namespace blocksim {
 // Command-line settings that take precedence over the diagram's <simulation>.
 struct SimulationOverrides {
   std::optional<double> t_end, rtol, atol, output_interval, max_step, fixed_step;
-  std::optional<std::string> solver, linear_solver, jacobian;
+  std::optional<SolverMethod> solver;
+  std::optional<LinearSolverKind> linear_solver;
+  std::optional<JacobianKind> jacobian;
   std::optional<std::vector<double>> output_times;
   bool progress = false;
   bool no_zero_crossing = false;  // --no-zero-crossing
@@ -28,7 +30,8 @@ struct SimulationOverrides {
 };
 
 struct RunRequest {
-  std::string diagram;  // path
+  std::string diagram;  // path (with `text`: the name it goes by, anchoring relative files)
+  std::string text;     // the diagram's XML, when it comes from a string rather than the file
   LoadOptions load;
   SimulationOverrides simulation;
 };
