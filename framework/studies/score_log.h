@@ -1,7 +1,9 @@
-// The scores a tuning run keeps besides the tuner's numbers: the last evaluation's
-// (for progress), the start point's and the best feasible point's, so a report can
-// say per experiment how the tuning changed it. `blocksim tune` and the embedding
-// API (framework/embed/studies.h) wrap the objective with it.
+// The scores a sequential tuning run keeps besides the tuner's numbers: the last
+// evaluation's (for progress), the start point's and the best feasible point's, so a
+// report can say per experiment how the tuning changed it. The embedding API
+// (framework/embed/studies.h) wraps its objective with it; `blocksim tune`, whose
+// evaluations come in batches over MPI ranks, keeps them by point instead
+// (tools/cli/tune_command.cpp).
 #pragma once
 
 #include <utility>
