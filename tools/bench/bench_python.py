@@ -94,8 +94,12 @@ def main():
         d = blocksim.load(E2)
         grid = {"ML": [2.5, 5, 8, 2.5, 5, 8]}
         for jobs in (1, 2):
+            c0 = time.process_time()
             t = d.sweep(grid=grid, t_end=5, jobs=jobs)
-            print("sweep of %d runs on %d thread%s: %.3f s" % (len(t), t.threads, "" if jobs == 1 else "s", t.wall_s))
+            cpu = time.process_time() - c0
+            # CPU over wall above 1: the runs' threads were on more than one core at once.
+            print("sweep of %d runs on %d thread%s: %.3f s, CPU/wall %.2f" % (
+                len(t), t.threads, "" if jobs == 1 else "s", t.wall_s, cpu / t.wall_s))
 
 
 if __name__ == "__main__":
