@@ -5,7 +5,11 @@ import os
 import subprocess
 import sys
 
+import pytest
+
 import blocksim
+
+pytest.importorskip("matplotlib")  # the examples plot; without it there is nothing to check
 
 
 def run_example(name, tmp_path, *args):
