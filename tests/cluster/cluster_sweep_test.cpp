@@ -18,12 +18,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using blocksim::testing::read_file;
 
 class ClusterSweep : public ::testing::Test {
  protected:
@@ -62,7 +57,7 @@ TEST_F(ClusterSweep, OneRankWritesRunSweepsCsvAndRemovesItsJournal) {
     ClusterSweepResult r = run_cluster_sweep(one, *diagram_, spec_, o, [&](size_t, size_t) { ++calls; });
     EXPECT_EQ(r.rows.size(), 12u);
     EXPECT_EQ(calls, 12u);
-    EXPECT_EQ(slurp(o.csv), slurp(expected_)) << root_jobs;
+    EXPECT_EQ(read_file(o.csv), read_file(expected_)) << root_jobs;
     EXPECT_FALSE(std::filesystem::exists(o.journal));
   }
 }
@@ -84,14 +79,14 @@ TEST_F(ClusterSweep, ResumeRunsOnlyWhatTheJournalLacks) {
   ClusterSweepResult r = run_cluster_sweep(one, *diagram_, spec_, o);
   EXPECT_EQ(r.resumed, 2u);
   EXPECT_TRUE(r.torn_tail);
-  std::string csv = slurp(o.csv), expected = slurp(expected_);
+  std::string csv = read_file(o.csv), expected = read_file(expected_);
   EXPECT_NE(csv, expected);
   EXPECT_THAT(csv, HasSubstr("\n4,1,"));
   EXPECT_THAT(csv, HasSubstr(",ok,from the journal,"));
   // Without the doctored row, the rest is the uninterrupted sweep's.
   rows[4].message = "from the journal";
   write_sweep_csv(path("doctored.csv"), spec_, rows);
-  EXPECT_EQ(csv, slurp(path("doctored.csv")));
+  EXPECT_EQ(csv, read_file(path("doctored.csv")));
 }
 
 TEST_F(ClusterSweep, TheIdentityFollowsThePlanAndTheSettings) {

@@ -18,17 +18,10 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string csv_of(const SweepSpec& spec, const std::vector<SweepRow>& rows, const std::string& name) {
   std::string path = (testing::scratch_dir() / name).string();
   write_sweep_csv(path, spec, rows);
-  return read(path);
+  return testing::read_file(path);
 }
 
 TEST(Sweep, PlanIsTheGridInOrderTimesTheSamples) {

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace blocksim::testing {
@@ -24,6 +25,14 @@ inline std::string write_file(const std::string& name, const std::string& text) 
   auto path = scratch_dir() / name;
   std::ofstream(path) << text;
   return path.string();
+}
+
+// The whole file ("" when it does not exist).
+inline std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 // x' = u, u = K (0 - x), x(0) = 1: x = exp(-K t). The logged "e" is the error weighted

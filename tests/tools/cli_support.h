@@ -25,6 +25,12 @@ inline std::string quote(const std::string& s) {
   return q + "'";
 }
 
+// A command line: `args` followed by `extra`.
+inline std::vector<std::string> with_args(std::vector<std::string> args, const std::vector<std::string>& extra) {
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p);
   std::stringstream s;

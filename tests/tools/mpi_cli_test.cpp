@@ -105,11 +105,7 @@ class MpiCli : public cli_testing::CliTest {
 TEST_F(MpiCli, SweepOnThreeRanksWritesTheCsvOfOneJob) {
   std::vector<std::string> args{"sweep", loop_, "--grid", "K=0.5,1,2,4,bad_name", "--monte-carlo", "7", "--dist",
                                 "x0=normal(1,0.2)", "--seed", "5", "--metrics", "step", "-q"};
-  auto with = [&](std::vector<std::string> extra) {
-    std::vector<std::string> a = args;
-    a.insert(a.end(), extra.begin(), extra.end());
-    return a;
-  };
+  auto with = [&](const std::vector<std::string>& extra) { return cli_testing::with_args(args, extra); };
   Result one = run(with({"--jobs", "1", "--out", path("one.csv")}));
   ASSERT_EQ(one.code, 0) << one.err;
   Result three = mpirun(3, with({"--jobs", "1", "--out", path("three.csv")}));
@@ -155,11 +151,7 @@ TEST_F(MpiCli, ASweepWhoseRankZeroIsKilledResumesToTheUninterruptedCsv) {
   std::vector<std::string> args{"sweep", loop_, "--grid", "K=0.5,2", "--monte-carlo", "30", "--dist",
                                 "x0=uniform(0.5,1.5)", "--metrics", "tracking", "--output-interval", "1e-4",
                                 "--jobs", "1", "-q"};
-  auto with = [&](std::vector<std::string> extra) {
-    std::vector<std::string> a = args;
-    a.insert(a.end(), extra.begin(), extra.end());
-    return a;
-  };
+  auto with = [&](const std::vector<std::string>& extra) { return cli_testing::with_args(args, extra); };
   ASSERT_EQ(run(with({"--out", path("whole.csv")})).code, 0);
 
   const fs::path out = path("killed.csv"), journal = path("killed.csv.journal");

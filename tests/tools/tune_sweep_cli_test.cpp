@@ -174,11 +174,7 @@ TEST_F(TuneSweepCli, FailedSimulationsScoreAsInfeasibleAndTheTuningGoesOn) {
 TEST_F(TuneSweepCli, SweepCsvIsTheSameForOneAndTwoJobsAndRepeatsWithASeed) {
   std::vector<std::string> args{"sweep", loop_, "--grid", "K=0.5,1,2,4", "--monte-carlo", "3", "--dist",
                                 "x0=uniform(0.5,1.5)", "--seed", "11", "--metrics", "tracking", "-q"};
-  auto with = [&](std::vector<std::string> extra) {
-    std::vector<std::string> a = args;
-    a.insert(a.end(), extra.begin(), extra.end());
-    return a;
-  };
+  auto with = [&](const std::vector<std::string>& extra) { return cli_testing::with_args(args, extra); };
   ASSERT_EQ(run(with({"--jobs", "1", "--out", path("one.csv")})).code, 0);
   ASSERT_EQ(run(with({"--jobs", "2", "--out", path("two.csv")})).code, 0);
   ASSERT_EQ(run(with({"--jobs", "2", "--out", path("again.csv")})).code, 0);
