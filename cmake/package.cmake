@@ -15,4 +15,9 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # find_dependency(SUNDIALS) and (Eigen3), plus the compiler and CMake a block library is built with.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libsundials-dev, libsuitesparse-dev, libeigen3-dev, cmake (>= 3.24), g++")
+# libblocksim_cluster links Open MPI's library (a shlibdeps Depends); running on
+# several ranks also takes its launcher, mpirun (docs/cluster.md).
+if(MPI_CXX_FOUND)
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "openmpi-bin")
+endif()
 include(CPack)
