@@ -122,7 +122,7 @@ int sweep(const SweepArgs& a, bool seed_given) {
   cluster::Session session;  // MPI when mpirun or srun started us
   bool terminal = session.is_root() && stderr_is_terminal() && !a.quiet;
   auto started = Clock::now();
-  // Progress comes from rank 0's coordinating thread only: no lock needed.
+  // Called on rank 0 one row at a time (WorkPool absorbs under its lock): no lock here.
   cluster::ClusterSweepResult result =
       cluster::run_cluster_sweep(session, *diagram, spec, distribution, [&](size_t done, size_t n) {
         if (!terminal) return;
