@@ -2,6 +2,7 @@
 
 #include "framework/expression.h"
 #include "framework/loader/parameter_scope.h"
+#include "framework/simulation/validate.h"
 
 namespace blocksim {
 
@@ -20,6 +21,9 @@ void apply_simulation_attributes(const DiagramRecipe& recipe, const ParameterSco
     } catch (const ParamError& e) {
       throw InputError(where, std::string("<simulation> ") + attr + ": " + e.what());
     }
+    // Checked here, before a cast or a solver sees it, so the error has its line.
+    if (std::string why = setting_problem(attr, target); !why.empty())
+      throw InputError(where, std::string("<simulation> ") + attr + " " + why);
   };
   number("t_start", sim.t0);
   number("t_end", sim.t_end);
@@ -30,7 +34,7 @@ void apply_simulation_attributes(const DiagramRecipe& recipe, const ParameterSco
   number("fixed_step", sim.solver.fixed_step);
   double max_steps = static_cast<double>(sim.solver.max_steps);
   number("max_steps", max_steps);
-  sim.solver.max_steps = static_cast<long>(max_steps);
+  sim.solver.max_steps = static_cast<long>(max_steps);  // a whole number in range: setting_problem()
   if (const std::string* v = text("solver")) sim.solver.method = *v;
   if (const std::string* v = text("linear_solver")) sim.solver.linear_solver = *v;  // checked by the loader
   if (const std::string* v = text("jacobian")) sim.solver.jacobian = *v;            // likewise
@@ -40,6 +44,12 @@ void apply_simulation_attributes(const DiagramRecipe& recipe, const ParameterSco
     } catch (const ParamError& e) {
       throw InputError(where, std::string("<simulation> output_times: ") + e.what());
     }
+  }
+  // The relations (t_end after t_start, output times in the span, rk4's step count).
+  try {
+    validate(sim);
+  } catch (const InputError& e) {
+    throw InputError(where, "<simulation> " + e.message());
   }
 }
 

@@ -12,6 +12,7 @@
 #include "framework/error.h"
 #include "framework/simulation/model_dae.h"
 #include "framework/simulation/progress.h"
+#include "framework/simulation/validate.h"
 
 namespace blocksim {
 namespace {
@@ -72,6 +73,7 @@ std::vector<double> SimulationResult::column(const std::string& name) const {
 }
 
 std::vector<double> output_times(const SimulationOptions& o) {
+  validate(o);  // the last line of defence: every setting in range, whoever set it
   if (!(o.t_end > o.t0)) throw InputError("t_end must be greater than the start time");
   if (!o.output_times.empty()) {
     std::vector<double> t = o.output_times;
@@ -103,6 +105,8 @@ SimulationResult simulate(CompiledModel& model, const SimulationOptions& o) {
   r.columns.push_back("time");
   for (const auto& c : model.log_columns()) r.columns.push_back(c);
   const size_t width = r.columns.size();
+  validate_result_size(times.size(), width);
+  validate_sample_rates(model, o);
   r.values.reserve(times.size() * width);
 
   ModelOde problem(model);

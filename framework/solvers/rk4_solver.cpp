@@ -43,7 +43,10 @@ class Rk4Solver : public Solver {
     at_root_ = false;
     double span = t_out - t_;
     if (span > 0) {
-      long steps = static_cast<long>(std::ceil(span / h_max_ - 1e-9));
+      const double wanted = std::ceil(span / h_max_ - 1e-9);
+      // validate() bounds the steps of a run; this guards the cast for any other caller.
+      if (!(wanted <= 1e12)) throw SolverError(t_, "rk4: the fixed step is too small for the interval (too many steps)");
+      long steps = std::max(1L, static_cast<long>(wanted));
       double h = span / static_cast<double>(steps);
       const double t_start = t_;
       for (long s = 0; s < steps && !at_root_; ++s) {

@@ -9,6 +9,7 @@
 #include "framework/error.h"
 #include "framework/expression.h"
 #include "framework/studies/metrics.h"
+#include "framework/simulation/validate.h"
 #include "framework/solvers/solver.h"
 
 namespace blocksim::cli {
@@ -26,7 +27,10 @@ std::vector<std::pair<std::string, std::string>> parse_sets(const std::vector<st
 
 std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
   try {
-    return evaluate_expressions(text, NameLookup{});
+    std::vector<double> values = evaluate_expressions(text, NameLookup{});
+    for (double v : values)
+      if (!std::isfinite(v)) throw InputError(option + ": '" + text + "' holds a value that is not finite");
+    return values;
   } catch (const ParamError& e) {
     throw InputError(option + ": " + e.what());
   }
@@ -36,8 +40,42 @@ std::string default_output_path(const std::string& diagram, const std::string& e
   return (std::filesystem::path("out") / std::filesystem::path(diagram).stem()).string() + ext;
 }
 
+namespace {
+// The range of simulation setting `name` (framework/simulation/validate.h) as a CLI11
+// check, so "--rtol nan" fails as "--rtol 0" does, with the same words as the XML's.
+CLI::Validator setting(const std::string& name) {
+  return CLI::Validator(
+      [name](std::string& text) -> std::string {
+        double v = 0;
+        try {
+          size_t used = 0;
+          v = std::stod(text, &used);
+          if (used != text.size()) return "not a number: '" + text + "'";
+        } catch (const std::exception&) {
+          return "not a number: '" + text + "'";
+        }
+        return setting_problem(name, v);
+      },
+      "", name);
+}
+}  // namespace
+
+CLI::Validator finite_positive() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        try {
+          size_t used = 0;
+          const double v = std::stod(text, &used);
+          if (used == text.size() && std::isfinite(v) && v > 0) return "";
+        } catch (const std::exception&) {
+        }
+        return "must be a finite number > 0, got '" + text + "'";
+      },
+      "POSITIVE");
+}
+
 void add_simulation_options(CLI::App& app, SimulationOverrides& sim, std::string& output_times) {
-  app.add_option("--t-end", sim.t_end, "end time [s]");
+  app.add_option("--t-end", sim.t_end, "end time [s]")->check(setting("t_end"));
   app.add_option("--solver", sim.solver,
                  "auto (default: cvode-bdf, or ida when the diagram has algebraic loops) | cvode-bdf | cvode-adams | "
                  "ida | rk4")
@@ -50,20 +88,20 @@ void add_simulation_options(CLI::App& app, SimulationOverrides& sim, std::string
                  "cvode-bdf's Jacobian: auto (default: analytic when every block that matters provides partial "
                  "derivatives, else fd) | analytic | fd")
       ->check(CLI::IsMember(jacobian_kinds()));
-  app.add_option("--rtol", sim.rtol, "relative tolerance")->check(CLI::PositiveNumber);
+  app.add_option("--rtol", sim.rtol, "relative tolerance")->check(setting("rtol"));
   app.add_option("--atol", sim.atol, "absolute tolerance per unit of each state's nominal magnitude (default rtol)")
-      ->check(CLI::PositiveNumber);
+      ->check(setting("atol"));
   app.add_option("--output-interval", sim.output_interval, "output grid step [s] (default 1e-3)")
-      ->check(CLI::PositiveNumber);
+      ->check(setting("output_interval"));
   app.add_option("--output-times", output_times, "comma-separated output times [s], instead of a grid");
-  app.add_option("--max-step", sim.max_step, "largest solver step [s]")->check(CLI::PositiveNumber);
+  app.add_option("--max-step", sim.max_step, "largest solver step [s]")->check(setting("max_step"));
   app.add_flag("--no-zero-crossing", sim.no_zero_crossing,
                "no zero-crossing detection: modes follow their signals at every evaluation, no event is located");
   app.add_option("--max-consecutive-crossings", sim.max_consecutive_crossings,
                  "chattering guard: suspend a block's detection after this many crossings in a row, each within "
                  "1e-9 s of the previous (default 1000)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--fixed-step", sim.fixed_step, "rk4 step [s]")->check(CLI::PositiveNumber);
+      ->check(setting("max_consecutive_crossings"));
+  app.add_option("--fixed-step", sim.fixed_step, "rk4 step [s]")->check(setting("fixed_step"));
 }
 
 namespace {

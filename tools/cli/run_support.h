@@ -20,6 +20,9 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
 // out/<diagram stem><ext>
 std::string default_output_path(const std::string& diagram, const std::string& ext);
 
+// A finite number > 0 (CLI11's PositiveNumber lets NaN through: NaN <= 0 is false).
+CLI::Validator finite_positive();
+
 void add_simulation_options(CLI::App& app, SimulationOverrides& sim, std::string& output_times);
 
 nlohmann::json summary_json(const RunOutcome& outcome);
