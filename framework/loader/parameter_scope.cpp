@@ -4,7 +4,36 @@
 #include <cmath>
 #include <sstream>
 
+#include "framework/loader/load_limits.h"
+
 namespace blocksim {
+namespace {
+
+// Definitions being evaluated on this thread, over every scope: each one is a
+// recursion through muparser's callback (sweeps load diagrams on several threads).
+thread_local int evaluation_depth = 0;
+
+struct DepthGuard {
+  DepthGuard() { ++evaluation_depth; }
+  ~DepthGuard() { --evaluation_depth; }
+  DepthGuard(const DepthGuard&) = delete;
+  DepthGuard& operator=(const DepthGuard&) = delete;
+};
+
+// "a -> b -> ... -> y -> z": the ends of a long chain.
+std::string chain_text(const std::vector<std::string>& names) {
+  std::string out;
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (names.size() > 8 && i == 3) {
+      out += "... -> ";
+      i = names.size() - 4;
+    }
+    out += names[i] + " -> ";
+  }
+  return out;
+}
+
+}  // namespace
 
 void ParameterScope::define(const std::string& name, std::string text, std::string unit,
                             SourceLocation where, const ParameterScope* eval_scope) {
@@ -39,6 +68,14 @@ double ParameterScope::value_of(const std::string& name) const {
     evaluating_.clear();
     throw InputError(e.where, "parameters form a cycle: " + cycle + name);
   }
+  if (evaluation_depth >= limits::kMaxParameterDepth) {
+    std::string chain = chain_text(evaluating_) + name;
+    evaluating_.clear();
+    throw InputError(e.where, "parameter '" + name + "' in " + label_ + " is defined through a chain of more than " +
+                                  std::to_string(limits::kMaxParameterDepth) + " parameters (" + chain +
+                                  "); define it with fewer steps");
+  }
+  const DepthGuard depth;
   evaluating_.push_back(name);
   double v = 0;
   const ParameterScope* scope = e.eval_scope ? e.eval_scope : this;

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "framework/loader/load_limits.h"
 #include "framework/loader/recipe.h"
 #include "framework/loader/override_check.h"
 #include "framework/model/param_binding.h"
@@ -146,6 +147,9 @@ class Loader {
       throw InputError(where, "include cycle: " + chain + canonical);
     }
     if (!loaded_files_.insert(canonical).second) return;  // included already: once is enough
+    if (include_stack_.size() > static_cast<size_t>(limits::kMaxIncludeDepth))
+      throw InputError(where, "includes nested deeper than " + std::to_string(limits::kMaxIncludeDepth) + " files (" +
+                                  include_stack_.front() + " -> ... -> " + include_stack_.back() + " -> " + canonical + ")");
     auto doc = std::make_unique<XMLDocument>();
     std::string file = path.lexically_normal().string();
     parse_file(*doc, file, where);
@@ -349,6 +353,10 @@ class Loader {
     if (std::find(instantiating_.begin(), instantiating_.end(), type) != instantiating_.end())
       throw InputError(where, "subsystem type '" + type + "' contains itself");
     std::string path = level.prefix() + name;
+    if (instantiating_.size() >= static_cast<size_t>(limits::kMaxSubsystemDepth))
+      throw InputError(where, "subsystem '" + path + "' (" + type + ") is nested deeper than " +
+                                  std::to_string(limits::kMaxSubsystemDepth) + " levels (" + instantiating_.front() +
+                                  " -> ... -> " + instantiating_.back() + " -> " + type + ")");
     auto& scope = new_scope(path, "subsystem '" + path + "' (" + type + ")", level.scope);
     define_parameters(def.element, def.file, scope, el, level.scope, file);
     apply_overrides(path, scope);
@@ -490,6 +498,14 @@ class Loader {
     recipe_.simulation_where = {file, s->GetLineNum()};
     for (const auto* a = s->FirstAttribute(); a; a = a->Next()) recipe_.simulation.emplace_back(a->Name(), a->Value());
     apply_simulation_attributes(recipe_, scope, sim);
+    if (const char* v = s->Attribute("solver")) {
+      const auto& names = solver_methods();
+      if (std::find(names.begin(), names.end(), v) == names.end()) {
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+        throw InputError({file, s->GetLineNum()}, "<simulation> solver: unknown '" + std::string(v) + "' (solvers: " + list + ")");
+      }
+    }
     if (const char* v = s->Attribute("linear_solver")) {
       const auto& names = linear_solvers();
       if (std::find(names.begin(), names.end(), v) == names.end())
@@ -526,6 +542,8 @@ class Loader {
  public:
   static void parse_file(XMLDocument& doc, const std::string& file, const SourceLocation& where) {
     if (!fs::exists(file)) throw InputError(where, "cannot open '" + file + "': no such file");
+    // A FIFO or a device would block the read forever, or never end.
+    if (!fs::is_regular_file(file)) throw InputError(where, "cannot read '" + file + "': not a regular file");
     if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) throw_parse_error(doc, file);
   }
   // tinyxml2 says "Error=XML_ERROR_MISMATCHED_ELEMENT ErrorID=14 (0xe) Line number=2:
