@@ -8,18 +8,26 @@
 namespace blocksim {
 namespace {
 
-// Edits (insert, delete, substitute, swap two neighbours) turning a into b.
+// Suggestions compare names of at most this many letters: a typo of a longer name
+// is not a name anyone types, and the work per candidate stays below 128^2 steps
+// whatever the input (a 20,000-letter name would otherwise need 3 GB).
+constexpr size_t kMaxComparedLength = 128;
+
+// Edits (insert, delete, substitute, swap two neighbours) turning a into b, with the
+// three rows of the table the recurrence reads.
 size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
-  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-  for (size_t i = 1; i <= a.size(); ++i)
+  std::vector<size_t> before(b.size() + 1), previous(b.size() + 1), row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) previous[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    row[0] = i;
     for (size_t j = 1; j <= b.size(); ++j) {
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] != b[j - 1])});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      row[j] = std::min({previous[j] + 1, row[j - 1] + 1, previous[j - 1] + (a[i - 1] != b[j - 1])});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) row[j] = std::min(row[j], before[j - 2] + 1);
     }
-  return d[a.size()][b.size()];
+    std::swap(before, previous);
+    std::swap(previous, row);
+  }
+  return previous[b.size()];
 }
 
 std::string lower(std::string s) {
@@ -35,6 +43,7 @@ std::string leaf(const std::string& s) {
 // How far apart a and b are when they look alike (0: equal but for case); nullopt
 // when they do not.
 std::optional<size_t> likeness(const std::string& a, const std::string& b) {
+  if (a.size() > kMaxComparedLength || b.size() > kMaxComparedLength) return std::nullopt;
   const std::string la = lower(a), lb = lower(b);
   const size_t d = edit_distance(la, lb);
   size_t prefix = 0;

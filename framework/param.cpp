@@ -155,6 +155,15 @@ ParamCheck all_of(std::vector<ParamCheck> parts) {
     return std::string();
   };
 }
+ParamCheck port_count(int lo) {
+  return [lo](const ParamValue& v) {
+    const double n = v.kind == ParamKind::Text ? static_cast<double>(v.text.size()) : v.scalar;
+    if (n >= lo && n <= limits::kMaxPorts) return std::string();
+    return std::string(v.kind == ParamKind::Text ? "must hold " : "must be ") + "between " + fmt(lo) + " and " +
+           fmt(limits::kMaxPorts) + (v.kind == ParamKind::Text ? " characters (one per port), got " : " ports, got ") +
+           fmt(n);
+  };
+}
 }  // namespace checks
 
 }  // namespace blocksim

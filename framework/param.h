@@ -98,6 +98,16 @@ class Params {
   std::map<std::string, ParamValue> values_;
 };
 
+namespace limits {
+// Ports of one block (a Mux's inputs, a Sum's signs): each is a wire the compiler
+// sorts and a name the loader resolves; 10,000 is far beyond a drawn block and keeps
+// a block's set-up well under a second (docs/reliability.md).
+inline constexpr int kMaxPorts = 10000;
+// A discrete block's sample time [s]: below 1 ns the hits of a run of seconds outgrow
+// any budget, above 1e9 s (30 years) no run sees a second hit.
+inline constexpr double kMinSampleTime = 1e-9, kMaxSampleTime = 1e9;
+}  // namespace limits
+
 // Ready-made checks; they compose with `all_of`.
 namespace checks {
 ParamCheck positive();
@@ -108,6 +118,9 @@ ParamCheck not_empty();                     // vector or text
 ParamCheck chars_in(std::string allowed);   // text made only of these characters
 ParamCheck one_of(std::vector<std::string> choices);
 ParamCheck all_of(std::vector<ParamCheck> parts);
+// A number of ports in [lo, limits::kMaxPorts]: an integer's value, a text's length
+// (one character per port, as a Sum's signs).
+ParamCheck port_count(int lo = 1);
 }  // namespace checks
 
 }  // namespace blocksim

@@ -15,7 +15,7 @@ void Integrator::declare_params(ParamSchema& s) {
       .allow_infinite()
       .scalar("lower", "-", "-inf", "lower limit of the state (-inf: none)")
       .allow_infinite()
-      .integer("width", "1", "number of elements", checks::positive())
+      .integer("width", "1", "number of elements", checks::port_count())
       .text("reset", "none", "external reset: none, rising, falling or either (adds inputs reset and x0)",
             checks::one_of({"none", "rising", "falling", "either"}));
 }

@@ -7,7 +7,8 @@
 namespace blocksim::blocks {
 
 void declare_sample_time_params(ParamSchema& s) {
-  s.scalar("Ts", "s", std::nullopt, "sample time: the block runs at offset + k*Ts", checks::positive())
+  s.scalar("Ts", "s", std::nullopt, "sample time: the block runs at offset + k*Ts",
+           checks::in_range(limits::kMinSampleTime, limits::kMaxSampleTime))
       .scalar("offset", "s", "0", "time of the first sample hit, in [0, Ts)", checks::nonnegative());
 }
 

@@ -18,7 +18,7 @@ void Fcn::declare_params(ParamSchema& s) {
          "expression in u1..uN (or u when N = 1) and the parameters in scope, e.g. \"K*u1*sin(u2)\"",
          checks::not_empty())
       .expression_of(is_input_name)
-      .integer("inputs", "1", "number of scalar inputs N", checks::positive());
+      .integer("inputs", "1", "number of scalar inputs N", checks::port_count());
 }
 
 bool Fcn::is_input_name(const std::string& name) {

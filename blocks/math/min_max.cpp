@@ -11,7 +11,7 @@ namespace blocksim::blocks {
 
 void MinMax::declare_params(ParamSchema& s) {
   s.text("function", "min", "\"min\" or \"max\"", checks::one_of({"min", "max"}))
-      .integer("inputs", "2", "number of inputs", checks::greater_than(1));
+      .integer("inputs", "2", "number of inputs", checks::port_count(2));
 }
 
 MinMax::MinMax(const Params& p) : max_(p.text("function") == "max") {

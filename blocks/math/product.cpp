@@ -11,7 +11,7 @@ namespace blocksim::blocks {
 
 void Product::declare_params(ParamSchema& s) {
   s.text("ops", "**", "one '*' or '/' per input, in port order: \"*/\" is in1/in2",
-         checks::chars_in("*/"));
+         checks::all_of({checks::chars_in("*/"), checks::port_count()}));
 }
 
 Product::Product(const Params& p) {

@@ -10,7 +10,7 @@
 namespace blocksim::blocks {
 
 void Sum::declare_params(ParamSchema& s) {
-  s.text("signs", "++", "one '+' or '-' per input, in port order", checks::chars_in("+-"));
+  s.text("signs", "++", "one '+' or '-' per input, in port order", checks::all_of({checks::chars_in("+-"), checks::port_count()}));
 }
 
 Sum::Sum(const Params& p) {

@@ -7,7 +7,7 @@
 namespace blocksim::blocks {
 
 void Demux::declare_params(ParamSchema& s) {
-  s.integer("outputs", "2", "number of outputs, the width of u", checks::positive());
+  s.integer("outputs", "2", "number of outputs, the width of u", checks::port_count());
 }
 
 Demux::Demux(const Params& p) {

@@ -8,7 +8,7 @@
 namespace blocksim::blocks {
 
 void Mux::declare_params(ParamSchema& s) {
-  s.integer("inputs", "2", "number of inputs", checks::positive());
+  s.integer("inputs", "2", "number of inputs", checks::port_count());
 }
 
 Mux::Mux(const Params& p) {

@@ -1,11 +1,14 @@
 #include "framework/studies/sweep.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <random>
+#include <sstream>
 
+#include "framework/error.h"
 #include "framework/studies/batch.h"
 #include "framework/studies/objective.h"
 #include "framework/io/output_files.h"
@@ -40,6 +43,15 @@ std::string number(double v) {
 }  // namespace
 
 std::vector<SweepRun> plan_sweep(const SweepSpec& spec) {
+  // Counted before anything is drawn, in doubles: a product of sizes may overflow an int.
+  double planned = std::max(1, spec.monte_carlo);
+  for (const auto& axis : spec.grid) planned *= static_cast<double>(axis.values.size());
+  if (planned > kMaxSweepRuns) {
+    std::ostringstream s;
+    s << "the sweep plans " << planned << " runs (grid points x Monte Carlo samples), more than the limit of "
+      << kMaxSweepRuns << " (each run's values and summary row are held in memory until the results are written)";
+    throw InputError(s.str());
+  }
   std::vector<Overrides> samples{{}};
   if (spec.monte_carlo > 0) {
     samples.clear();

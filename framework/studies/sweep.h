@@ -33,6 +33,10 @@ struct Distribution {
   double a = 0, b = 1;  // normal: mean, standard deviation; uniform: low, high
 };
 
+// The most runs one sweep plans: every run's values and summary row are held in
+// memory until the results file is written (about 1 kB each: 1 GB at the limit).
+inline constexpr double kMaxSweepRuns = 1e6;
+
 struct SweepSpec {
   std::vector<GridAxis> grid;  // first axis varies slowest
   int monte_carlo = 0;         // samples per grid point; 0: none

@@ -122,13 +122,13 @@ Action add_sweep_command(CLI::App& app) {
   sub->add_option("diagram", a->diagram, "diagram XML file")->required()->check(CLI::ExistingFile);
   sub->add_option("--grid", a->grid, "sweep a parameter over values: NAME=V1,V2,... (repeatable: every combination)");
   sub->add_option("--monte-carlo", a->monte_carlo, "number of random samples (per grid point)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, static_cast<int>(kMaxSweepRuns)));
   sub->add_option("--dist", a->dists, "sampled parameter: NAME=normal(MU,SIGMA) or NAME=uniform(LO,HI) (repeatable)");
   CLI::Option* seed = sub->add_option("--seed", a->seed, "seed of the Monte Carlo samples (default 1)");
   sub->add_option("--metrics", a->metrics, "step | tracking: metrics of --signal against --ref, per run");
   sub->add_option("--signal", a->signal, "logged column the metrics judge (default x)");
   sub->add_option("--ref", a->ref, "logged reference column (default x_ref)");
-  sub->add_option("--jobs,-j", a->jobs, "parallel runs (default: one per core)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--jobs,-j", a->jobs, "parallel runs (default: one per core)")->check(CLI::Range(0, 1024));
   sub->add_option("--params", a->params, "parameter file applied to every run before --set (repeatable)")
       ->check(CLI::ExistingFile);
   sub->add_option("--set", a->sets, "override a parameter in every run: NAME=VALUE (repeatable)");

@@ -91,6 +91,8 @@ VarySpec parse_vary(const std::string& text) {
   v.lower = parse_constant(parts[0], option, text);
   v.upper = parse_constant(parts[1], option, text);
   if (!(v.lower < v.upper)) throw bad(option, text, "LO must be less than HI");
+  // The tuner scales by HI - LO and starts at the middle: both must stay finite.
+  if (!std::isfinite(v.upper - v.lower)) throw bad(option, text, "HI - LO overflows (the range is wider than 1.8e308)");
   if (parts.size() == 3) {
     v.start = parse_constant(parts[2], option, text);
     if (*v.start < v.lower || *v.start > v.upper) throw bad(option, text, "START must lie in [LO, HI]");
@@ -130,6 +132,11 @@ Distribution parse_distribution(const std::string& text) {
   d.b = parse_constant(args[1], option, text);
   if (d.kind == Distribution::Kind::Normal && d.b < 0) throw bad(option, text, "SIGMA must be >= 0");
   if (d.kind == Distribution::Kind::Uniform && !(d.a < d.b)) throw bad(option, text, "LO must be less than HI");
+  // Samples are LO + (HI - LO) u and MU + SIGMA z with |z| < 40: none may overflow.
+  if (d.kind == Distribution::Kind::Uniform && !std::isfinite(d.b - d.a))
+    throw bad(option, text, "HI - LO overflows (the range is wider than 1.8e308)");
+  if (d.kind == Distribution::Kind::Normal && !std::isfinite(std::abs(d.a) + 40 * d.b))
+    throw bad(option, text, "MU + 40 SIGMA overflows: samples would be infinite");
   return d;
 }
 
