@@ -7,7 +7,7 @@
 
 namespace blocksim {
 
-std::vector<double> CompiledModel::initial_states(double t0) {
+std::vector<double> CompiledModel::initial_states(double t0, bool solve_loops) {
   forget_outputs();
   std::vector<double> x = state_initial_;
   HybridLayout& h = hybrid_;
@@ -38,7 +38,7 @@ std::vector<double> CompiledModel::initial_states(double t0) {
         slots_[b].block->initialize(context(slots_[b], t0, x.data(), nullptr, x.data(), Access::Initialize));
     // Algebraic loops solved at these states, so that the next pass initialises from
     // consistent values (IDA's initial condition then starts there).
-    if (num_algebraic() > 0) settle_loops(t0, x.data());
+    if (solve_loops && num_algebraic() > 0) settle_loops(t0, x.data());
   }
   clear_hits();
   return x;

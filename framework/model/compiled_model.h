@@ -48,7 +48,9 @@ class CompiledModel {
   // its inputs computed (twice over, so chains of initialising blocks settle). Also
   // resets the modes and discrete states to their declared values first, and
   // evaluates every discrete block once (its outputs before its first hit).
-  std::vector<double> initial_states(double t0);
+  // `solve_loops` false: the algebraic loops keep their guesses (for `check`, which
+  // reports the model without solving it; the Newton solve is dense in the unknowns).
+  std::vector<double> initial_states(double t0, bool solve_loops = true);
 
   // Computes every output at (t, x). Returns false when a value is not finite and
   // keeps the first such one in `non_finite()`.
@@ -212,6 +214,10 @@ class CompiledModel {
   Loops loops_;
   HybridLayout hybrid_;  // modes, surfaces, discrete states (framework/model/compiled_model_hybrid.cpp)
 };
+
+// The most algebraic-loop unknowns a model may have: the loops' Newton solve
+// (settle_loops) holds a dense n x n Jacobian, 200 MB at this size.
+inline constexpr int kMaxLoopUnknowns = 5000;
 
 // Checks and compiles a diagram; throws InputError naming the block and port for an
 // unconnected or doubly connected input or a width mismatch. Algebraic loops are

@@ -78,6 +78,8 @@ bool CompiledModel::settle_loops(double t, const double* x) {
   // |g(z) - z| below this, relative to 1 + |z|: near rounding for the usual signals.
   constexpr double kTolerance = 1e-13;
   constexpr int kMaxIterations = 30;
+  // Allocated at the first solve, not at compile time: `check` never needs it.
+  loops_.scratch.resize(static_cast<size_t>(n) * static_cast<size_t>(n + 6));
   double* J = loops_.scratch.data();  // row-major n x n
   double* r = J + n * n;
   double* z0 = r + n;

@@ -272,7 +272,11 @@ std::unique_ptr<CompiledModel> compile(Diagram diagram) {
     }
   }
   const int n_unknowns = static_cast<int>(L.guess.size());
-  L.scratch.assign(static_cast<size_t>(n_unknowns) * (n_unknowns + 6), 0.0);  // settle_loops
+  // settle_loops' Newton solve is dense: n^2 doubles, n^3/3 flops per iteration.
+  if (n_unknowns > kMaxLoopUnknowns)
+    throw InputError("the algebraic loops have " + std::to_string(n_unknowns) + " unknowns, more than " +
+                     std::to_string(kMaxLoopUnknowns) + " (their dense Newton solve would need " +
+                     std::to_string(8.0 * n_unknowns * n_unknowns / 1e9) + " GB); break the loops with a state or a delay");
   m->signals_.assign(total, 0.0);
   m->out_ptr_.resize(g.num_outputs());
   m->out_width_ = w.out;

@@ -40,10 +40,12 @@ int check(const CheckArgs& a) {
   int i = 0;
   for (const auto& name : model->execution_order()) std::cout << "  " << ++i << ". " << name << "\n";
   std::cout << "states: " << model->num_states() << "\n";
-  auto x0 = model->initial_states(loaded.simulation.t0);
+  // check solves nothing: with algebraic loops, x0 is from their initial guesses.
+  const bool loops = model->num_algebraic() > 0;
+  auto x0 = model->initial_states(loaded.simulation.t0, /*solve_loops=*/false);
   for (int s = 0; s < model->num_states(); ++s)
-    std::cout << "  " << model->state_names()[s] << "  x0 = " << x0[s] << "  nominal " << model->state_nominals()[s]
-              << "\n";
+    std::cout << "  " << model->state_names()[s] << "  x0 = " << x0[s] << (loops ? " (loops unsolved)" : "")
+              << "  nominal " << model->state_nominals()[s] << "\n";
   const auto& loops = model->algebraic_loops();
   if (loops.empty()) std::cout << "algebraic loops: none\n";
   else std::cout << "algebraic loops: " << loops.size() << " (solved with IDA)\n";
