@@ -40,6 +40,13 @@ class ParamError : public std::runtime_error {
   std::string param_;
 };
 
+// Reading or writing a file failed, or a path may not be written (a device, a
+// directory, a FIFO, a read-only file). Exit code 4.
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // The integration failed (solver flag, non-finite value, ...). Exit code 3.
 class SolverError : public std::runtime_error {
  public:

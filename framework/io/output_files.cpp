@@ -2,20 +2,67 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+
+#include "framework/error.h"
 
 namespace blocksim {
 
 namespace fs = std::filesystem;
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  fs::path p(path_);
-  if (p.has_parent_path()) fs::create_directories(p.parent_path());
-  temp_ = path_ + ".tmp." + std::to_string(::getpid());
+namespace {
+
+std::string kind_of(fs::file_type type) {
+  switch (type) {
+    case fs::file_type::directory: return "a directory";
+    case fs::file_type::character: return "a character device";
+    case fs::file_type::block: return "a block device";
+    case fs::file_type::fifo: return "a FIFO";
+    case fs::file_type::socket: return "a socket";
+    default: return "not a regular file";
+  }
+}
+
+[[noreturn]] void refuse(const std::string& path, const std::string& why) {
+  throw IoError("cannot write '" + path + "': " + why);
+}
+
+}  // namespace
+
+std::string checked_output_target(const std::string& path) {
+  if (path.empty()) refuse(path, "empty path");
+  std::error_code ec;
+  // Links are followed (documented above): the target is what the last link names.
+  fs::path target = fs::path(path);
+  for (int hops = 0; fs::is_symlink(fs::symlink_status(target, ec)); ++hops) {
+    if (hops > 40) refuse(path, "too many levels of symbolic links");
+    fs::path next = fs::read_symlink(target, ec);
+    if (ec) refuse(path, "cannot read the symbolic link: " + ec.message());
+    target = next.is_absolute() ? next : target.parent_path() / next;
+  }
+  const fs::file_status st = fs::status(target, ec);
+  if (st.type() == fs::file_type::not_found) return target.string();
+  if (ec) refuse(path, ec.message());
+  if (st.type() != fs::file_type::regular) refuse(path, "it is " + kind_of(st.type()) + "; only a regular file is replaced");
+  // The permission bits as well as access(): root may write anything, but a file
+  // made read-only says it is not to be replaced.
+  constexpr fs::perms any_write = fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write;
+  if ((st.permissions() & any_write) == fs::perms::none || ::access(target.c_str(), W_OK) != 0)
+    refuse(path, "the file is read-only");
+  return target.string();
+}
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), target_(checked_output_target(path_)) {
+  fs::path p(target_);
+  std::error_code ec;
+  if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
+  if (ec) refuse(path_, "cannot create its folder: " + ec.message());
+  temp_ = target_ + ".tmp." + std::to_string(::getpid());
   out_.open(temp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot write '" + path_ + "'");
+  if (!out_) refuse(path_, "cannot create a file in its folder");
 }
 
 AtomicFile::~AtomicFile() {
@@ -26,20 +73,57 @@ AtomicFile::~AtomicFile() {
   }
 }
 
-void AtomicFile::commit() {
+void AtomicFile::finish() {
+  if (finished_) return;
   out_.flush();
   bool ok = static_cast<bool>(out_);
   out_.close();
-  if (!ok) throw std::runtime_error("error while writing '" + path_ + "'");
+  ok = ok && !out_.fail();
+  if (!ok) throw IoError("error while writing '" + path_ + "' (is the disk full?)");
+  finished_ = true;
+}
+
+void AtomicFile::publish() {
   std::error_code ec;
-  fs::rename(temp_, path_, ec);
-  if (ec) throw std::runtime_error("cannot rename onto '" + path_ + "': " + ec.message());
+  fs::rename(temp_, target_, ec);
+  if (ec) throw IoError("cannot rename onto '" + path_ + "': " + ec.message());
   committed_ = true;
+}
+
+void OutputSet::check_distinct(const std::string& path, const std::string& target) const {
+  std::error_code ec;
+  const fs::path mine = fs::weakly_canonical(target, ec);
+  auto same = [&](const std::string& other) { return fs::weakly_canonical(other, ec) == mine; };
+  bool taken = std::any_of(claimed_.begin(), claimed_.end(), same);
+  for (const auto& f : files_) taken = taken || same(f->target());
+  if (taken) throw InputError("two outputs share the path '" + path + "': give each its own file");
+}
+
+AtomicFile& OutputSet::add(const std::string& path) {
+  check_distinct(path, checked_output_target(path));
+  files_.push_back(std::make_unique<AtomicFile>(path));
+  return *files_.back();
+}
+
+std::string OutputSet::claim(const std::string& path) {
+  std::string target = checked_output_target(path);
+  check_distinct(path, target);
+  claimed_.push_back(target);
+  return target;
+}
+
+void OutputSet::commit() {
+  for (auto& f : files_) f->finish();  // every file complete before any is renamed
+  for (auto& f : files_) f->publish();
 }
 
 void write_csv(const std::string& path, const SimulationResult& result) {
   AtomicFile file(path);
-  std::ostream& out = file.stream();
+  write_csv(file.stream(), result);
+  file.commit();
+}
+
+void write_csv(std::ostream& out, const SimulationResult& result) {
   for (size_t c = 0; c < result.columns.size(); ++c) out << (c ? "," : "") << result.columns[c];
   out << '\n';
   const size_t width = result.columns.size();
@@ -56,7 +140,6 @@ void write_csv(const std::string& path, const SimulationResult& result) {
     line += '\n';
     out << line;
   }
-  file.commit();
 }
 
 namespace {
@@ -71,7 +154,11 @@ std::string csv_field(const std::string& s) {
 
 void write_events_csv(const std::string& path, const SimulationResult& result) {
   AtomicFile file(path);
-  std::ostream& out = file.stream();
+  write_events_csv(file.stream(), result);
+  file.commit();
+}
+
+void write_events_csv(std::ostream& out, const SimulationResult& result) {
   out << "time,block,surface,direction\n";
   char buffer[32];
   for (const auto& e : result.events) {
@@ -79,7 +166,6 @@ void write_events_csv(const std::string& path, const SimulationResult& result) {
     out << buffer << ',' << csv_field(e.block) << ',' << csv_field(e.surface) << ','
         << (e.direction > 0 ? "rising" : "falling") << '\n';
   }
-  file.commit();
 }
 
 }  // namespace blocksim

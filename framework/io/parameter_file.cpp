@@ -34,6 +34,8 @@ std::vector<std::pair<std::string, std::string>> ParameterFile::overrides() cons
 
 ParameterFile read_parameter_file(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError("cannot open parameter file '" + path + "': no such file");
+  if (!std::filesystem::is_regular_file(path))  // a FIFO would block the read forever
+    throw InputError("cannot read parameter file '" + path + "': not a regular file");
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
     throw InputError({path, doc.ErrorLineNum()},
@@ -70,6 +72,12 @@ ParameterFile read_parameter_file(const std::string& path) {
 }
 
 void write_parameter_file(const std::string& path, const ParameterFile& f) {
+  AtomicFile out(path);
+  write_parameter_file(out.stream(), f);
+  out.commit();
+}
+
+void write_parameter_file(std::ostream& out, const ParameterFile& f) {
   tinyxml2::XMLDocument doc;
   doc.InsertEndChild(doc.NewDeclaration());
   XMLElement* root = doc.NewElement("parameters");
@@ -91,9 +99,7 @@ void write_parameter_file(const std::string& path, const ParameterFile& f) {
   }
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
-  AtomicFile out(path);
-  out.stream() << printer.CStr();
-  out.commit();
+  out << printer.CStr();
 }
 
 std::string format_number(double v) {

@@ -12,6 +12,7 @@
 // order, before any --set given on the command line.
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,6 +45,7 @@ ParameterFile read_parameter_file(const std::string& path);
 
 // Writes atomically (temporary name, then rename).
 void write_parameter_file(const std::string& path, const ParameterFile& file);
+void write_parameter_file(std::ostream& out, const ParameterFile& file);
 
 // The shortest text that reads back as exactly `v` ("126.82", "1e-06").
 std::string format_number(double v);

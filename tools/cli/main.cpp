@@ -1,5 +1,6 @@
 // blocksim: run, check and list block diagrams. Exit codes: 0 success, 2 bad input
-// (XML, parameters, command line), 3 solver failure.
+// (XML, parameters, command line), 3 solver failure, 4 I/O failure (an output
+// that cannot be written).
 #include <iostream>
 #include <map>
 
@@ -35,6 +36,9 @@ int main(int argc, char** argv) {
   } catch (const blocksim::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  } catch (const blocksim::IoError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 4;
   } catch (const blocksim::SolverError& e) {
     std::cerr << "error: solver failed: " << e.what() << "\n";
     return 3;

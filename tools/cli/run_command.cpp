@@ -48,19 +48,26 @@ int run(const RunArgs& a) {
   nlohmann::json metrics_json;
   if (!a.metrics.empty() && !r.failure)
     metrics_json = compute_metrics(r, a.metrics, a.metric_signal, a.metric_ref);
-  write_csv(csv, r);
-  if (!a.events.empty()) write_events_csv(a.events, r);
-  if (!a.json.empty()) {
+  // Every output is written under a temporary name and all are renamed together at
+  // the end: a failing JSON or plot leaves no CSV behind (framework/io/output_files.h).
+  OutputSet outputs;
+  AtomicFile& csv_file = outputs.add(csv);
+  AtomicFile* events_file = a.events.empty() ? nullptr : &outputs.add(a.events);
+  AtomicFile* json_file = a.json.empty() ? nullptr : &outputs.add(a.json);
+  const std::string plot = a.plot.empty() ? "" : outputs.claim(a.plot);
+  write_csv(csv_file.stream(), r);
+  csv_file.finish();
+  if (events_file) write_events_csv(events_file->stream(), r);
+  if (json_file) {
     nlohmann::json summary = summary_json(outcome);
     if (!metrics_json.is_null()) summary["metrics"] = metrics_json;
-    AtomicFile file(a.json);
-    file.stream() << summary.dump(2) << "\n";
-    file.commit();
+    json_file->stream() << summary.dump(2) << "\n";
   }
   if (!a.plot.empty() && r.rows() > 1) {
     std::vector<std::string> columns(r.columns.begin(), r.columns.end());
-    plot_csv(default_plot(csv, a.plot, outcome.diagram_name, columns, outcome.units));
+    plot_csv(default_plot(csv_file.temporary_path(), plot, outcome.diagram_name, columns, outcome.units));
   }
+  outputs.commit();
   if (!a.quiet) print_summary(std::cout, outcome, csv, metrics_json);
   for (const auto& w : r.warnings) std::cerr << outcome.file << ": warning: " << w << "\n";
   if (r.failure) {

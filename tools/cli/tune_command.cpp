@@ -111,6 +111,11 @@ int tune(const TuneArgs& a) {
   if (a.combine == "sum") combine = Combine::Sum;
   else if (a.combine == "max") combine = Combine::Max;
   else throw InputError("--combine must be 'sum' or 'max', got '" + a.combine + "'");
+  // The outputs are checked (and their temporary files made) before the tuning, and
+  // committed together after it (framework/io/output_files.h).
+  OutputSet outputs;
+  AtomicFile* parameters_file = a.out.empty() ? nullptr : &outputs.add(a.out);
+  AtomicFile* json_file = a.json.empty() ? nullptr : &outputs.add(a.json);
 
   LoadOptions base;
   base.overrides = collect_overrides(a.params, a.sets);
@@ -260,7 +265,7 @@ int tune(const TuneArgs& a) {
                  {"infeasible", std::to_string(r.infeasible)},
                  {"algorithm", (o.global.empty() ? "" : o.global + "+") + a.local},
                  {"stop", r.stop_reason}};
-    write_parameter_file(a.out, pf);
+    write_parameter_file(parameters_file->stream(), pf);
     out << "  parameters -> " << a.out << "\n";
   }
   if (!a.json.empty()) {
@@ -283,10 +288,9 @@ int tune(const TuneArgs& a) {
                                   {"start", start_score.experiments[i].ok ? nlohmann::json(start_score.experiments[i].value)
                                                                           : nlohmann::json(nullptr)},
                                   {"best", best_score.experiments[i].value}});
-    AtomicFile file(a.json);
-    file.stream() << j.dump(2) << "\n";
-    file.commit();
+    json_file->stream() << j.dump(2) << "\n";
   }
+  outputs.commit();
   return 0;
 }
 
@@ -306,9 +310,9 @@ Action add_tune_command(CLI::App& app) {
   sub->add_option("--error", a->error, "logged error column for ise/iae/itae/rmse (default e)");
   sub->add_option("--signal", a->signal, "step-spec: logged response column (default x)");
   sub->add_option("--ref", a->ref, "step-spec: logged set-point column (default x_ref)");
-  sub->add_option("--max-overshoot", a->max_overshoot, "step-spec: overshoot limit [%] (default 10)")->check(CLI::PositiveNumber);
-  sub->add_option("--max-settling", a->max_settling, "step-spec: 2 % settling time limit [s] (default 2)")->check(CLI::PositiveNumber);
-  sub->add_option("--max-ess", a->max_ess, "step-spec: steady-state error limit (default 1e-3)")->check(CLI::PositiveNumber);
+  sub->add_option("--max-overshoot", a->max_overshoot, "step-spec: overshoot limit [%] (default 10)")->check(finite_positive());
+  sub->add_option("--max-settling", a->max_settling, "step-spec: 2 % settling time limit [s] (default 2)")->check(finite_positive());
+  sub->add_option("--max-ess", a->max_ess, "step-spec: steady-state error limit (default 1e-3)")->check(finite_positive());
   sub->add_option("--local", a->local, "local method: bobyqa (default) | sbplx | neldermead | cobyla")
       ->check(CLI::IsMember(local_algorithms()));
   sub->add_option("--global", a->global, "global first stage: none (default) | direct | crs2")
@@ -318,9 +322,9 @@ Action add_tune_command(CLI::App& app) {
   sub->add_option("--global-evals", a->global_evals, "of the budget, for the global stage (default half)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--xtol", a->xtol, "stop when steps are below this fraction of each range (default 1e-4)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive());
   sub->add_option("--seed", a->seed, "seed of the randomised global method (crs2)");
-  sub->add_option("--jobs,-j", a->jobs, "experiments run in parallel (default: one per core)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--jobs,-j", a->jobs, "experiments run in parallel (default: one per core)")->check(CLI::Range(0, 1024));
   sub->add_option("--params", a->params, "parameter file applied to every experiment before --set (repeatable)")
       ->check(CLI::ExistingFile);
   sub->add_option("--set", a->sets, "override a parameter in every experiment: NAME=VALUE (repeatable)");
