@@ -43,5 +43,15 @@ add_library(blocksim::all ALIAS blocksim_all)
 
 add_subdirectory(tools)
 
+# The fuzz targets' bodies, for the fuzzers and for the regression test of what they
+# found; the libFuzzer executables only in the fuzz build (tools/fuzz, clang).
+add_library(blocksim_fuzz_targets STATIC fuzz/xml_loader_fuzz.cpp fuzz/expression_fuzz.cpp
+            fuzz/parameter_file_fuzz.cpp fuzz/cli_options_fuzz.cpp)
+target_link_libraries(blocksim_fuzz_targets PUBLIC blocksim::cli PRIVATE blocksim::warnings)
+option(BLOCKSIM_FUZZ "build the libFuzzer targets of fuzz/" OFF)
+if(BLOCKSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 enable_testing()
 add_subdirectory(tests)

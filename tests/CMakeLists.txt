@@ -9,7 +9,7 @@ foreach(area framework blocks models diagrams tools)
     target_compile_definitions(${area}_tests PRIVATE
       BLOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BLOCKSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
     if(area STREQUAL "tools")
-      target_link_libraries(${area}_tests PRIVATE blocksim::baseline blocksim::paper)
+      target_link_libraries(${area}_tests PRIVATE blocksim::baseline blocksim::paper blocksim_fuzz_targets)
       # cli_test runs the `blocksim` command itself.
       add_dependencies(${area}_tests blocksim)
     endif()

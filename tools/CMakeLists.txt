@@ -1,9 +1,16 @@
 add_subdirectory(paper)
 add_subdirectory(bench)
 
+# The commands as a library (everything but main), so that the fuzz target of the
+# option parser and the tests parse options exactly as `blocksim` does.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(blocksim ${cli_sources})
-target_link_libraries(blocksim PRIVATE blocksim::all blocksim::paper CLI11::CLI11
-                      nlohmann_json::nlohmann_json blocksim::warnings Threads::Threads)
+list(FILTER cli_sources EXCLUDE REGEX "/main\\.cpp$")
+add_library(blocksim_cli STATIC ${cli_sources})
+add_library(blocksim::cli ALIAS blocksim_cli)
+target_link_libraries(blocksim_cli PUBLIC blocksim::all blocksim::paper CLI11::CLI11
+                      nlohmann_json::nlohmann_json Threads::Threads PRIVATE blocksim::warnings)
 # Where `reproduce-paper` finds the shipped diagrams unless told otherwise.
-target_compile_definitions(blocksim PRIVATE BLOCKSIM_DIAGRAM_DIR="${PROJECT_SOURCE_DIR}/diagrams")
+target_compile_definitions(blocksim_cli PRIVATE BLOCKSIM_DIAGRAM_DIR="${PROJECT_SOURCE_DIR}/diagrams")
+
+add_executable(blocksim cli/main.cpp)
+target_link_libraries(blocksim PRIVATE blocksim::cli blocksim::warnings)
