@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -96,6 +97,10 @@ void validate_sample_rates(const CompiledModel& model, const SimulationOptions& 
     if (!(rate.period > 4 * eps))
       throw InputError(who + ": sample time " + text(rate.period) + " s is below the time resolution " + text(4 * eps) +
                        " s of a run to t_end = " + text(o.t_end) + " s");
+    // The loop counts hits from time 0 in a long: k = ceil((t0 - offset) / period).
+    if (std::abs(o.t0) / rate.period > 1e15)
+      throw InputError(who + ": sample time " + text(rate.period) + " s is too short for a start at t = " + text(o.t0) +
+                       " s (the hit count would pass 1e15)");
     if (span / rate.period > limits::kMaxSampleHits)
       throw InputError(who + ": sample time " + text(rate.period) + " s gives " + text(span / rate.period) +
                        " sample hits over " + text(span) + " s, more than " + text(limits::kMaxSampleHits));

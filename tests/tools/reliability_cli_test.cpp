@@ -100,7 +100,7 @@ std::vector<Case> cases() {
   return {
       // Stack overflow classes: depth-limited, with the chain named.
       {"deep_parameter_chain", [](const fs::path& d) { return run_xml(d, parameter_chain(5000)); }, 2,
-       "defined through a chain of more than 100 parameters (p0 -> p1 -> p2 -> ... "},
+       "defined through a chain of more than 100 parameters (p4999 -> p4998 -> p4997 -> ... -> "},
       {"deep_subsystems", [](const fs::path& d) { return run_xml(d, nested_subsystems(5000)); }, 2,
        "is nested deeper than 100 levels (T4999 -> ... "},
       {"long_include_chain",
