@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -82,9 +83,13 @@ struct Case {
   std::function<void(const fs::path& dir)> after = {};
 };
 
+// `run` of the lag with these extra arguments; the CSV goes to out.csv unless they
+// give --out themselves.
 std::vector<std::string> run_lag(const fs::path& dir, const std::string& simulation, std::vector<std::string> extra) {
   write_file(dir / "lag.xml", lag_diagram(simulation));
-  std::vector<std::string> args{"run", (dir / "lag.xml").string(), "--out", (dir / "out.csv").string(), "--quiet"};
+  std::vector<std::string> args{"run", (dir / "lag.xml").string(), "--quiet"};
+  if (std::find(extra.begin(), extra.end(), "--out") == extra.end())
+    args.insert(args.end(), {"--out", (dir / "out.csv").string()});
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
 }
@@ -148,7 +153,7 @@ std::vector<Case> cases() {
          return std::vector<std::string>{"sweep", (d / "lag.xml").string(), "--monte-carlo", "100000000", "--dist",
                                          "K=uniform(0,1)", "--out", (d / "out.csv").string()};
        },
-       2, "--monte-carlo: Value 100000000 not in range [0 - 1000000]"},
+       2, "--monte-carlo: Value 100000000 not in range 0 to 1000000"},
       {"grid_times_samples_too_many",
        [](const fs::path& d) {
          write_file(d / "lag.xml", lag_diagram());
