@@ -5,10 +5,10 @@
 // finished within seconds.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -242,6 +242,14 @@ class ReliabilityCli : public cli_testing::CliTest {};
 
 class Reliability : public cli_testing::CliTest, public ::testing::WithParamInterface<Case> {};
 
+// CPU seconds of the finished child processes so far: the work a case did, whatever
+// the load of the machine (its wall time is not a measure on a shared CI machine).
+double children_cpu_seconds() {
+  rusage u{};
+  ::getrusage(RUSAGE_CHILDREN, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 std::set<std::string> listing(const fs::path& dir) {
   std::set<std::string> names;
   for (const auto& e : fs::recursive_directory_iterator(dir)) names.insert(fs::relative(e.path(), dir).string());
@@ -252,13 +260,13 @@ TEST_P(Reliability, RefusedWithAMessageAndNothingWritten) {
   const Case& c = GetParam();
   const std::vector<std::string> args = c.setup(dir_);
   const std::set<std::string> before = listing(dir_);
-  const auto start = std::chrono::steady_clock::now();
+  const double cpu_before = children_cpu_seconds();
   const auto r = run(args);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = children_cpu_seconds() - cpu_before;
   EXPECT_EQ(r.code, c.code) << r.err;
   EXPECT_THAT(r.err, HasSubstr(c.message));
   EXPECT_EQ(listing(dir_), before) << "the run wrote or removed files";
-  EXPECT_LT(seconds, 10.0) << "bounded work: each case is refused up front";
+  EXPECT_LT(seconds, 5.0) << "bounded work: each case is refused up front (CPU seconds)";
   if (c.after) c.after(dir_);
 }
 
@@ -280,12 +288,13 @@ TEST_F(ReliabilityCli, OutputThroughASymlinkReplacesItsTarget) {
 // The 4,000-loop algebraic system: `check` compiles and reports it without solving it.
 TEST_F(ReliabilityCli, CheckOfFourThousandCoupledLoopsIsQuick) {
   write_file(path("loops.xml"), coupled_loops(4000));
-  const auto start = std::chrono::steady_clock::now();
+  const double cpu_before = children_cpu_seconds();
   const auto r = run({"check", path("loops.xml").string()});
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = children_cpu_seconds() - cpu_before;
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("algebraic loops: 1"));
-  EXPECT_LT(seconds, 5.0);
+  EXPECT_THAT(r.out, HasSubstr("(4000 unknowns)"));
+  EXPECT_LT(seconds, 3.0) << "CPU seconds; settling the loops took 9.5 s";
 }
 
 }  // namespace

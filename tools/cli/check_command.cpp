@@ -41,10 +41,10 @@ int check(const CheckArgs& a) {
   for (const auto& name : model->execution_order()) std::cout << "  " << ++i << ". " << name << "\n";
   std::cout << "states: " << model->num_states() << "\n";
   // check solves nothing: with algebraic loops, x0 is from their initial guesses.
-  const bool loops = model->num_algebraic() > 0;
+  const bool unsolved = model->num_algebraic() > 0;
   auto x0 = model->initial_states(loaded.simulation.t0, /*solve_loops=*/false);
   for (int s = 0; s < model->num_states(); ++s)
-    std::cout << "  " << model->state_names()[s] << "  x0 = " << x0[s] << (loops ? " (loops unsolved)" : "")
+    std::cout << "  " << model->state_names()[s] << "  x0 = " << x0[s] << (unsolved ? " (loops unsolved)" : "")
               << "  nominal " << model->state_nominals()[s] << "\n";
   const auto& loops = model->algebraic_loops();
   if (loops.empty()) std::cout << "algebraic loops: none\n";
