@@ -129,14 +129,14 @@ std::vector<Case> cases() {
        2, xml_line + "7: error: <simulation> output_times: must be a number"},
       {"nan_output_time_cli", [](const fs::path& d) { return run_lag(d, R"(t_end="1")", {"--output-times", "0,0/0,1"}); }, 2,
        "--output-times: '0,0/0,1' holds a value that is not finite"},
-      {"sample_time_1e-300",
+      {"sample_time_1e_300",
        [](const fs::path& d) {
          return run_xml(d, lag_diagram(R"(t_end="1")", "<block type=\"UnitDelay\" name=\"z\" Ts=\"1e-300\"/><connect from=\"lag\" to=\"z\"/>\n"));
        },
        2, "parameter 'Ts' must be in [1e-09, 1e+09], got 1e-300"},
       {"sample_hits_unbounded",
        [](const fs::path& d) {
-         return run_xml(d, lag_diagram(R"(t_end="1000")", "<block type=\"UnitDelay\" name=\"z\" Ts=\"1e-8\"/><connect from=\"lag\" to=\"z\"/>\n"));
+         return run_xml(d, lag_diagram(R"(t_end="1000")", "<block type=\"ZeroOrderHold\" name=\"z\" Ts=\"1e-8\"/><connect from=\"lag\" to=\"z\"/>\n"));
        },
        2, "block 'z': sample time 1e-08 s gives 1e+11 sample hits over 1000 s, more than 1e+08"},
       {"mux_1e9_inputs", [](const fs::path& d) { return run_xml(d, lag_diagram(R"(t_end="1")", "<block type=\"Mux\" name=\"m\" inputs=\"1e9\"/>\n")); },
@@ -271,7 +271,7 @@ TEST_P(Reliability, RefusedWithAMessageAndNothingWritten) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Issue17, Reliability, ::testing::ValuesIn(cases()),
-                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<Case>& param_info) { return param_info.param.name; });
 
 // Symbolic links are followed (framework/io/output_files.h): the file they name is
 // replaced and the link stays a link.
