@@ -303,7 +303,7 @@ TEST_F(Cli, BadCommandLinesExit2) {
 TEST_F(Cli, OutputTimesOutsideTheRunExit2) {
   Result r = run({"run", kLag, "--output-times", "1, 5", "--out", path("x.csv").string()});
   EXPECT_EQ(r.code, 2);
-  EXPECT_THAT(r.err, HasSubstr("error: output time 5 is outside [0, 4]"));
+  EXPECT_THAT(r.err, HasSubstr("error: output_times: output time 5 is outside [0, 4]"));
   EXPECT_FALSE(fs::exists(path("x.csv")));
 }
 
