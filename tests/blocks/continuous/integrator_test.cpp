@@ -56,7 +56,7 @@ TEST(Integrator, RejectsInconsistentLimits) {
                                           "above 'upper'"));
   EXPECT_TRUE(test_support::rejects_param("Integrator", {{"x0", "5"}, {"upper", "1"}}, "x0",
                                           "outside \\[lower, upper\\]"));
-  EXPECT_TRUE(test_support::rejects_param("Integrator", {{"width", "0"}}, "width", "> 0"));
+  EXPECT_TRUE(test_support::rejects_param("Integrator", {{"width", "0"}}, "width", "between 1 and 10000 ports"));
   EXPECT_TRUE(test_support::rejects_param("Integrator", {{"x0", "inf"}}, "x0", "not finite"));
 }
 

@@ -43,7 +43,9 @@ TEST(ZeroOrderHold, PassesItsInputAtAHitAndSamplesAnyRate) {
 }
 
 TEST(DiscreteBlocks, RejectBadSampleTimes) {
-  EXPECT_TRUE(test_support::rejects_param("UnitDelay", {{"Ts", "0"}}, "Ts", "positive|> 0"));
+  EXPECT_TRUE(test_support::rejects_param("UnitDelay", {{"Ts", "0"}}, "Ts", "must be in \\[1e-09, 1e\\+09\\]"));
+  // Ts = 1e-300 passed Ts > 0 and never ended.
+  EXPECT_TRUE(test_support::rejects_param("UnitDelay", {{"Ts", "1e-300"}}, "Ts", "got 1e-300"));
   EXPECT_TRUE(test_support::rejects_param("ZeroOrderHold", {{"Ts", "0.1"}, {"offset", "0.1"}}, "offset",
                                           "below the sample time"));
   EXPECT_TRUE(test_support::rejects_param("DiscreteTransferFunction", {{"Ts", "1"}, {"num", "[1 0 0]"}, {"den", "[1 0]"}},

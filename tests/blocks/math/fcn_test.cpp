@@ -100,7 +100,9 @@ TEST(Fcn, RejectsBadExpressions) {
   EXPECT_TRUE(test_support::rejects_param("Fcn", {{"expr", "u, 1"}}, "expr", "one value"));
   EXPECT_TRUE(test_support::rejects_param("Fcn", {}, "expr", "missing"));
   EXPECT_TRUE(
-      test_support::rejects_param("Fcn", {{"expr", "u"}, {"inputs", "0"}}, "inputs", "> 0"));
+      test_support::rejects_param("Fcn", {{"expr", "u"}, {"inputs", "0"}}, "inputs", "between 1 and 10000 ports"));
+  EXPECT_TRUE(
+      test_support::rejects_param("Fcn", {{"expr", "u1"}, {"inputs", "1e9"}}, "inputs", "between 1 and 10000 ports, got 1e\\+09"));
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ TEST(MinMax, MaxElementwise) {
 TEST(MinMax, RejectsBadParameters) {
   EXPECT_TRUE(test_support::rejects_param("MinMax", {{"function", "median"}}, "function",
                                           "one of min, max"));
-  EXPECT_TRUE(test_support::rejects_param("MinMax", {{"inputs", "1"}}, "inputs", "> 1"));
+  EXPECT_TRUE(test_support::rejects_param("MinMax", {{"inputs", "1"}}, "inputs", "between 2 and 10000 ports"));
 }
 
 TEST(MinMax, ChecksThatInputWidthsAgree) {

@@ -46,6 +46,8 @@ TEST(Sum, RejectsOtherCharacters) {
   EXPECT_TRUE(
       test_support::rejects_param("Sum", {{"signs", "+*"}}, "signs", "only the characters"));
   EXPECT_TRUE(test_support::rejects_param("Sum", {{"signs", ""}}, "signs", "empty"));
+  EXPECT_TRUE(test_support::rejects_param("Sum", {{"signs", std::string(10001, '+')}}, "signs",
+                                          "between 1 and 10000 characters \\(one per port\\), got 10001"));
 }
 
 TEST(Sum, ChecksThatInputWidthsAgree) {

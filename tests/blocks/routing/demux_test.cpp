@@ -29,7 +29,7 @@ TEST(Demux, InputWidthIsFixedByOutputs) {
 }
 
 TEST(Demux, RejectsNoOutputs) {
-  EXPECT_TRUE(test_support::rejects_param("Demux", {{"outputs", "0"}}, "outputs", "> 0"));
+  EXPECT_TRUE(test_support::rejects_param("Demux", {{"outputs", "0"}}, "outputs", "between 1 and 10000 ports"));
 }
 
 }  // namespace

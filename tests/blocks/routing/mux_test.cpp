@@ -29,7 +29,9 @@ TEST(Mux, DefaultsToTwoInputs) {
 }
 
 TEST(Mux, RejectsNoInputs) {
-  EXPECT_TRUE(test_support::rejects_param("Mux", {{"inputs", "0"}}, "inputs", "> 0"));
+  EXPECT_TRUE(test_support::rejects_param("Mux", {{"inputs", "0"}}, "inputs", "between 1 and 10000 ports"));
+  // A million inputs hung in the duplicate-name search; 1e9 grew past 2 GB.
+  EXPECT_TRUE(test_support::rejects_param("Mux", {{"inputs", "10001"}}, "inputs", "between 1 and 10000 ports, got 10001"));
 }
 
 }  // namespace
