@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "framework/error.h"
+#include "framework/text.h"
 
 namespace blocksim {
 
@@ -55,6 +56,11 @@ ParamSchema& ParamSchema::text(std::string name, std::optional<std::string> def,
 
 ParamSchema& ParamSchema::allow_infinite() {
   if (!specs_.empty()) specs_.back().allow_infinite = true;
+  return *this;
+}
+
+ParamSchema& ParamSchema::file_path() {
+  if (!specs_.empty() && specs_.back().kind == ParamKind::Text) specs_.back().file_path = true;
   return *this;
 }
 
@@ -143,9 +149,7 @@ ParamCheck one_of(std::vector<std::string> choices) {
   return [choices](const ParamValue& v) {
     for (const auto& c : choices)
       if (v.text == c) return std::string();
-    std::string list;
-    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-    return "must be one of " + list + ", got '" + v.text + "'";
+    return "must be one of " + join(choices) + ", got '" + v.text + "'";
   };
 }
 ParamCheck all_of(std::vector<ParamCheck> parts) {

@@ -1,5 +1,5 @@
-# libFuzzer targets (tools/fuzz builds them in build-fuzz/ with Debian's clang and
-# -DBLOCKSIM_FUZZ=ON; the whole project is then compiled with
+# libFuzzer targets (tools/fuzz links them in build-asan/, tools/sanitizer-build:
+# Debian's clang, -DBLOCKSIM_FUZZ=ON, the whole project compiled with
 # -fsanitize=fuzzer-no-link,address,undefined so that libFuzzer sees its coverage).
 # Each target's body is a function of fuzz_targets.h, compiled here with only the
 # layers it needs (the expression target builds in a minute); the normal build also

@@ -27,6 +27,7 @@ int blocksim::fuzzing::parameter_file_input(const uint8_t* data, size_t size) {
     ParameterFile file = read_parameter_file(path.string());
     LoadOptions options;
     options.overrides = file.overrides();
+    options.override_locations = file.override_locations();
     load_diagram_text(kDiagram, (fuzzing::sandbox() / "lag.xml").string(), options);
   } catch (const InputError&) {
   }

@@ -7,7 +7,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 list(FILTER cli_sources EXCLUDE REGEX "/main\\.cpp$")
 add_library(blocksim_cli STATIC ${cli_sources})
 add_library(blocksim::cli ALIAS blocksim_cli)
-target_link_libraries(blocksim_cli PUBLIC blocksim::all blocksim::paper CLI11::CLI11
+target_link_libraries(blocksim_cli PUBLIC blocksim::all blocksim::paper blocksim::version CLI11::CLI11
                       nlohmann_json::nlohmann_json Threads::Threads PRIVATE blocksim::warnings)
 # Where `reproduce-paper` finds the shipped diagrams unless told otherwise.
 target_compile_definitions(blocksim_cli PRIVATE BLOCKSIM_DIAGRAM_DIR="${PROJECT_SOURCE_DIR}/diagrams")

@@ -3,9 +3,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <stdexcept>
 
 #include "framework/error.h"
 
@@ -62,7 +63,7 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), target_(check
   if (ec) refuse(path_, "cannot create its folder: " + ec.message());
   temp_ = target_ + ".tmp." + std::to_string(::getpid());
   out_.open(temp_, std::ios::binary | std::ios::trunc);
-  if (!out_) refuse(path_, "cannot create a file in its folder");
+  if (!out_) refuse(path_, std::strerror(errno));
 }
 
 AtomicFile::~AtomicFile() {

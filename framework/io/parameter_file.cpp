@@ -7,6 +7,7 @@
 #include <set>
 
 #include "framework/io/output_files.h"
+#include "framework/text.h"
 
 namespace blocksim {
 
@@ -17,10 +18,8 @@ using tinyxml2::XMLElement;
 void check_attributes(const XMLElement* el, const std::string& file, const std::set<std::string>& allowed) {
   for (const auto* a = el->FirstAttribute(); a; a = a->Next())
     if (!allowed.count(a->Name())) {
-      std::string list;
-      for (const auto& n : allowed) list += (list.empty() ? "" : ", ") + n;
       throw InputError({file, el->GetLineNum()}, "unknown attribute '" + std::string(a->Name()) + "' on <" +
-                                                     el->Name() + "> (allowed: " + list + ")");
+                                                     el->Name() + "> (allowed: " + join(allowed) + ")");
     }
 }
 
@@ -43,6 +42,12 @@ std::vector<std::pair<std::string, std::string>> ParameterFile::overrides() cons
   return out;
 }
 
+std::map<std::string, SourceLocation> ParameterFile::override_locations() const {
+  std::map<std::string, SourceLocation> out;
+  for (const auto& e : entries) out[e.name] = {path, e.line};
+  return out;
+}
+
 ParameterFile read_parameter_file(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError("cannot open parameter file '" + path + "': no such file");
   if (!std::filesystem::is_regular_file(path))  // a FIFO would block the read forever
@@ -58,6 +63,7 @@ ParameterFile read_parameter_file(const std::string& path) {
                          std::string(root ? root->Name() : "nothing") + ">");
   check_attributes(root, path, {"diagram", "doc"});
   ParameterFile f;
+  f.path = path;
   if (const char* d = root->Attribute("diagram")) f.diagram = d;
   if (const char* d = root->Attribute("doc")) f.doc = d;
   std::set<std::string> seen;

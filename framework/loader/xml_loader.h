@@ -6,6 +6,7 @@
 // "FILE:LINE: error: ..." naming the block path, port or parameter.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -19,14 +20,21 @@ namespace blocksim {
 struct DiagramRecipe;  // framework/loader/recipe.h
 
 struct LoadOptions {
-  // --set NAME=VALUE (a top-level parameter) or PATH/NAME=VALUE (a parameter of the
+  // NAME=VALUE (a top-level parameter) or PATH/NAME=VALUE (a parameter of the
   // subsystem instance at PATH). An unknown name is an error.
   std::vector<std::pair<std::string, std::string>> overrides;
+  // Where the overrides came from, for messages ("override Kp: ...", "(set by
+  // override)"); the command line passes its option name.
+  std::string overrides_origin = "override";
+  // Where an override (by its NAME or PATH/NAME) was written, when it came from a
+  // file (a parameter file's <param>): its errors are reported at that line and say
+  // "set by the parameter file". The others are reported at the diagram's <param>.
+  std::map<std::string, SourceLocation> override_locations;
 };
 
 struct ParameterRecord {
   std::string name;
-  std::string text;  // the expression as given (after --set)
+  std::string text;  // the expression as given (after the overrides)
   std::string unit;
   double value = 0;
 };

@@ -83,7 +83,7 @@ void validate(const SimulationOptions& o) {
         fail("output_times", "output time " + text(t) + " is outside [" + text(o.t0) + ", " + text(o.t_end) + "]");
     }
   }
-  if (o.solver.method == "rk4" && span / o.solver.fixed_step > kMaxFixedSteps)
+  if (o.solver.method == SolverMethod::Rk4 && span / o.solver.fixed_step > kMaxFixedSteps)
     fail("fixed_step", "rk4 step " + text(o.solver.fixed_step) + " s gives " + text(span / o.solver.fixed_step) +
                            " steps over " + text(span) + " s, more than " + text(kMaxFixedSteps) + "; use a larger one");
 }

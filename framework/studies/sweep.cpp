@@ -10,7 +10,7 @@
 
 #include "framework/error.h"
 #include "framework/studies/batch.h"
-#include "framework/studies/objective.h"
+#include "framework/studies/run_metrics.h"
 #include "framework/io/output_files.h"
 #include "framework/io/parameter_file.h"
 

@@ -65,10 +65,10 @@ TEST(Validate, RelationsBetweenSettings) {
   o.output_interval = 1e-7;  // 1e8 rows over 10 s
   expect_invalid(o, "output_interval: output interval 1e-07 s gives more than 5e+07 rows over 10 s");
   o = {};
-  o.solver.method = "rk4";
+  o.solver.method = SolverMethod::Rk4;
   o.solver.fixed_step = 1e-9;  // 1e10 steps; the cast to a step count was undefined far below
   expect_invalid(o, "fixed_step: rk4 step 1e-09 s gives 1e+10 steps over 10 s, more than 1e+09");
-  o.solver.method = "cvode-bdf";  // the rk4 step means nothing to CVODE
+  o.solver.method = SolverMethod::CvodeBdf;  // the rk4 step means nothing to CVODE
   EXPECT_NO_THROW(validate(o));
 }
 

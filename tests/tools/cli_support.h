@@ -32,15 +32,31 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+// A diagram whose solver fails at t = 0.05: sqrt of a ramp that turns negative
+// there gives a non-finite output (exit 3), after 51 rows on the default grid.
+inline const char* kNanDiagram = R"xml(<diagram name="nan">
+  <block type="Ramp" name="r" start="0.05" slope="-1"/>
+  <block type="Fcn" name="root" expr="sqrt(u)"/>
+  <block type="Integrator" name="x"/>
+  <connect from="r" to="root"/>
+  <connect from="root" to="x"/>
+  <log signal="root" as="root"/>
+  <log signal="x" as="x"/>
+  <simulation t_end="0.2"/>
+</diagram>
+)xml";
+
 struct CliResult {
   int code = -1;  // the exit code; -1 when it did not exit normally
   std::string out, err;
 };
 
 // Runs blocksim with these arguments; stderr goes through a file in `scratch`.
-inline CliResult run_blocksim(const std::vector<std::string>& args, const std::filesystem::path& scratch) {
+// `shell_prefix` goes before the command in the shell ("PATH=/x ", "ulimit -f 1; ").
+inline CliResult run_blocksim(const std::vector<std::string>& args, const std::filesystem::path& scratch,
+                              const std::string& shell_prefix = "") {
   const std::filesystem::path err = scratch / "stderr.txt";
-  std::string cmd = quote(kBinary);
+  std::string cmd = shell_prefix + quote(kBinary);
   for (const auto& a : args) cmd += " " + quote(a);
   cmd += " 2> " + quote(err.string());
   CliResult r;
@@ -70,7 +86,9 @@ class CliTest : public ::testing::Test {
     if (!dir_.empty()) std::filesystem::remove_all(dir_);
   }
 
-  Result run(const std::vector<std::string>& args) const { return run_blocksim(args, dir_); }
+  Result run(const std::vector<std::string>& args, const std::string& shell_prefix = "") const {
+    return run_blocksim(args, dir_, shell_prefix);
+  }
   std::filesystem::path path(const std::string& name) const { return dir_ / name; }
 
   std::filesystem::path dir_;

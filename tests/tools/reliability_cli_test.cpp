@@ -94,6 +94,12 @@ std::vector<std::string> run_lag(const fs::path& dir, const std::string& simulat
   return args;
 }
 
+// `run` of the lag with a parameter file p.xml holding these <param> lines (from line 2).
+std::vector<std::string> run_lag_with_params(const fs::path& dir, const std::string& params) {
+  write_file(dir / "p.xml", "<parameters diagram=\"lag\">\n  " + params + "\n</parameters>\n");
+  return run_lag(dir, R"(t_end="1")", {"--params", (dir / "p.xml").string()});
+}
+
 std::vector<std::string> run_xml(const fs::path& dir, const std::string& xml, const std::string& command = "run") {
   write_file(dir / "d.xml", xml);
   if (command == "check") return {"check", (dir / "d.xml").string()};
@@ -192,13 +198,23 @@ std::vector<Case> cases() {
       {"output_time_outside_span_xml", [](const fs::path& d) { return run_xml(d, lag_diagram(R"(t_end="1" output_times="0, 2")")); },
        2, xml_line + "7: error: <simulation> output_times: output time 2 is outside [0, 1]"},
       {"unknown_solver_xml", [](const fs::path& d) { return run_xml(d, lag_diagram(R"(t_end="1" solver="rk5")")); }, 2,
-       xml_line + "7: error: <simulation> solver: unknown 'rk5' (solvers: auto, "},
+       xml_line + "7: error: <simulation> solver: unknown solver 'rk5' (solvers: auto, "},
       {"rk4_step_count_xml", [](const fs::path& d) { return run_xml(d, lag_diagram(R"(t_end="1e6" output_interval="1" solver="rk4" fixed_step="1e-6")")); },
        2, xml_line + "7: error: <simulation> fixed_step: rk4 step 1e-06 s gives 1e+12 steps"},
       {"rtol_nan_cli", [](const fs::path& d) { return run_lag(d, R"(t_end="1")", {"--rtol", "nan"}); }, 2, "--rtol: must be a number in [1e-15, 1]"},
       {"atol_nan_cli", [](const fs::path& d) { return run_lag(d, R"(t_end="1")", {"--atol", "nan"}); }, 2, "--atol: must be a number"},
       {"max_step_nan_cli", [](const fs::path& d) { return run_lag(d, R"(t_end="1")", {"--max-step", "nan"}); }, 2, "--max-step: must be a number"},
       {"t_end_inf_cli", [](const fs::path& d) { return run_lag(d, R"(t_end="1")", {"--t-end", "inf"}); }, 2, "--t-end: must be a number"},
+      // Parameter files: a bad value is reported at its line in the parameter file.
+      {"parameter_file_value_not_finite",
+       [](const fs::path& d) { return run_lag_with_params(d, "<param name=\"K\" value=\"0/0\"/>"); }, 2,
+       "p.xml:2: error: parameter 'K' in diagram 'lag' (set by the parameter file) is not finite: '0/0'"},
+      {"parameter_file_value_malformed",
+       [](const fs::path& d) { return run_lag_with_params(d, "<param name=\"tau\" value=\"0.5\"/>\n  <param name=\"K\" value=\"2 *\"/>"); },
+       2, "p.xml:3: error: parameter 'K' in diagram 'lag' (set by the parameter file): "},
+      {"parameter_file_unknown_name",
+       [](const fs::path& d) { return run_lag_with_params(d, "<param name=\"Kp\" value=\"1\"/>"); }, 2,
+       "p.xml:2: error: parameter file: Kp: diagram 'lag' has no parameter 'Kp'; did you mean 'K'?"},
       // Output files.
       {"out_dev_full", [](const fs::path& d) { return run_lag(d, R"(t_end="1")", {"--out", "/dev/full"}); }, 4,
        "cannot write '/dev/full': it is a character device; only a regular file is replaced",

@@ -86,14 +86,8 @@ int bode(const BodeArgs& a) {
   }
   const std::string csv = a.out.empty() ? default_output_path(a.analysis.diagram, "_bode.csv") : a.out;
   analysis::write_bode_csv(csv, m, curves);
-  if (!a.plot.empty()) {
-    try {
-      analysis::plot_bode(csv, a.plot, "Bode: " + a.analysis.diagram, m, curves);
-    } catch (const std::runtime_error& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return 4;
-    }
-  }
+  // gnuplot missing or failing is an IoError: exit 4 (tools/cli/exit_codes.h).
+  if (!a.plot.empty()) analysis::plot_bode(csv, a.plot, "Bode: " + a.analysis.diagram, m, curves);
   if (!a.json.empty()) {
     nlohmann::json j = linear_model_json(m);
     j["diagram"] = a.analysis.diagram;

@@ -1,6 +1,6 @@
 // The subcommands of `blocksim`. Each registers its options on the CLI11 app and
 // returns the action to run once parsing succeeded; the action returns the exit code
-// (0 ok, 2 bad input, 3 solver failure).
+// (tools/cli/exit_codes.h) or throws (run_reporting_errors maps the exception).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -19,5 +19,6 @@ Action add_sweep_command(CLI::App& app);
 Action add_trim_command(CLI::App& app);
 Action add_linearize_command(CLI::App& app);
 Action add_bode_command(CLI::App& app);
+Action add_new_block_command(CLI::App& app);
 
 }  // namespace blocksim::cli
