@@ -11,7 +11,7 @@ foreach(area framework analysis blocks models diagrams cluster tools)
       BLOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BLOCKSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
     add_dependencies(${area}_tests test_plugins)
     if(area STREQUAL "tools")
-      target_link_libraries(${area}_tests PRIVATE blocksim::baseline blocksim::paper)
+      target_link_libraries(${area}_tests PRIVATE blocksim::baseline blocksim::paper blocksim_fuzz_targets)
       # cli_test runs the `blocksim` command itself.
       add_dependencies(${area}_tests blocksim)
       # mpi_cli_test runs it under mpirun (skipped when Open MPI is absent).

@@ -42,8 +42,16 @@ std::vector<std::pair<std::string, std::string>> ParameterFile::overrides() cons
   return out;
 }
 
+std::map<std::string, SourceLocation> ParameterFile::override_locations() const {
+  std::map<std::string, SourceLocation> out;
+  for (const auto& e : entries) out[e.name] = {path, e.line};
+  return out;
+}
+
 ParameterFile read_parameter_file(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError("cannot open parameter file '" + path + "': no such file");
+  if (!std::filesystem::is_regular_file(path))  // a FIFO would block the read forever
+    throw InputError("cannot read parameter file '" + path + "': not a regular file");
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
     throw InputError({path, doc.ErrorLineNum()},
@@ -55,6 +63,7 @@ ParameterFile read_parameter_file(const std::string& path) {
                          std::string(root ? root->Name() : "nothing") + ">");
   check_attributes(root, path, {"diagram", "doc"});
   ParameterFile f;
+  f.path = path;
   if (const char* d = root->Attribute("diagram")) f.diagram = d;
   if (const char* d = root->Attribute("doc")) f.doc = d;
   std::set<std::string> seen;
@@ -85,6 +94,12 @@ ParameterFile read_parameter_file(const std::string& path) {
 }
 
 void write_parameter_file(const std::string& path, const ParameterFile& f) {
+  AtomicFile out(path);
+  write_parameter_file(out.stream(), f);
+  out.commit();
+}
+
+void write_parameter_file(std::ostream& out, const ParameterFile& f) {
   tinyxml2::XMLDocument doc;
   doc.InsertEndChild(doc.NewDeclaration());
   XMLElement* root = doc.NewElement("parameters");
@@ -118,9 +133,7 @@ void write_parameter_file(const std::string& path, const ParameterFile& f) {
   }
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
-  AtomicFile out(path);
-  out.stream() << printer.CStr();
-  out.commit();
+  out << printer.CStr();
 }
 
 std::string format_number(double v) {

@@ -18,6 +18,8 @@
 // order, before any --set given on the command line.
 #pragma once
 
+#include <map>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,6 +37,7 @@ struct ParameterFileEntry {
 };
 
 struct ParameterFile {
+  std::string path;     // the file read (empty for one built in memory)
   std::string diagram;  // informative: the diagram they were made for
   std::string doc;
   std::vector<ParameterFileEntry> entries;
@@ -47,6 +50,9 @@ struct ParameterFile {
 
   // NAME=VALUE pairs in file order, for LoadOptions::overrides.
   std::vector<std::pair<std::string, std::string>> overrides() const;
+  // Where each overridden NAME was written (this file, its <param> line), for
+  // LoadOptions::override_locations.
+  std::map<std::string, SourceLocation> override_locations() const;
 };
 
 // Throws InputError "FILE:LINE: error: ..." for a missing or malformed file, an
@@ -55,6 +61,7 @@ ParameterFile read_parameter_file(const std::string& path);
 
 // Writes atomically (temporary name, then rename).
 void write_parameter_file(const std::string& path, const ParameterFile& file);
+void write_parameter_file(std::ostream& out, const ParameterFile& file);
 
 // The shortest text that reads back as exactly `v` ("126.82", "1e-06").
 std::string format_number(double v);

@@ -48,10 +48,14 @@ std::string unknown_parameter(const DiagramRecipe& recipe, const std::string& fu
 
 void check_overrides(const DiagramRecipe& recipe, const std::string& file,
                      const std::vector<std::pair<std::string, std::string>>& overrides,
-                     const std::string& origin) {
-  for (const auto& [full, value] : overrides)
-    if (std::string why = unknown_parameter(recipe, full); !why.empty())
-      throw InputError({file, 0}, origin + " " + full + ": " + why);
+                     const std::string& origin, const std::map<std::string, SourceLocation>& locations) {
+  for (const auto& [full, value] : overrides) {
+    std::string why = unknown_parameter(recipe, full);
+    if (why.empty()) continue;
+    if (auto at = locations.find(full); at != locations.end())
+      throw InputError(at->second, "parameter file: " + full + ": " + why);
+    throw InputError({file, 0}, origin + " " + full + ": " + why);
+  }
 }
 
 }  // namespace blocksim

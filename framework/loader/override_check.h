@@ -4,6 +4,7 @@
 // nearest names anywhere in the diagram ("did you mean 'plant/ML'?"). Exit code 2.
 #pragma once
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,10 +21,14 @@ std::vector<std::string> parameter_paths(const DiagramRecipe& recipe);
 // when it names one.
 std::string unknown_parameter(const DiagramRecipe& recipe, const std::string& full);
 
+struct SourceLocation;  // framework/error.h
+
 // Throws InputError("FILE: error: ORIGIN NAME: ...") for the first override that
-// names no parameter; `origin` says where the overrides came from.
+// names no parameter; `origin` says where the overrides came from. An override with
+// an entry in `locations` (one from a parameter file) is reported at that line.
 void check_overrides(const DiagramRecipe& recipe, const std::string& file,
                      const std::vector<std::pair<std::string, std::string>>& overrides,
-                     const std::string& origin = "override");
+                     const std::string& origin = "override",
+                     const std::map<std::string, SourceLocation>& locations = {});
 
 }  // namespace blocksim

@@ -26,8 +26,10 @@ class ParameterScope {
               const ParameterScope* eval_scope = nullptr);
   bool defines(const std::string& name) const { return entries_.count(name) != 0; }
   // Replaces the text of an existing NAME (an override); evaluated in this scope.
-  // Errors in it say "(set by ORIGIN)".
-  void override_value(const std::string& name, std::string text, std::string origin = "override");
+  // Errors in it say "(set by ORIGIN)", at `where` when given (the line the text was
+  // written on), else at the definition's line.
+  void override_value(const std::string& name, std::string text, std::string origin = "override",
+                      const SourceLocation* where = nullptr);
 
   // Value of NAME here or in an enclosing scope; nullopt if no scope defines it.
   std::optional<double> lookup(const std::string& name) const;
@@ -43,7 +45,7 @@ class ParameterScope {
     std::string unit;
     SourceLocation where;
     const ParameterScope* eval_scope = nullptr;
-    std::string set_by;  // where an overriding text came from: errors say so (the line is the <param>'s)
+    std::string set_by;  // where an overriding text came from: errors say so
   };
   // Names in definition order with their values (evaluates them all).
   std::vector<std::pair<Entry, double>> evaluated() const;

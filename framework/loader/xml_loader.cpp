@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "framework/loader/load_limits.h"
 #include "framework/loader/recipe.h"
 #include "framework/loader/override_check.h"
 #include "framework/model/param_binding.h"
@@ -72,7 +73,9 @@ struct Level {
 class Loader {
  public:
   explicit Loader(const LoadOptions& options)
-      : override_list_(options.overrides), overrides_origin_(options.overrides_origin) {
+      : override_list_(options.overrides),
+        overrides_origin_(options.overrides_origin),
+        override_locations_(options.override_locations) {
     for (const auto& [name, value] : options.overrides) {
       auto slash = name.rfind('/');
       std::string path = slash == std::string::npos ? "" : name.substr(0, slash);
@@ -107,7 +110,7 @@ class Loader {
     Level top{"", "diagram '" + name + "'", &scope, nullptr, {}, {}};
     instantiate(root, file, top);
     // Only now are all scopes known, for the names an unknown one is near to.
-    check_overrides(recipe_, file, override_list_, overrides_origin_);
+    check_overrides(recipe_, file, override_list_, overrides_origin_, override_locations_);
     resolve_pending();
 
     const auto& recorded = recipe_.scopes.front().entries;  // the same names, in the same order
@@ -157,6 +160,9 @@ class Loader {
       throw InputError(where, "include cycle: " + chain + canonical);
     }
     if (!loaded_files_.insert(canonical).second) return;  // included already: once is enough
+    if (include_stack_.size() > static_cast<size_t>(limits::kMaxIncludeDepth))
+      throw InputError(where, "includes nested deeper than " + std::to_string(limits::kMaxIncludeDepth) + " files (" +
+                                  include_stack_.front() + " -> ... -> " + include_stack_.back() + " -> " + canonical + ")");
     auto doc = std::make_unique<XMLDocument>();
     std::string file = path.lexically_normal().string();
     parse_file(*doc, file, where);
@@ -258,7 +264,10 @@ class Loader {
     if (it == overrides_.end()) return;
     for (const auto& [name, value] : it->second) {
       if (!scope.defines(name)) continue;  // an error once every scope is known (load())
-      scope.override_value(name, value, overrides_origin_);
+      // One written in a parameter file is reported at its line there.
+      const auto at = override_locations_.find(path.empty() ? name : path + "/" + name);
+      if (at != override_locations_.end()) scope.override_value(name, value, "the parameter file", &at->second);
+      else scope.override_value(name, value, overrides_origin_);
       for (auto& entry : recipe_.scopes[scope_index_.at(&scope)].entries)
         if (entry.name == name) {
           entry.text = value;
@@ -370,6 +379,10 @@ class Loader {
     if (std::find(instantiating_.begin(), instantiating_.end(), type) != instantiating_.end())
       throw InputError(where, "subsystem type '" + type + "' contains itself");
     std::string path = level.prefix() + name;
+    if (instantiating_.size() >= static_cast<size_t>(limits::kMaxSubsystemDepth))
+      throw InputError(where, "subsystem '" + path + "' (" + type + ") is nested deeper than " +
+                                  std::to_string(limits::kMaxSubsystemDepth) + " levels (" + instantiating_.front() +
+                                  " -> ... -> " + instantiating_.back() + " -> " + type + ")");
     auto& scope = new_scope(path, "subsystem '" + path + "' (" + type + ")", level.scope);
     define_parameters(def.element, def.file, scope, el, level.scope, file);
     apply_overrides(path, scope);
@@ -528,6 +541,8 @@ class Loader {
  public:
   static void parse_file(XMLDocument& doc, const std::string& file, const SourceLocation& where) {
     if (!fs::exists(file)) throw InputError(where, "cannot open '" + file + "': no such file");
+    // A FIFO or a device would block the read forever, or never end.
+    if (!fs::is_regular_file(file)) throw InputError(where, "cannot read '" + file + "': not a regular file");
     if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) throw_parse_error(doc, file);
   }
   // tinyxml2 says "Error=XML_ERROR_MISMATCHED_ELEMENT ErrorID=14 (0xe) Line number=2:
@@ -563,6 +578,7 @@ class Loader {
   std::map<std::string, std::map<std::string, std::string>> overrides_;
   std::vector<std::pair<std::string, std::string>> override_list_;  // as given, for check_overrides
   std::string overrides_origin_;
+  std::map<std::string, SourceLocation> override_locations_;
   std::vector<std::unique_ptr<XMLDocument>> docs_;
   std::map<std::string, Definition> definitions_;
   std::vector<std::string> include_stack_;

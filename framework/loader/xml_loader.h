@@ -6,6 +6,7 @@
 // "FILE:LINE: error: ..." naming the block path, port or parameter.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -25,6 +26,10 @@ struct LoadOptions {
   // Where the overrides came from, for messages ("override Kp: ...", "(set by
   // override)"); the command line passes its option name.
   std::string overrides_origin = "override";
+  // Where an override (by its NAME or PATH/NAME) was written, when it came from a
+  // file (a parameter file's <param>): its errors are reported at that line and say
+  // "set by the parameter file". The others are reported at the diagram's <param>.
+  std::map<std::string, SourceLocation> override_locations;
 };
 
 struct ParameterRecord {

@@ -48,7 +48,7 @@ void CompiledModel::evaluate_constant_blocks() {
   }
 }
 
-std::vector<double> CompiledModel::initial_states(double t0) {
+std::vector<double> CompiledModel::initial_states(double t0, bool solve_loops) {
   std::vector<double> x = start_.states;
   ws_.start(start_.modes, start_.discrete_states);
   // Two passes: a block initialised from an input that itself comes from a block
@@ -57,7 +57,7 @@ std::vector<double> CompiledModel::initial_states(double t0) {
     initialize_pass(t0, x.data());
     // Algebraic loops solved at these states, so that the next pass initialises from
     // consistent values (IDA's initial condition then starts there).
-    if (num_algebraic() > 0) settle_loops(t0, x.data());
+    if (solve_loops && num_algebraic() > 0) settle_loops(t0, x.data());
   }
   ws_.clear_hits();
   return x;

@@ -260,6 +260,13 @@ void lay_out_signals(ModelLayout& L, const Diagram& d, const FeedthroughGraph& g
       }
     }
   }
+  const size_t n_unknowns = loop.guess.size();
+  // settle_loops' Newton solve is dense: n^2 doubles, n^3/3 flops per iteration.
+  if (n_unknowns > static_cast<size_t>(kMaxLoopUnknowns))
+    throw InputError("the algebraic loops have " + std::to_string(n_unknowns) + " unknowns, more than " +
+                     std::to_string(kMaxLoopUnknowns) + " (their dense Newton solve would need " +
+                     std::to_string(8.0 * static_cast<double>(n_unknowns * n_unknowns) / 1e9) +
+                     " GB); break the loops with a state or a delay");
   L.num_signals = total;
   L.out_width = w.out;
   L.in_width = w.in;

@@ -41,8 +41,6 @@ Workspace::Workspace(const ModelLayout& L) : layout_(L) {
   for (int b : h.discrete_blocks) skip_[static_cast<size_t>(b)] = 1;
   has_loops_ = !L.loops.guess.empty();
   memo_x_.assign(static_cast<size_t>(L.num_states), 0.0);
-  const size_t n = L.loops.guess.size();
-  loop_scratch_.assign(n * (n + 6), 0.0);
   // Until a simulation takes charge of the events, modes follow their signals: a
   // caller that evaluates the model directly (a Jacobian pattern, a test) sees the
   // blocks as they would be without modes.

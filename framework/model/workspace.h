@@ -119,7 +119,7 @@ class Workspace {
   double memo_t_ = 0;
   std::vector<double> memo_x_;  // one per state
   double full_outputs_at_ = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> loop_scratch_;  // settle_loops: n * (n + 6)
+  std::vector<double> loop_scratch_;  // settle_loops: n * (n + 6), allocated at its first solve
 };
 
 }  // namespace blocksim

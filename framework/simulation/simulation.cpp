@@ -7,6 +7,7 @@
 
 #include "framework/error.h"
 #include "framework/simulation/simulator.h"
+#include "framework/simulation/validate.h"
 
 namespace blocksim {
 std::vector<double> SimulationResult::column(const std::string& name) const {
@@ -19,6 +20,7 @@ std::vector<double> SimulationResult::column(const std::string& name) const {
 }
 
 std::vector<double> output_times(const SimulationOptions& o) {
+  validate(o);  // the last line of defence: every setting in range, whoever set it
   if (!(o.t_end > o.t0)) throw InputError("t_end must be greater than the start time");
   if (!o.output_times.empty()) {
     std::vector<double> t = o.output_times;

@@ -8,6 +8,7 @@
 #include "framework/jacobian/analytic_jacobian.h"
 #include "framework/simulation/progress.h"
 #include "framework/simulation/state_values.h"
+#include "framework/simulation/validate.h"
 
 namespace blocksim {
 namespace {
@@ -29,10 +30,17 @@ std::string Simulator::non_finite_message(const NonFinite& nf) {
   return s.str();
 }
 
+std::vector<double> Simulator::checked_output_times(const CompiledModel& model, const SimulationOptions& o) {
+  std::vector<double> times = output_times(o);  // validates every setting first
+  validate_sample_rates(model, o);
+  validate_result_size(times.size(), model.log_columns().size() + 1);
+  return times;
+}
+
 Simulator::Simulator(CompiledModel& model, const SimulationOptions& o)
     : model_(model),
       o_(o),
-      times_(output_times(o)),
+      times_(checked_output_times(model, o)),
       ode_(model),
       dae_(model),
       discontinuities_(model.discontinuities(o.t0, o.t_end)),

@@ -106,6 +106,9 @@ class Simulator {
   void fail(const SolverError& e);
   std::unique_ptr<Solver> make_solver_for(const SolverOptions& requested);
   static std::string non_finite_message(const NonFinite& nf);
+  // output_times(o), after the checks that need the model: the sample rates'
+  // hits and the result's memory (framework/simulation/validate.h).
+  static std::vector<double> checked_output_times(const CompiledModel& model, const SimulationOptions& o);
   static constexpr int kMaxSweeps = 50;  // of settle_instant, per settle
 
   CompiledModel& model_;

@@ -419,6 +419,24 @@ TEST(XmlSet, MessagesNameWhereTheOverridesCameFrom) {
   EXPECT_THAT(error_of(kSetDiagram, o), HasSubstr("t.xml: error: --set Q: diagram 'd' has no parameter 'Q'"));
 }
 
+// An override written in a file (a parameter file's <param>) is reported at its line
+// there, whether its value is bad or its name unknown; the others keep the origin.
+TEST(XmlSet, OverridesFromAFileAreReportedAtTheirLine) {
+  LoadOptions o;
+  o.overrides_origin = "--set";
+  o.overrides = {{"K", "2*"}};
+  o.override_locations = {{"K", {"p.xml", 4}}};
+  EXPECT_THAT(error_of(kSetDiagram, o),
+              HasSubstr("p.xml:4: error: parameter 'K' in diagram 'd' (set by the parameter file): cannot evaluate '2*'"));
+  o.overrides = {{"K", "2"}, {"K2", "3*"}};
+  EXPECT_THAT(error_of(kSetDiagram, o), HasSubstr("error: parameter 'K2' in diagram 'd' (set by --set)"));
+  EXPECT_THAT(error_of(kSetDiagram, o), ::testing::Not(HasSubstr("p.xml")));
+  o.overrides = {{"s/kk", "1"}};
+  o.override_locations = {{"s/kk", {"p.xml", 7}}};
+  EXPECT_THAT(error_of(kSetDiagram, o),
+              HasSubstr("p.xml:7: error: parameter file: s/kk: subsystem 's' (Scale) has no parameter 'kk'"));
+}
+
 // --- parameters and scopes ----------------------------------------------------
 
 TEST(XmlParameters, ConstantsAndVectors) {

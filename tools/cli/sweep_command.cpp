@@ -143,11 +143,11 @@ Action add_sweep_command(CLI::App& app) {
   add_diagram_options(*sub, a->input, " in every run");
   sub->add_option("--grid", a->grid, "sweep a parameter over values: NAME=V1,V2,... (repeatable: every combination)");
   sub->add_option("--monte-carlo", a->monte_carlo, "number of random samples (per grid point)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, static_cast<int>(kMaxSweepRuns)));
   sub->add_option("--dist", a->dists, "sampled parameter: NAME=normal(MU,SIGMA) or NAME=uniform(LO,HI) (repeatable)");
   CLI::Option* seed = sub->add_option("--seed", a->seed, "seed of the Monte Carlo samples (default 1)");
   add_metric_options(*sub, a->metrics, ", per run");
-  sub->add_option("--jobs,-j", a->jobs, "parallel runs (default: one per core)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--jobs,-j", a->jobs, "parallel runs (default: one per core)")->check(CLI::Range(0, 1024));
   add_simulation_options(*sub, a->sim, a->output_times);
   sub->add_option("--out", a->out, "results CSV (default out/<diagram>_sweep.csv)");
   sub->add_flag("--resume", a->resume, "continue an interrupted sweep from its journal: run only what is missing");

@@ -288,7 +288,7 @@ void print_tune_report(std::ostream& out, const TuneArgs& a, const TuneProblem& 
   }
 }
 
-void write_tuned_parameters(const std::string& path, const TuneProblem& p, const TunerOptions& o,
+void write_tuned_parameters(std::ostream& out, const TuneProblem& p, const TunerOptions& o,
                             const std::string& local, const TuneResult& r) {
   ParameterFile pf;
   pf.diagram = p.main_diagram->name();
@@ -308,10 +308,10 @@ void write_tuned_parameters(const std::string& path, const TuneProblem& p, const
                {"infeasible", std::to_string(r.infeasible)},
                {"algorithm", (o.global.empty() ? "" : o.global + "+") + local},
                {"stop", r.stop_reason}};
-  write_parameter_file(path, pf);
+  write_parameter_file(out, pf);
 }
 
-void write_tune_json(const std::string& path, const TuneProblem& p, const TuneResult& r, const ScoreLog& scores,
+void write_tune_json(std::ostream& out, const TuneProblem& p, const TuneResult& r, const ScoreLog& scores,
                      double wall) {
   nlohmann::json j;
   j["diagram"] = p.main_diagram->name();
@@ -333,15 +333,18 @@ void write_tune_json(const std::string& path, const TuneProblem& p, const TuneRe
                                 {"start", start.ok ? nlohmann::json(start.value) : nlohmann::json(nullptr)},
                                 {"best", scores.best().experiments[i].value}});
   }
-  AtomicFile file(path);
-  file.stream() << j.dump(2) << "\n";
-  file.commit();
+  out << j.dump(2) << "\n";
 }
 
 int tune(const TuneArgs& a) {
   using Clock = std::chrono::steady_clock;
   auto started = Clock::now();
   const TuneProblem p = tune_problem(a);
+  // The outputs are checked (and their temporary files made) before the tuning, and
+  // committed together after it (framework/io/output_files.h).
+  OutputSet outputs;
+  AtomicFile* parameters_file = a.out.empty() ? nullptr : &outputs.add(a.out);
+  AtomicFile* json_file = a.json.empty() ? nullptr : &outputs.add(a.json);
   ExperimentObjective objective(p.experiments, p.names, p.combine, a.jobs);
   cluster::Session session;  // MPI when mpirun or srun started us
   cluster::ClusterObjective spread(session, objective, a.jobs);
@@ -379,10 +382,11 @@ int tune(const TuneArgs& a) {
     return kExitSolverFailure;
   }
   if (!a.out.empty()) {
-    write_tuned_parameters(a.out, p, o, a.local, r);
+    write_tuned_parameters(parameters_file->stream(), p, o, a.local, r);
     std::cout << "  parameters -> " << a.out << "\n";
   }
-  if (!a.json.empty()) write_tune_json(a.json, p, r, scores, wall);
+  if (json_file) write_tune_json(json_file->stream(), p, r, scores, wall);
+  outputs.commit();
   return 0;
 }
 
@@ -402,9 +406,9 @@ Action add_tune_command(CLI::App& app) {
   sub->add_option("--error", a->error, "logged error column for ise/iae/itae/rmse (default e)");
   sub->add_option("--signal", a->signal, "step-spec: logged response column (default x)");
   sub->add_option("--ref", a->ref, "step-spec: logged set-point column (default x_ref)");
-  sub->add_option("--max-overshoot", a->max_overshoot, "step-spec: overshoot limit [%] (default 10)")->check(CLI::PositiveNumber);
-  sub->add_option("--max-settling", a->max_settling, "step-spec: 2 % settling time limit [s] (default 2)")->check(CLI::PositiveNumber);
-  sub->add_option("--max-ess", a->max_ess, "step-spec: steady-state error limit (default 1e-3)")->check(CLI::PositiveNumber);
+  sub->add_option("--max-overshoot", a->max_overshoot, "step-spec: overshoot limit [%] (default 10)")->check(finite_positive());
+  sub->add_option("--max-settling", a->max_settling, "step-spec: 2 % settling time limit [s] (default 2)")->check(finite_positive());
+  sub->add_option("--max-ess", a->max_ess, "step-spec: steady-state error limit (default 1e-3)")->check(finite_positive());
   sub->add_option("--local", a->local, "local method: bobyqa (default) | sbplx | neldermead | cobyla")
       ->check(CLI::IsMember(local_algorithms()));
   sub->add_option("--global", a->global, "global first stage: none (default) | direct | crs2")
@@ -414,9 +418,9 @@ Action add_tune_command(CLI::App& app) {
   sub->add_option("--global-evals", a->global_evals, "of the budget, for the global stage (default half)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--xtol", a->xtol, "stop when steps are below this fraction of each range (default 1e-4)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive());
   sub->add_option("--seed", a->seed, "seed of the randomised global method (crs2)");
-  sub->add_option("--jobs,-j", a->jobs, "experiments run in parallel (default: one per core)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--jobs,-j", a->jobs, "experiments run in parallel (default: one per core)")->check(CLI::Range(0, 1024));
   add_simulation_options(*sub, a->sim, a->output_times);
   sub->add_option("--out", a->out, "write the best values as a parameter file (for run/sweep --params)");
   sub->add_option("--json", a->json, "write the result as JSON");
