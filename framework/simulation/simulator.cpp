@@ -167,9 +167,11 @@ void Simulator::record(double t) {
 }
 
 // A crossing the solver could not see (its surface was exactly zero when it
-// restarted, and turned back) leaves a mode behind its signal: switch it now.
+// restarted, and turned back) leaves a mode behind its signal: switch it now. Only a
+// segment that started with a surface at zero can have one, so only there are the
+// modes asked (zero_at_restart_, from resolve_zero_surfaces).
 void Simulator::repair_modes(double t_out) {
-  if (!detect_ || !model_.modes_stale(t_out, x_.data()) || !(t_out < o_.t_end - eps_)) return;
+  if (!detect_ || !zero_at_restart_ || !(t_out < o_.t_end - eps_) || !model_.modes_stale(t_out, x_.data())) return;
   ++r_.mode_repairs;
   process_instant(t_out, false, false);
   solver_->reset(t_out, x_.data());

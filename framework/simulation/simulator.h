@@ -49,8 +49,9 @@ namespace blocksim {
 //     initialize()
 //     for each output time t_out:
 //       advance_to(t_out); record the row at t_out
-//       if some mode is behind its signal (a crossing from an exact zero the
-//         solver could not see): process_instant(t_out); restart
+//       if the segment started with a surface at exactly zero and some mode is
+//         now behind its signal (a crossing from that zero the solver could not
+//         see): process_instant(t_out); restart
 //
 //   process_instant(t), in this order:
 //     1. the surfaces just before t, when a stop may have jumped them
@@ -131,6 +132,7 @@ class Simulator {
   };
   std::vector<Chatter> chatter_;  // per block
   bool warned_unsettled_ = false;
+  bool zero_at_restart_ = false;  // some surface was exactly zero at the last instant
   std::vector<double> x_;
   double t_ = 0, stop_ = 0;
   std::chrono::steady_clock::time_point start_;

@@ -103,7 +103,8 @@ void Simulator::count_crossing(int b, double t) {
 // to rise). The side: the surface a short step ahead along the derivatives, modes held.
 void Simulator::resolve_zero_surfaces(double t) {
   model_.compute_zero_crossings(t, x_.data(), g_after_.data());
-  if (std::none_of(g_after_.begin(), g_after_.end(), [](double g) { return g == 0; })) return;
+  zero_at_restart_ = std::any_of(g_after_.begin(), g_after_.end(), [](double g) { return g == 0; });
+  if (!zero_at_restart_) return;
   const double delta = std::min(1e-9 * std::max(1.0, std::abs(t)), 0.5 * (next_stop() - t));
   if (!(delta > 0) || model_.num_states() == 0) return;
   const size_t n = static_cast<size_t>(model_.num_states());

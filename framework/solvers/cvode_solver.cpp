@@ -11,8 +11,10 @@
 // sparse matrix) when the options ask for it or say `auto` and the problem has one.
 // Relative tolerance rtol; absolute tolerance per state = atol * nominal magnitude of
 // that state, so a pressure in Pa and a friction bristle deflection in m are both
-// controlled to the same relative precision. Output values come from CVODE's interpolant (CV_NORMAL), steps are
-// never shortened to hit output times; stop times end each smooth segment.
+// controlled to the same relative precision. CVODE steps in CV_ONE_STEP mode and the
+// output values come from its interpolant over the last step (CVodeGetDky): steps are
+// never shortened to hit output times, and the roots are checked over each step, not
+// again at every output time; stop times end each smooth segment.
 // CVODE's last step before a stop time lands on it to within rounding (often
 // exactly on it, sometimes an ulp past), so the right-hand side is handed at most
 // the largest time below the stop: a segment sees its sources' left limits, never
@@ -42,6 +44,7 @@
 #include "framework/error.h"
 #include "framework/solvers/sparsity_pattern.h"
 #include "framework/solvers/backends.h"
+#include "framework/solvers/output_root_check.h"
 #include "framework/solvers/sundials_support.h"
 
 namespace blocksim {
@@ -91,25 +94,56 @@ class CvodeSolver : public RootLocatingSolver {
       ++carried_.restarts;
       check(CVodeReInit(mem_.get(), t, y_.get()), "CVodeReInit", t);
     }
-    t_ = t;
+    t_ = t_step_ = t;
+    held_root_ = false;
+    t_left_ = std::numeric_limits<double>::infinity();  // until advance sets the next stop
+    if (output_check_.active()) {
+      surfaces_at(t, x, g_.data());
+      output_check_.restart(g_.data());
+      t_checked_ = t;
+    }
+    // CVODE forgets a stop time once it has stopped there: set it again.
+    t_stop_ = std::numeric_limits<double>::quiet_NaN();
   }
 
+  // CVODE steps in CV_ONE_STEP mode; the state at t_out comes from its interpolant
+  // over the last step (CVodeGetDky), so an output time inside a step costs no root
+  // check and no CVODE call. A root located in a step that passed t_out is held back
+  // (root_time_, root_y_) until the output times before it are written.
   void advance(double t_out, double t_stop, double* x) override {
-    check(CVodeSetStopTime(mem_.get(), t_stop), "CVodeSetStopTime", t_);
-    t_left_ = std::nextafter(t_stop, -std::numeric_limits<double>::infinity());
-    double t_reached = t_;
-    int flag = CVode(mem_.get(), t_out, y_.get(), &t_reached, CV_NORMAL);
-    if (flag < 0) fail(flag, t_reached);
-    t_ = t_reached;
-    stopped(flag == CV_ROOT_RETURN, t_);
-    if (at_root()) check(CVodeGetRootInfo(mem_.get(), roots_found_.data()), "CVodeGetRootInfo", t_);
-    std::copy(N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(y_.get()) + n_, x);
+    if (t_stop != t_stop_) {
+      check(CVodeSetStopTime(mem_.get(), t_stop), "CVodeSetStopTime", t_);
+      t_stop_ = t_stop;
+      t_left_ = std::nextafter(t_stop, -std::numeric_limits<double>::infinity());
+    }
+    // max_steps bounds each advance, as CV_NORMAL's mxstep bounds each call.
+    for (long steps = 0; !held_root_ && t_step_ < t_out; ++steps) {
+      if (steps == options_.max_steps) {
+        std::ostringstream why;
+        why << "at t = " << t_step_ << ", mxstep steps (" << options_.max_steps << ") taken before reaching tout";
+        last_message_ = why.str();
+        fail(CV_TOO_MUCH_WORK, t_step_);
+      }
+      take_step(t_stop);
+    }
+    if (held_root_ && held_root_time_ <= t_out) {
+      held_root_ = false;
+      t_ = held_root_time_;
+      stopped(true, t_);
+      std::copy(root_y_.begin(), root_y_.end(), x);
+      return;
+    }
+    t_ = t_out;
+    stopped(false, t_);
+    interpolate(t_out, x);
+    if (output_check_.active()) check_output_time(t_out, x);
   }
 
   SolverStats stats() const override {
     SolverStats s = carried_;
     s += current();
     s.rhs_evals += fd_rhs_evals_;  // the coloured Jacobian's, which CVODE does not count
+    s.root_evals += own_root_evals_;  // at output times and restarts
     s.jac_seconds = jac_seconds_;
     return s;
   }
@@ -119,6 +153,81 @@ class CvodeSolver : public RootLocatingSolver {
   std::string jacobian() const override { return bdf_ ? std::string(name_of(jacobian_kind_)) : ""; }
 
  private:
+  // The state at t inside CVODE's last step.
+  void interpolate(double t, double* x) {
+    if (t == t_step_) {
+      std::copy(N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(y_.get()) + n_, x);
+      return;
+    }
+    check(CVodeGetDky(mem_.get(), t, 0, scratch_.get()), "CVodeGetDky", t);
+    std::copy(N_VGetArrayPointer(scratch_.get()), N_VGetArrayPointer(scratch_.get()) + n_, x);
+  }
+
+  void surfaces_at(double t, const double* x, double* g) {
+    ++own_root_evals_;
+    if (problem_.roots(std::min(t, t_left_), x, g) != 0) throw SolverError(t, "the zero-crossing functions failed");
+  }
+
+  // The surfaces at the output time t (output_root_check.h; the row recorded next
+  // reuses the outputs they computed). A crossing there that the steps did not report
+  // is located on the interpolant, from the last check (or the last step's start, if
+  // later), and returned as a root; a root CVODE holds beyond it is dropped (the
+  // restart finds it again).
+  void check_output_time(double t, double* x) {
+    surfaces_at(t, x, g_.data());
+    if (!output_check_.crossings(g_.data(), found_.data())) {
+      output_check_.accept(g_.data());
+      t_checked_ = t;
+      return;
+    }
+    double h = 0;
+    check(CVodeGetLastStep(mem_.get(), &h), "CVodeGetLastStep", t);
+    double t_lo = std::max(t_checked_, t_step_ - h);
+    std::vector<double>& x_at = root_y_;
+    x_at.resize(static_cast<size_t>(n_));
+    const auto surfaces = [&](double tm, double* g) {
+      interpolate(tm, x_at.data());
+      surfaces_at(tm, x_at.data(), g);
+    };
+    // A sign already changed at the step's start changed in an earlier step (between
+    // checks): the earliest time the interpolant reaches is where it is reported.
+    double t_root = t;
+    bool before_step = false;
+    if (t_lo > t_checked_) {
+      surfaces(t_lo, g_.data());
+      before_step = output_check_.crossings(g_.data(), found_.data());
+      if (!before_step) surfaces(t, g_.data()), output_check_.crossings(g_.data(), found_.data());
+    }
+    const double tol = 100 * DBL_EPSILON * (std::abs(t) + std::abs(h));
+    if (before_step) t_root = t_lo;
+    else if (t_lo < t) t_root = output_check_.locate(t_lo, t, tol, surfaces, found_.data());
+    interpolate(t_root, x);
+    std::copy(found_.begin(), found_.end(), roots_found_.begin());
+    held_root_ = false;
+    t_ = t_root;
+    stopped(true, t_root);
+  }
+
+  // One CVODE step towards t_stop. y_ then holds the state at its end (t_step_); at a
+  // root, the root's state is kept in root_y_ and the root held back.
+  void take_step(double t_stop) {
+    double t_reached = t_step_;
+    const int flag = CVode(mem_.get(), t_stop, y_.get(), &t_reached, CV_ONE_STEP);
+    if (flag < 0) fail(flag, t_reached);
+    if (flag == CV_ROOT_RETURN) {
+      check(CVodeGetRootInfo(mem_.get(), roots_found_.data()), "CVodeGetRootInfo", t_reached);
+      held_root_ = true;
+      held_root_time_ = t_reached;
+      const double* y = N_VGetArrayPointer(y_.get());
+      root_y_.assign(y, y + n_);
+      // The step itself ended later: its end state, for the output times before the root.
+      check(CVodeGetCurrentTime(mem_.get(), &t_step_), "CVodeGetCurrentTime", t_reached);
+      check(CVodeGetDky(mem_.get(), t_step_, 0, y_.get()), "CVodeGetDky", t_step_);
+      return;
+    }
+    t_step_ = flag == CV_TSTOP_RETURN ? t_stop : t_reached;
+  }
+
   static int rhs(double t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<CvodeSolver*>(user);
     return self->problem_.rhs(std::min(t, self->t_left_), N_VGetArrayPointer(y),
@@ -227,6 +336,9 @@ class CvodeSolver : public RootLocatingSolver {
       check(CVodeRootInit(mem_.get(), nr, root_functions), "CVodeRootInit", t);
       std::vector<int> directions = start_roots(nr, problem_.root_directions());
       check(CVodeSetRootDirection(mem_.get(), directions.data()), "CVodeSetRootDirection", t);
+      output_check_.start(directions);
+      g_.assign(static_cast<size_t>(nr), 0.0);
+      found_.assign(static_cast<size_t>(nr), 0);
       // A function that is zero at a restart (the event just handled) is normal.
       check(CVodeSetNoInactiveRootWarn(mem_.get()), "CVodeSetNoInactiveRootWarn", t);
     }
@@ -331,6 +443,16 @@ class CvodeSolver : public RootLocatingSolver {
   bool bdf_ = true;
   double t_ = 0;
   double t_left_ = std::numeric_limits<double>::infinity();  // see the file comment
+  double t_stop_ = std::numeric_limits<double>::quiet_NaN();  // the stop time CVODE has
+  double t_step_ = 0;  // where CVODE's last step ended: y_ holds the state there
+  bool held_root_ = false;  // a root located past the output times asked for so far
+  double held_root_time_ = 0;
+  std::vector<double> root_y_;  // the state at the held root
+  OutputRootCheck output_check_;  // the surfaces' signs at output times
+  std::vector<double> g_;         // the surfaces at the output time checked
+  std::vector<int> found_;        // their crossings (roots_found_ keeps CVODE's held root's)
+  double t_checked_ = 0;          // the last output time (or restart) checked
+  long own_root_evals_ = 0;       // surfaces evaluated here, not by CVODE
   sundials::Context ctx_;
   ss::Vector y_, atol_, scratch_;
   ss::Matrix matrix_;

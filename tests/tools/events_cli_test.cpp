@@ -41,7 +41,9 @@ TEST_F(EventsCli, EventsFileListsEveryCrossing) {
   ASSERT_EQ(rows.size(), 11u);
   EXPECT_EQ(rows[0], "time,block,surface,direction");
   EXPECT_EQ(rows[1], "0.25,relay,switch,rising");
-  EXPECT_EQ(rows[2], "0.75,relay,switch,falling");
+  // Located within CVODE's root tolerance (100 ulp of t + h): 17 digits show it.
+  EXPECT_NEAR(std::stod(rows[2]), 0.75, 1e-9);
+  EXPECT_THAT(rows[2], ::testing::EndsWith(",relay,switch,falling"));
   EXPECT_NEAR(std::stod(rows[10]), 4.75, 1e-9);  // 17 digits: 4.7500000000002
   EXPECT_THAT(rows[10], ::testing::EndsWith(",relay,switch,falling"));
   auto j = nlohmann::json::parse(slurp(json));

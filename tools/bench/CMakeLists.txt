@@ -16,7 +16,7 @@ target_link_libraries(blocksim_bench_options PUBLIC CLI11::CLI11 nlohmann_json::
 
 # Benchmarks (not CTest tests): diagram against baseline solve times, and the
 # reproduce-paper study serial against two threads. Diagrams from the source tree.
-add_executable(bench_actuator bench_actuator.cpp)
+add_executable(bench_actuator bench_actuator.cpp callgrind_profile.cpp)
 target_link_libraries(bench_actuator PRIVATE blocksim::all blocksim::baseline blocksim_bench_options
                       nlohmann_json::nlohmann_json blocksim::warnings)
 add_executable(bench_paper bench_paper.cpp)

@@ -12,18 +12,25 @@
 // (steps and right-hand-side evaluations, Jacobian difference quotients included),
 // so a ratio can be told apart into "more work" and "slower work".
 //
-//   bench_actuator [--reps N] [--case NAME] [--json FILE] [--diagram-dir DIR]
+//   bench_actuator [--reps N] [--case NAME] [--json FILE] [--diagram-dir DIR] [--callgrind]
 // --case runs one case only ("E1a", "E2 cascade", "E2 PID"), e.g. for a profiler.
+// --no-zero-crossing solves the diagrams without event detection.
+// --callgrind then runs each case's diagram solve and its baseline solve once more,
+// each in a process of its own under callgrind, and prints their instruction counts
+// side by side and where the diagram's instructions go (tools/bench/callgrind_profile.h).
+// (--only diagram|baseline is that process: one solve of the one side, untimed.)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <filesystem>
 #include <exception>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -33,6 +40,7 @@
 #include "framework/loader/xml_loader.h"
 #include "tools/bench/baseline_actuator.h"
 #include "tools/bench/bench_options.h"
+#include "tools/bench/callgrind_profile.h"
 
 namespace {
 
@@ -91,28 +99,44 @@ Timing summarise(const std::vector<Sample>& samples, const SolverStats& work) {
           work.rhs_evals};
 }
 
-Row run_case(const Case& c, const std::string& dir, int reps) {
-  Row row;
-  row.name = c.name;
-  LoadedDiagram loaded = load_diagram(dir + "/" + c.diagram);
-  SimulationOptions options = loaded.simulation;
-  std::unique_ptr<CompiledModel> model = compile(std::move(loaded.diagram));
+// A case ready to solve: its compiled diagram and the baseline's settings.
+struct Prepared {
+  SimulationOptions options;
+  std::unique_ptr<CompiledModel> model;
+  bench::BaselineConfig config;
+};
 
-  bench::BaselineConfig config = c.baseline;
-  config.t_end = options.t_end;
-  config.rtol = options.solver.rtol;
-  config.output_interval = options.output_interval;
+// --no-zero-crossing: the diagrams solved without event detection, as the baseline is.
+bool g_no_zero_crossing = false;
+
+Prepared prepare(const Case& c, const std::string& dir) {
+  LoadedDiagram loaded = load_diagram(dir + "/" + c.diagram);
+  Prepared p{loaded.simulation, compile(std::move(loaded.diagram)), c.baseline};
+  if (g_no_zero_crossing) p.options.zero_crossing = false;
+  const SimulationOptions& options = p.options;
+  p.config.t_end = options.t_end;
+  p.config.rtol = options.solver.rtol;
+  p.config.output_interval = options.output_interval;
   if (options.solver.method != SolverMethod::CvodeBdf || options.solver.atol != 0 || options.solver.max_step != 0)
     throw std::runtime_error(c.diagram + ": the baseline can only match cvode-bdf, atol = rtol, no max_step");
-  row.t_end = options.t_end;
+  return p;
+}
 
+SimulationResult solve_diagram(const Case& c, Prepared& p) {
+  SimulationResult r = simulate(*p.model, p.options);
+  if (r.failure) throw std::runtime_error(c.diagram + ": " + *r.failure);
+  return r;
+}
+
+Row run_case(const Case& c, const std::string& dir, int reps) {
+  Prepared p = prepare(c, dir);
+  Row row;
+  row.name = c.name;
+  row.t_end = p.options.t_end;
   SimulationResult last;
-  const auto diagram = [&] {
-    last = simulate(*model, options);
-    if (last.failure) throw std::runtime_error(c.diagram + ": " + *last.failure);
-  };
+  const auto diagram = [&] { last = solve_diagram(c, p); };
   bench::BaselineResult base;
-  const auto baseline = [&] { base = bench::run_baseline(config); };
+  const auto baseline = [&] { base = bench::run_baseline(p.config); };
   // One untimed run of each (page in code, settle the allocator), then the two
   // alternate, so that a busy machine slows both alike.
   diagram();
@@ -133,16 +157,16 @@ Row run_case(const Case& c, const std::string& dir, int reps) {
 void print(const std::vector<Row>& rows, int reps) {
   std::printf("bench_actuator: median of %d solves per case (CVODE BDF, rtol as in the diagram, 1 ms output)\n\n",
               reps);
-  std::printf("%-12s %6s | %10s %8s %8s | %10s %8s %8s | %6s %10s\n", "case", "t_end", "diagram", "steps",
-              "rhs", "baseline", "steps", "rhs", "ratio", "cpu ratio");
-  std::printf("%-12s %6s | %10s %8s %8s | %10s %8s %8s | %6s %10s\n", "", "[s]", "[ms]", "", "", "[ms]", "",
-              "", "", "");
+  std::printf("%-12s %6s | %8s %8s %7s %7s | %8s %8s %7s %7s | %6s %9s\n", "case", "t_end", "diagram", "cpu",
+              "steps", "rhs", "baseline", "cpu", "steps", "rhs", "ratio", "cpu ratio");
+  std::printf("%-12s %6s | %8s %8s %7s %7s | %8s %8s %7s %7s | %6s %9s\n", "", "[s]", "[ms]", "[ms]", "", "",
+              "[ms]", "[ms]", "", "", "", "");
   for (const Row& r : rows)
-    std::printf("%-12s %6.1f | %10.2f %8ld %8ld | %10.2f %8ld %8ld | %5.2fx %9.2fx\n", r.name.c_str(),
-                r.t_end, r.diagram.median_ms, r.diagram.steps, r.diagram.rhs_evals, r.baseline.median_ms,
-                r.baseline.steps, r.baseline.rhs_evals, r.ratio(), r.cpu_ratio());
-  std::printf("\nratio = diagram / baseline median wall solve time (cpu ratio: of their CPU times);\n"
-              "target <= 1.25x, E2 cascade well under 50 ms.\n");
+    std::printf("%-12s %6.1f | %8.2f %8.2f %7ld %7ld | %8.2f %8.2f %7ld %7ld | %5.2fx %8.2fx\n", r.name.c_str(),
+                r.t_end, r.diagram.median_ms, r.diagram.cpu_median_ms, r.diagram.steps, r.diagram.rhs_evals,
+                r.baseline.median_ms, r.baseline.cpu_median_ms, r.baseline.steps, r.baseline.rhs_evals, r.ratio(),
+                r.cpu_ratio());
+  std::printf("\nratio = diagram / baseline median wall solve time (cpu ratio: of their CPU times).\n");
   std::printf("per rhs evaluation [us]:");
   for (const Row& r : rows)
     std::printf("  %s %.2f / %.2f", r.name.c_str(), 1e3 * r.diagram.median_ms / double(r.diagram.rhs_evals),
@@ -150,7 +174,63 @@ void print(const std::vector<Row>& rows, int reps) {
   std::printf("  (diagram / baseline, whole solve over rhs count)\n");
 }
 
-nlohmann::json to_json(const std::vector<Row>& rows, int reps) {
+// The instruction counts of one case: its diagram and its baseline, each solved once
+// in a process of its own under callgrind (a profile of both would mix their CVODE calls).
+struct Instructions {
+  std::string name;
+  bench::SolveBreakdown diagram, baseline;
+  double ratio() const { return diagram.total / baseline.total; }
+};
+
+Instructions count_instructions(const Case& c, const std::string& dir) {
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string command = "'" + self + "' --diagram-dir '" + dir + "' --case '" + c.name + "'" +
+                            (g_no_zero_crossing ? " --no-zero-crossing" : "") + " --only ";
+  const std::string out = (std::filesystem::temp_directory_path() /
+                           ("bench_actuator." + std::to_string(getpid()) + ".callgrind")).string();
+  const bench::SolveSymbols diagram{"blocksim::simulate(",
+                                    "CvodeSolver::rhs(",
+                                    "CompiledModel::compute_zero_crossings(",
+                                    "CvodeSolver::root_functions(",
+                                    "Simulator::record(",
+                                    "blocksim::",
+                                    {"cvLsDenseDQJac", "CvodeSolver::analytic_jacobian(", "CvodeSolver::sparse_jacobian("}};
+  const bench::SolveSymbols baseline{"bench::run_baseline(", "bench::(anonymous namespace)::rhs(", "", "", "",
+                                     "blocksim::", {"cvLsDenseDQJac"}};
+  Instructions r;
+  r.name = c.name;
+  r.diagram = bench::breakdown(bench::CallgrindProfile::measure(command + "diagram", out), diagram, 1);
+  r.baseline = bench::breakdown(bench::CallgrindProfile::measure(command + "baseline", out), baseline, 1);
+  return r;
+}
+
+void print_instructions(const std::vector<Instructions>& rows) {
+  std::printf("\ninstructions per solve (callgrind, one solve in a process of its own) [M]\n");
+  std::printf("%-12s | %9s %9s | %6s\n", "case", "diagram", "baseline", "ratio");
+  for (const Instructions& r : rows)
+    std::printf("%-12s | %9.1f %9.1f | %5.3fx\n", r.name.c_str(), 1e-6 * r.diagram.total, 1e-6 * r.baseline.total,
+                r.ratio());
+  std::printf("\nwhere the instructions go [M], diagram / baseline\n");
+  std::printf("%-12s | %13s %13s %13s %13s %13s %13s %13s\n", "case", "rhs", "surfaces", "interpolation", "rows",
+              "Jacobian", "CVODE", "rest");
+  const auto pair = [](double d, double b) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f / %.1f", 1e-6 * d, 1e-6 * b);
+    return std::string(text);
+  };
+  for (const Instructions& r : rows) {
+    const bench::SolveBreakdown &d = r.diagram, &b = r.baseline;
+    std::printf("%-12s | %13s %13s %13s %13s %13s %13s %13s\n", r.name.c_str(), pair(d.rhs, b.rhs).c_str(),
+                pair(d.surfaces, b.surfaces).c_str(), pair(d.interpolation, b.interpolation).c_str(),
+                pair(d.rows, b.rows).c_str(), pair(d.jacobian, b.jacobian).c_str(), pair(d.cvode, b.cvode).c_str(),
+                pair(d.rest, b.rest).c_str());
+  }
+  std::printf("(rhs without the Jacobian's difference quotients, which count under Jacobian; CVODE: its own\n"
+              " work besides the callbacks and CVodeGetDky; rest: events, restarts, setup; the baseline\n"
+              " records its rows inline, so they count under rest)\n");
+}
+
+nlohmann::json to_json(const std::vector<Row>& rows, const std::vector<Instructions>& counts, int reps) {
   nlohmann::json cases = nlohmann::json::array();
   const auto timing = [](const Timing& t) {
     return nlohmann::json{{"median_ms", t.median_ms}, {"min_ms", t.min_ms},
@@ -161,24 +241,53 @@ nlohmann::json to_json(const std::vector<Row>& rows, int reps) {
     cases.push_back({{"case", r.name}, {"t_end", r.t_end}, {"diagram", timing(r.diagram)},
                      {"baseline", timing(r.baseline)}, {"ratio", r.ratio()},
                      {"cpu_ratio", r.cpu_ratio()}});
-  return {{"repetitions", reps}, {"cases", cases}};
+  nlohmann::json instructions = nlohmann::json::array();
+  const auto parts = [](const bench::SolveBreakdown& b) {
+    return nlohmann::json{{"total", b.total},       {"rhs", b.rhs},   {"surfaces", b.surfaces},
+                          {"interpolation", b.interpolation}, {"rows", b.rows}, {"jacobian", b.jacobian},
+                          {"cvode", b.cvode},       {"rest", b.rest}};
+  };
+  for (const Instructions& r : counts)
+    instructions.push_back({{"case", r.name}, {"diagram", parts(r.diagram)}, {"baseline", parts(r.baseline)},
+                            {"ratio", r.ratio()}});
+  return {{"repetitions", reps}, {"cases", cases}, {"instructions", instructions}};
 }
 
-int run_cases(const bench::CommonOptions& o, const std::string& only) {
-  const std::vector<Case> cases{
+const std::vector<Case>& all_cases() {
+  static const std::vector<Case> cases{
       {"E1a", "open_loop_step.xml", bench::e1a_config()},
       {"E2 cascade", "closed_loop_cascade.xml", bench::step_config(bench::BaselineMode::kClosedLoopCascade)},
       {"E2 PID", "closed_loop_pid.xml", bench::step_config(bench::BaselineMode::kClosedLoopPid)},
   };
-  std::vector<Row> rows;
-  for (const Case& c : cases)
-    if (only.empty() || c.name == only) rows.push_back(run_case(c, o.diagram_dir, o.reps));
-  if (rows.empty()) {
+  return cases;
+}
+
+// The process --callgrind profiles: one solve of one side of one case.
+int solve_once(const Case& c, const std::string& dir, const std::string& side) {
+  Prepared p = prepare(c, dir);
+  if (side == "diagram") solve_diagram(c, p);
+  else bench::run_baseline(p.config);
+  return 0;
+}
+
+int run_cases(const bench::CommonOptions& o, const std::string& only, bool callgrind, const std::string& side) {
+  std::vector<const Case*> chosen;
+  for (const Case& c : all_cases())
+    if (only.empty() || c.name == only) chosen.push_back(&c);
+  if (chosen.empty()) {
     std::cerr << "bench_actuator: no case '" << only << "' (E1a, E2 cascade, E2 PID)\n";
     return 2;
   }
+  if (!side.empty()) return solve_once(*chosen.front(), o.diagram_dir, side);
+  std::vector<Row> rows;
+  for (const Case* c : chosen) rows.push_back(run_case(*c, o.diagram_dir, o.reps));
   print(rows, o.reps);
-  if (!o.json.empty()) bench::write_json(o.json, to_json(rows, o.reps));
+  std::vector<Instructions> counts;
+  if (callgrind) {
+    for (const Case* c : chosen) counts.push_back(count_instructions(*c, o.diagram_dir));
+    print_instructions(counts);
+  }
+  if (!o.json.empty()) bench::write_json(o.json, to_json(rows, counts, o.reps));
   return 0;
 }
 
@@ -187,8 +296,15 @@ int run_cases(const bench::CommonOptions& o, const std::string& only) {
 int main(int argc, char** argv) {
   CLI::App app{"diagram solve times against the hand-coded baseline", "bench_actuator"};
   bench::CommonOptions o{7, "", BLOCKSIM_DIAGRAM_DIR};
-  std::string only;
+  std::string only, side;
+  bool callgrind = false;
   bench::add_common_options(app, o);
   app.add_option("--case", only, "only this case (E1a, E2 cascade, E2 PID)");
-  return bench::run_bench(app, argc, argv, [&] { return run_cases(o, only); });
+  app.add_flag("--callgrind", callgrind,
+               "also count each solve's instructions under valgrind's callgrind, with where they go");
+  app.add_flag("--no-zero-crossing", g_no_zero_crossing, "solve the diagrams without zero-crossing detection");
+  app.add_option("--only", side, "one untimed solve of one side (what --callgrind profiles)")
+      ->check(CLI::IsMember({"diagram", "baseline"}))
+      ->group("");
+  return bench::run_bench(app, argc, argv, [&] { return run_cases(o, only, callgrind, side); });
 }
