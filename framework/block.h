@@ -196,7 +196,7 @@ enum class Access : unsigned char {
 };
 
 // What a hook sees: time, its inputs, outputs, states and derivatives. Built by the
-// engine per call from precomputed pointers; costs nothing to construct.
+// engine from precomputed pointers, once per block; costs nothing to construct.
 class Context {
  public:
   Context(double t, const double* const* in, const int* in_width, double* const* out,
@@ -251,6 +251,20 @@ class Context {
   void set_xd(DiscreteState s, double value, int i = 0) const;
 
  private:
+  // The compiled model keeps one context per block, built once; an evaluation only
+  // moves it to its time and states (framework/model/compiled_model.h).
+  friend class CompiledModel;
+  void place(double t, const double* x, double* dx) {
+    t_ = t;
+    x_ = x;
+    dx_ = dx;
+  }
+  Context granting(Access access) const {
+    Context c = *this;
+    c.access_ = access;
+    return c;
+  }
+
   double t_;
   const double* const* in_;
   const int* in_width_;

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -44,23 +45,24 @@ void AtomicFile::commit() {
 
 void write_csv(const std::string& path, const SimulationResult& result) {
   AtomicFile file(path);
-  std::ostream& out = file.stream();
-  for (size_t c = 0; c < result.columns.size(); ++c) out << (c ? "," : "") << result.columns[c];
-  out << '\n';
+  std::string text;
+  for (size_t c = 0; c < result.columns.size(); ++c) (text += c ? "," : "") += result.columns[c];
+  text += '\n';
   const size_t width = result.columns.size();
+  // Each value in the shortest text that reads back as the same double (to_chars'
+  // round trip: up to 17 significant digits, fewer where they suffice), the whole
+  // file built in memory and written at once.
+  text.reserve(text.size() + result.values.size() * 24);
   char buffer[32];
-  std::string line;
   for (size_t r = 0; r < result.rows(); ++r) {
-    line.clear();
     for (size_t c = 0; c < width; ++c) {
-      // %.10g keeps the solver's precision (rtol 1e-6..1e-10) and reads back exactly
-      // enough for plots and metrics.
-      int n = std::snprintf(buffer, sizeof buffer, c ? ",%.10g" : "%.10g", result.values[r * width + c]);
-      line.append(buffer, static_cast<size_t>(n));
+      if (c) text += ',';
+      const auto written = std::to_chars(buffer, buffer + sizeof buffer, result.values[r * width + c]);
+      text.append(buffer, written.ptr);
     }
-    line += '\n';
-    out << line;
+    text += '\n';
   }
+  file.stream().write(text.data(), static_cast<std::streamsize>(text.size()));
   file.commit();
 }
 

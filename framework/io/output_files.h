@@ -26,7 +26,8 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-// CSV: header "time,col,...", one row per sample, full double precision.
+// CSV: header "time,col,...", one row per sample, each value in the shortest text
+// that reads back as the same double (std::to_chars).
 void write_csv(const std::string& path, const SimulationResult& result);
 
 // The event log as CSV: header "time,block,surface,direction", one row per located

@@ -30,9 +30,30 @@ CompiledModel::CompiledModel(std::shared_ptr<const ModelLayout> layout, Diagram 
       start_.discrete_states.insert(start_.discrete_states.end(), static_cast<size_t>(h.xd_width[f.xd + k]),
                                     block.discrete_states()[k].initial);
   }
+  contexts_.reserve(blocks.size());  // never reallocated: the steps point into it
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    const Slot& s = slots_[b];
+    contexts_.emplace_back(0.0, ws_.in_ptr_.data() + s.in_first, L_->in_width.data() + s.in_first,
+                           ws_.out_ptr_.data() + s.out_first, L_->out_width.data() + s.out_first, nullptr,
+                           nullptr, nullptr, ws_.view_of_[b]);
+  }
+  continuous_steps_ = steps_of(L_->hybrid.continuous_order);
+  zc_steps_ = steps_of(L_->hybrid.zc_order);
+  all_steps_ = steps_of(L_->output_order);
+  state_steps_ = steps_of(L_->state_blocks);
   ws_.start(start_.modes, start_.discrete_states);
   ws_.clear_hits();
   evaluate_constant_blocks();
+}
+
+std::vector<CompiledModel::Step> CompiledModel::steps_of(const std::vector<int>& order) {
+  std::vector<Step> steps;
+  steps.reserve(order.size());
+  for (int b : order) {
+    const Slot& s = slots_[static_cast<size_t>(b)];
+    steps.push_back({s.block, &contexts_[static_cast<size_t>(b)], s.x_offset, b});
+  }
+  return steps;
 }
 
 // A block of constant sample time (Constant) is left out of the evaluations: its
@@ -126,60 +147,58 @@ bool CompiledModel::check_outputs(double t) {
 }
 
 bool CompiledModel::compute_outputs(double t, const double* x) {
-  if (ws_.outputs_hold(t, x)) return true;
-  evaluate_outputs(t, x, L_->hybrid.continuous_order);
+  if (ws_.outputs_hold(t, x)) {
+    // Outputs a right-hand side computed, which scans only the derivatives.
+    if (!memo_unchecked_) return true;
+    if (!check_outputs(t)) return false;
+    memo_unchecked_ = false;
+    return true;
+  }
+  evaluate_outputs(t, x, continuous_steps_);
   if (!check_outputs(t)) return false;
   ws_.outputs_computed(t, x);
+  memo_unchecked_ = false;
   return true;
 }
 
-void CompiledModel::evaluate_outputs(double t, const double* x, const std::vector<int>& order) {
+void CompiledModel::evaluate_outputs(double t, const double* x, const std::vector<Step>& order) {
   ws_.blocks_write();  // a partial order, or one run for the modes, leaves other values
-  // The tables are read once per evaluation, not once per block: the compiler must
-  // assume each (virtual) block call could have changed the vectors' members.
-  const Slot* slots = slots_.data();
-  const double* const* in = ws_.in_ptr_.data();
-  const int* in_w = L_->in_width.data();
-  double* const* out = ws_.out_ptr_.data();
-  const int* out_w = L_->out_width.data();
-  const HybridView* const* views = ws_.view_of_.data();
+  // The flags are read through local pointers: the compiler must assume each
+  // (virtual) block call could have changed the vectors' members.
   const char* follow = ws_.follow_.data();
   const char* skip = ws_.skip_.data();
   const bool prefetch = order.size() >= kPrefetchFrom;
-  for (const int* b = order.data(), *end = b + order.size(); b != end; ++b) {
-    if (prefetch && static_cast<size_t>(end - b) > kPrefetchAhead) prefetch_block(slots[b[kPrefetchAhead]].block);
-    if (skip[*b]) continue;
-    const Slot& s = slots[*b];
-    if (follow[*b])
-      s.block->update_modes(Context(t, in + s.in_first, in_w + s.in_first, out + s.out_first,
-                                    out_w + s.out_first, x + s.x_offset, nullptr, nullptr,
-                                    views[*b], Access::Modes));
-    s.block->outputs(Context(t, in + s.in_first, in_w + s.in_first, out + s.out_first,
-                             out_w + s.out_first, x + s.x_offset, nullptr, nullptr, views[*b]));
+  for (const Step *s = order.data(), *end = s + order.size(); s != end; ++s) {
+    if (prefetch && static_cast<size_t>(end - s) > kPrefetchAhead) prefetch_block(s[kPrefetchAhead].block);
+    if (skip[s->index]) continue;
+    Context& c = *s->context;
+    c.place(t, x + s->x_offset, nullptr);
+    if (follow[s->index]) s->block->update_modes(c.granting(Access::Modes));
+    s->block->outputs(c);
   }
 }
 
+// Only the derivatives are scanned for a non-finite value: a non-finite output that
+// reaches a state makes its derivative non-finite, and then every signal is scanned
+// to name the output it came from. One that reaches no derivative (only a log or a
+// surface) is found where it is read: by the row, or by the surfaces.
 bool CompiledModel::compute_derivatives(double t, const double* x, double* dx) {
-  const bool ok = compute_outputs(t, x);
+  if (!ws_.outputs_hold(t, x)) {
+    evaluate_outputs(t, x, continuous_steps_);
+    ws_.outputs_computed(t, x);
+    memo_unchecked_ = true;
+  }
   const int n = num_states();
   std::fill(dx, dx + n, 0.0);
-  const Slot* slots = slots_.data();
-  const double* const* in = ws_.in_ptr_.data();
-  const int* in_w = L_->in_width.data();
-  double* const* out = ws_.out_ptr_.data();
-  const int* out_w = L_->out_width.data();
-  const HybridView* const* views = ws_.view_of_.data();
-  const std::vector<int>& state_blocks = L_->state_blocks;
-  const bool prefetch = state_blocks.size() >= kPrefetchFrom;
-  for (const int* b = state_blocks.data(), *end = b + state_blocks.size(); b != end; ++b) {
-    if (prefetch && static_cast<size_t>(end - b) > kPrefetchAhead) prefetch_block(slots[b[kPrefetchAhead]].block);
-    const Slot& s = slots[*b];
-    s.block->derivatives(Context(t, in + s.in_first, in_w + s.in_first, out + s.out_first,
-                                 out_w + s.out_first, x + s.x_offset, dx + s.x_offset, nullptr,
-                                 views[*b]));
+  const bool prefetch = state_steps_.size() >= kPrefetchFrom;
+  for (const Step *s = state_steps_.data(), *end = s + state_steps_.size(); s != end; ++s) {
+    if (prefetch && static_cast<size_t>(end - s) > kPrefetchAhead) prefetch_block(s[kPrefetchAhead].block);
+    Context& c = *s->context;
+    c.place(t, x + s->x_offset, dx + s->x_offset);
+    s->block->derivatives(c);
   }
-  if (!ok) return false;
-  return all_finite(dx, static_cast<size_t>(n)) || report_derivatives(t, dx);
+  if (all_finite(dx, static_cast<size_t>(n))) return true;
+  return check_outputs(t) && report_derivatives(t, dx);
 }
 
 bool CompiledModel::report_derivatives(double t, const double* dx) {

@@ -46,7 +46,10 @@ class CompiledModel {
   // Computes every output at (t, x). Returns false when a value is not finite and
   // keeps the first such one in `non_finite()`.
   bool compute_outputs(double t, const double* x);
-  // Outputs, then dx/dt. Returns false on a non-finite output or derivative.
+  // Outputs, then dx/dt. Returns false on a non-finite derivative, and names the
+  // non-finite output it came from if there is one (only the derivatives are scanned
+  // while they are finite: an output that reaches no state is found by
+  // compute_outputs or compute_zero_crossings, where it is read).
   bool compute_derivatives(double t, const double* x, double* dx);
   const std::optional<NonFinite>& non_finite() const { return ws_.non_finite(); }
   void clear_non_finite() { ws_.clear_non_finite(); }
@@ -155,11 +158,22 @@ class CompiledModel {
                    x_mut ? x_mut + s.x_offset : nullptr,
                    ws_.view_of_[static_cast<size_t>(&s - slots_.data())], access);
   }
+  // One block evaluation of an order: the block, its context (built once, moved to
+  // each evaluation's t and x), where its states start, its diagram index (for the
+  // skip and follow flags). An order's steps lie flat, so an evaluation reads one
+  // table and no layout vector.
+  struct Step {
+    const Block* block = nullptr;
+    Context* context = nullptr;
+    int x_offset = 0;
+    int index = 0;
+  };
+  std::vector<Step> steps_of(const std::vector<int>& order);
   bool check_outputs(double t);
   // The first non-finite derivative into the workspace's record; false.
   bool report_derivatives(double t, const double* dx);
   // Evaluates the blocks of `order` (skipping discrete blocks not at a hit).
-  void evaluate_outputs(double t, const double* x, const std::vector<int>& order);
+  void evaluate_outputs(double t, const double* x, const std::vector<Step>& order);
   // One update_modes over every block with modes; true if some mode changed.
   bool update_modes(double t, const double* x);
   void evaluate_constant_blocks();
@@ -172,6 +186,11 @@ class CompiledModel {
   std::vector<Slot> slots_;
   Start start_;
   Workspace ws_;
+  std::vector<Context> contexts_;  // per block, diagram order, Access::None
+  bool memo_unchecked_ = false;    // the memo's outputs are not yet scanned for non-finite values
+  // The layout's orders as steps: continuous outputs, the surfaces' upstream blocks,
+  // every output (instants), the blocks with states.
+  std::vector<Step> continuous_steps_, zc_steps_, all_steps_, state_steps_;
 };
 
 // Checks and compiles a diagram; throws InputError naming the block and port for an

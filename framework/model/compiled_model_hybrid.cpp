@@ -16,7 +16,7 @@ bool CompiledModel::compute_zero_crossings(double t, const double* x, double* g)
   if (ws_.outputs_hold(t, x) || ws_.is_output_time(t) || num_algebraic() > 0) {
     ok = compute_outputs(t, x);
   } else {
-    evaluate_outputs(t, x, h.zc_order);
+    evaluate_outputs(t, x, zc_steps_);
     ok = check_outputs(t);
   }
   // The surfaces are no input of any output: writing them keeps the memo.
@@ -57,10 +57,10 @@ bool CompiledModel::update_modes(double t, const double* x) {
 
 bool CompiledModel::settle_instant(double t, const double* x, int max_sweeps) {
   for (int k = 0; k < max_sweeps; ++k) {
-    evaluate_outputs(t, x, L_->output_order);
+    evaluate_outputs(t, x, all_steps_);
     if (!update_modes(t, x)) return true;
   }
-  evaluate_outputs(t, x, L_->output_order);
+  evaluate_outputs(t, x, all_steps_);
   return false;
 }
 

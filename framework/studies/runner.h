@@ -44,6 +44,7 @@ struct RunOutcome {
   std::vector<std::string> units;  // per result column ("s" for time)
   SimulationResult result;
   double load_seconds = 0;  // parse, flatten and compile
+  double write_seconds = 0;  // writing the output files (blocksim run times it; 0 elsewhere)
   int num_blocks = 0;
   int num_states = 0;
 };

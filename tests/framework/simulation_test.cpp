@@ -138,14 +138,15 @@ TEST_P(PerSolver, OverflowToInfinityStopsTheRunNamingThePort) {
   d.log("x", "x");
   auto model = compile(std::move(d));
   SimulationOptions o = options(2.0, 1e-2);
-  // Adams (fixed-point iteration) creeps up to the overflow with ever smaller steps
-  // until max_steps; keep that short.
   o.solver.max_steps = 20000;
   SimulationResult r = simulate(*model, o);
   ASSERT_TRUE(r.failure);
-  EXPECT_THAT(*r.failure, ::testing::ContainsRegex("^non-finite output 'big.y' = inf at t = 0\\.6[56]"));
+  EXPECT_THAT(*r.failure, ::testing::ContainsRegex("^non-finite output 'big.y' = inf at t = 0\\.66"));
+  // big.y reaches no state, so the right-hand sides (which scan only the
+  // derivatives) do not see it: the first row after the overflow does.
   const double t_overflow = std::log(std::log(std::numeric_limits<double>::max())) / 10;
-  EXPECT_NEAR(r.failure_time, t_overflow, 1e-3);
+  EXPECT_GT(r.failure_time, t_overflow);
+  EXPECT_NEAR(r.failure_time, 0.66, 1e-12);
   // The rows before the failure are all there, and correct.
   std::vector<double> t = r.column("time"), x = r.column("x");
   ASSERT_EQ(t.size(), 66u);  // 0, 0.01, ..., 0.65

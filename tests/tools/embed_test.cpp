@@ -30,12 +30,6 @@ std::vector<std::vector<std::string>> csv_cells(const std::string& text) {
   return rows;
 }
 
-std::string as_csv_prints(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
-}
-
 class Embed : public cli_testing::CliTest {};
 
 TEST_F(Embed, ColumnsEventsAndStatisticsMatchBlocksimRun) {
@@ -54,7 +48,8 @@ TEST_F(Embed, ColumnsEventsAndStatisticsMatchBlocksimRun) {
   ASSERT_EQ(cells.size(), result.rows() + 1);
   for (size_t c = 0; c < result.column_names().size(); ++c) {
     const auto& column = result.column(result.column_names()[c]);
-    for (size_t r = 0; r < result.rows(); ++r) ASSERT_EQ(cells[r + 1][c], as_csv_prints(column[r])) << "row " << r;
+    // The CSV's shortest round-trip text reads back as the very same double.
+    for (size_t r = 0; r < result.rows(); ++r) ASSERT_EQ(std::stod(cells[r + 1][c]), column[r]) << "row " << r;
   }
   EXPECT_EQ(result.unit("h"), "m");
 

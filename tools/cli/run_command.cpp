@@ -2,6 +2,7 @@
 // summary, a PNG plot and performance metrics.
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -50,8 +51,10 @@ int run(const RunArgs& a) {
   nlohmann::json metrics;
   if (!a.metrics.set.empty() && !r.failure)
     metrics = metrics_json(r, a.metrics.set, a.metrics.signal, a.metrics.reference);
+  const auto write_start = std::chrono::steady_clock::now();
   write_csv(csv, r);
   if (!a.events.empty()) write_events_csv(a.events, r);
+  outcome.write_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
   if (!a.json.empty()) {
     nlohmann::json summary = summary_json(outcome);
     if (!metrics.is_null()) summary["metrics"] = metrics;

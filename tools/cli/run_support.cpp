@@ -112,7 +112,7 @@ nlohmann::json summary_json(const RunOutcome& o) {
                  {"mode_repairs", r.mode_repairs},
                  {"root_evals", r.stats.root_evals}};
   j["warnings"] = r.warnings;
-  j["wall_s"] = {{"load", o.load_seconds}, {"solve", r.solve_seconds}};
+  j["wall_s"] = {{"load", o.load_seconds}, {"solve", r.solve_seconds}, {"write", o.write_seconds}};
   j["status"] = r.failure ? "failed" : "ok";
   if (r.failure) j["failure"] = {{"time", r.failure_time}, {"message", *r.failure}};
   j["columns"] = r.columns;
@@ -140,7 +140,7 @@ void print_summary(std::ostream& out, const RunOutcome& o, const std::string& cs
   if (!r.events.empty() || r.sample_hits > 0)
     out << "  events: " << r.events.size() << " zero crossings, " << r.sample_hits << " sample hits\n";
   out << std::fixed << std::setprecision(4) << "  wall: load " << o.load_seconds << " s, solve " << r.solve_seconds
-      << " s\n" << std::defaultfloat;
+      << " s, write " << o.write_seconds << " s\n" << std::defaultfloat;
   if (!metrics.is_null()) {
     out << "  metrics (" << metrics["kind"].get<std::string>() << ", " << metrics["signal"].get<std::string>()
         << " vs " << metrics["reference"].get<std::string>() << "):";
