@@ -26,6 +26,12 @@ if ldd "$blocksim" | grep libblocksim_ | grep -v "$prefix/" ; then
   echo "out_of_tree: $blocksim links libraries outside the prefix" >&2; exit 1
 fi
 
+# Every library they need resolves (Open MPI's too, which the package's users do not
+# find_package: it is used inside libblocksim_cluster only).
+if ldd "$blocksim" "$prefix"/lib/libblocksim_cluster.so | grep "not found"; then
+  echo "out_of_tree: a library of the installed blocksim is not found" >&2; exit 1
+fi
+
 for f in share/blocksim/diagrams/closed_loop_cascade.xml share/blocksim/diagrams/lib/pneumatic_actuator.xml \
          include/blocksim/framework/embed/blocksim.h include/blocksim/framework/testing/block_harness.h \
          include/blocksim/framework/version.h lib/cmake/blocksim/blocksimConfigVersion.cmake; do
@@ -50,6 +56,16 @@ step "run its diagram through the installed blocksim"
 "$blocksim" run "$work/backlash/backlash_demo.xml" --out "$work/backlash.csv" --quiet
 head -n 1 "$work/backlash.csv" | grep -qx 'time,u,y'
 "$blocksim" blocks --plugin "$work/backlash/libbacklash_blocks.so" | grep -F "Backlash  [mechanics, from $work/backlash/libbacklash_blocks.so]"
+
+# The installed cluster layer: a sweep on 2 ranks writes the CSV of one process.
+if command -v mpirun >/dev/null; then
+  step "sweep on 2 ranks through the installed blocksim"
+  asroot=(); [ "$(id -u)" -eq 0 ] && asroot=(--allow-run-as-root)
+  sweep=(sweep "$prefix/share/blocksim/diagrams/closed_loop_pid.xml" --grid "Kp=100,150,200" --quiet)
+  "$blocksim" "${sweep[@]}" --jobs 1 --out "$work/sweep1.csv"
+  mpirun -n 2 --oversubscribe "${asroot[@]}" "$blocksim" "${sweep[@]}" --jobs 1 --out "$work/sweep2.csv"
+  cmp "$work/sweep1.csv" "$work/sweep2.csv"
+fi
 
 step "new-block skeleton: generate, build, test"
 "$blocksim" new-block FirstOrderLag --dir "$work/skeleton" >/dev/null

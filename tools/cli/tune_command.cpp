@@ -3,7 +3,8 @@
 //   [--max-evals N] [--out PARAMS.xml]
 // Minimises an objective over logged error signals across experiments (each a set
 // of overrides, optionally on another diagram with its own objective and weight),
-// the experiments of one evaluation in parallel. Writes the best values as a
+// the experiments of one evaluation in parallel (over the ranks too under mpirun or
+// srun, with the points of a batch: docs/cluster.md). Writes the best values as a
 // parameter file for `run --params` and `sweep --params`.
 #include <chrono>
 #include <cstdio>
@@ -13,6 +14,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "framework/cluster/batched_minimize.h"
+#include "framework/cluster/cluster_objective.h"
 #include "framework/error.h"
 #include "framework/studies/objective.h"
 #include "framework/io/output_files.h"
@@ -203,24 +206,39 @@ TuneProblem tune_problem(const TuneArgs& a) {
   return p;
 }
 
-// The scores of the start point and of the best feasible point the tuner visited.
+// The score of every point evaluated, batch by batch (over the ranks of an MPI job),
+// so the report can show the start's and the best point's experiments. Batches hold
+// speculative points off the tuner's path (cluster/batched_minimize.h), so the start
+// and the best are looked up from the tuner's result, not tracked call by call.
 class ScoreLog {
  public:
-  explicit ScoreLog(const ExperimentObjective& objective) : objective_(objective) {}
-  std::pair<double, bool> evaluate(const std::vector<double>& x) {
-    last_ = objective_.evaluate(x);
-    if (++calls_ == 1) start_ = best_ = last_;
-    if (last_.feasible && (!best_.feasible || last_.total < best_.total)) best_ = last_;
-    return {last_.total, last_.feasible};
+  explicit ScoreLog(cluster::ClusterObjective& objective) : objective_(objective) {}
+  std::vector<std::pair<double, bool>> evaluate(const std::vector<std::vector<double>>& points) {
+    std::vector<Score> batch = objective_.evaluate(points);
+    std::vector<std::pair<double, bool>> values;
+    for (size_t k = 0; k < points.size(); ++k) {
+      values.emplace_back(batch[k].total, batch[k].feasible);
+      scores_[points[k]] = std::move(batch[k]);
+    }
+    return values;
   }
-  const Score& last() const { return last_; }
+  // A point evaluated (an empty score for one that was not).
+  const Score& at(const std::vector<double>& x) const {
+    static const Score none;
+    auto it = scores_.find(x);
+    return it == scores_.end() ? none : it->second;
+  }
+  void keep_result(const TuneResult& r) {
+    start_ = at(r.start);
+    best_ = at(r.best);
+  }
   const Score& start() const { return start_; }
   const Score& best() const { return best_; }
 
  private:
-  const ExperimentObjective& objective_;
-  Score last_, start_, best_;
-  int calls_ = 0;
+  cluster::ClusterObjective& objective_;
+  std::map<std::vector<double>, Score> scores_;
+  Score start_, best_;
 };
 
 TunerOptions tuner_options(const TuneArgs& a) {
@@ -325,12 +343,28 @@ int tune(const TuneArgs& a) {
   auto started = Clock::now();
   const TuneProblem p = tune_problem(a);
   ExperimentObjective objective(p.experiments, p.names, p.combine, a.jobs);
+  cluster::Session session;  // MPI when mpirun or srun started us
+  cluster::ClusterObjective spread(session, objective, a.jobs);
+  if (!session.is_root()) {
+    spread.serve();
+    return 0;
+  }
   TuneProgress progress(p.names, a.quiet);
-  ScoreLog scores(objective);
+  ScoreLog scores(spread);
   TunerOptions o = tuner_options(a);
-  o.progress = [&](const TunerProgress& step) { progress.update(step, scores.last()); };
-  TuneResult r = minimize(p.params, [&](const std::vector<double>& x) { return scores.evaluate(x); }, o);
+  o.progress = [&](const TunerProgress& step) { progress.update(step, scores.at(step.x)); };
+  TuneResult r;
+  try {
+    r = cluster::minimize_in_batches(
+        p.params, [&](const std::vector<std::vector<double>>& points) { return scores.evaluate(points); }, o,
+        spread.batch_points());
+  } catch (...) {
+    spread.finish();  // the other ranks wait between rounds: let them go
+    throw;
+  }
+  spread.finish();
   progress.finish();
+  scores.keep_result(r);
   double wall = std::chrono::duration<double>(Clock::now() - started).count();
 
   print_tune_report(std::cout, a, p, o, r, scores, wall);
