@@ -61,7 +61,8 @@ class OutputSet {
   std::vector<std::string> claimed_;
 };
 
-// CSV: header "time,col,...", one row per sample, full double precision.
+// CSV: header "time,col,...", one row per sample, each value in the shortest text
+// that reads back as the same double (std::to_chars), the whole text written at once.
 void write_csv(std::ostream& out, const SimulationResult& result);
 void write_csv(const std::string& path, const SimulationResult& result);
 

@@ -2,6 +2,7 @@
 // summary, a PNG plot and performance metrics.
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -57,9 +58,11 @@ int run(const RunArgs& a) {
   AtomicFile* events_file = a.events.empty() ? nullptr : &outputs.add(a.events);
   AtomicFile* json_file = a.json.empty() ? nullptr : &outputs.add(a.json);
   const std::string plot = a.plot.empty() ? "" : outputs.claim(a.plot);
+  const auto write_start = std::chrono::steady_clock::now();
   write_csv(csv_file.stream(), r);
   csv_file.finish();
   if (events_file) write_events_csv(events_file->stream(), r);
+  outcome.write_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
   if (json_file) {
     nlohmann::json summary = summary_json(outcome);
     if (!metrics.is_null()) summary["metrics"] = metrics;
