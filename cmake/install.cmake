@@ -3,15 +3,17 @@
 # shipped diagrams and XML libraries (P/share/blocksim/diagrams) and the CMake package
 # (P/lib/cmake/blocksim): find_package(blocksim 0.2 CONFIG REQUIRED) gives
 # blocksim::framework, blocksim::blocks, blocksim::models, blocksim::testing (and each
-# framework layer, blocksim::api ... blocksim::analysis, blocksim::embed), the imported blocksim::blocksim
-# command and blocksim_add_block_library. docs/extending.md is the user's side.
+# framework layer, blocksim::api ... blocksim::analysis, blocksim::embed,
+# blocksim::cluster), the imported blocksim::blocksim command and
+# blocksim_add_block_library. docs/extending.md is the user's side.
 include(CMakePackageConfigHelpers)
 
 set(BLOCKSIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/blocksim)
 set(BLOCKSIM_DATA_DIR ${CMAKE_INSTALL_DATADIR}/blocksim)
 
 install(TARGETS blocksim_api blocksim_model blocksim_solvers blocksim_jacobian blocksim_simulation
-                blocksim_loader blocksim_io blocksim_studies blocksim_analysis blocksim_embed blocksim_framework
+                blocksim_loader blocksim_io blocksim_studies blocksim_analysis blocksim_embed blocksim_cluster
+                blocksim_framework
                 blocksim_testing blocksim_blocks blocksim_models blocksim
         EXPORT blocksimTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -12,6 +12,7 @@
 #   studies    -> loader, io, simulation
 #   analysis   -> studies (operating points, linearisation, frequency response)
 #   embed      -> studies   (the embedding API, framework/embed/blocksim.h)
+#   cluster    -> studies   (sweeps and tuning over MPI; MPI::MPI_CXX when Open MPI is there)
 #
 # blocksim_framework_layer(NAME DIR [PUBLIC deps...] [PRIVATE deps...]): every .cpp
 # in DIR is compiled into the shared library blocksim_NAME (alias blocksim::NAME,
@@ -69,12 +70,19 @@ blocksim_framework_layer(embed embed
 
 blocksim_framework_layer(analysis analysis
   PUBLIC blocksim::studies Eigen3::Eigen)
+blocksim_framework_layer(cluster cluster
+  PUBLIC blocksim::studies
+  PRIVATE Threads::Threads)
+if(MPI_CXX_FOUND)
+  target_link_libraries(blocksim_cluster PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(blocksim_cluster PRIVATE BLOCKSIM_HAVE_MPI=1)
+endif()
 
 # Everything above, for programs that use the whole framework.
 add_library(blocksim_framework INTERFACE)
 add_library(blocksim::framework ALIAS blocksim_framework)
 set_target_properties(blocksim_framework PROPERTIES EXPORT_NAME framework)
-target_link_libraries(blocksim_framework INTERFACE blocksim::analysis blocksim::embed)
+target_link_libraries(blocksim_framework INTERFACE blocksim::analysis blocksim::embed blocksim::cluster)
 
 # Test support: runs one block alone (framework/testing/).
 add_library(blocksim_testing SHARED testing/block_harness.cpp testing/partials_check.cpp)

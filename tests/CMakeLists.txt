@@ -1,7 +1,7 @@
 include(GoogleTest)
 add_subdirectory(plugins)
 # One test executable per source area; each file there is a suite.
-foreach(area framework analysis blocks models diagrams tools)
+foreach(area framework analysis blocks models diagrams cluster tools)
   file(GLOB_RECURSE area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
   if(area_tests)
     add_executable(${area}_tests ${area_tests})
@@ -14,8 +14,22 @@ foreach(area framework analysis blocks models diagrams tools)
       target_link_libraries(${area}_tests PRIVATE blocksim::baseline blocksim::paper blocksim_fuzz_targets)
       # cli_test runs the `blocksim` command itself.
       add_dependencies(${area}_tests blocksim)
+      # mpi_cli_test runs it under mpirun (skipped when Open MPI is absent).
+      if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+        target_compile_definitions(${area}_tests PRIVATE BLOCKSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+      endif()
     endif()
-    gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+    if(area STREQUAL "tools")
+      # The mpirun suite starts 2-3 ranks on the 2 cores, so its tests take a lock
+      # that keeps them from oversubscribing each other (and OutOfTreeExample's
+      # mpirun) under ctest -j; other tests still run beside them.
+      gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                           TEST_FILTER "-MpiCli.*")
+      gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                           TEST_FILTER "MpiCli.*" PROPERTIES RESOURCE_LOCK mpirun TIMEOUT 120)
+    else()
+      gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+    endif()
   endif()
 endforeach()
 
@@ -36,4 +50,4 @@ add_test(NAME LayeringCheck COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR
 # it builds the example and the new-block skeleton).
 add_test(NAME OutOfTreeExample COMMAND ${PROJECT_SOURCE_DIR}/tools/checks/out_of_tree.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(OutOfTreeExample PROPERTIES TIMEOUT 900)
+set_tests_properties(OutOfTreeExample PROPERTIES TIMEOUT 900 RESOURCE_LOCK mpirun)

@@ -20,10 +20,11 @@ set(allowed_io         api model solvers jacobian simulation io)
 set(allowed_studies    api model solvers jacobian simulation loader io studies)
 set(allowed_embed      api model solvers jacobian simulation loader io studies embed)
 set(allowed_analysis   api model solvers jacobian simulation loader io studies analysis)
+set(allowed_cluster    api model solvers jacobian simulation loader io studies cluster)
 set(allowed_testing    api model solvers jacobian simulation loader io studies analysis embed testing)
 set(allowed_blocks     api)
 
-set(layers model solvers jacobian simulation loader io studies analysis embed testing)
+set(layers model solvers jacobian simulation loader io studies analysis embed cluster testing)
 set(violations "")
 
 function(check_file file layer)
