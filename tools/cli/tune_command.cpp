@@ -340,17 +340,24 @@ int tune(const TuneArgs& a) {
   using Clock = std::chrono::steady_clock;
   auto started = Clock::now();
   const TuneProblem p = tune_problem(a);
-  // The outputs are checked (and their temporary files made) before the tuning, and
-  // committed together after it (framework/io/output_files.h).
-  OutputSet outputs;
-  AtomicFile* parameters_file = a.out.empty() ? nullptr : &outputs.add(a.out);
-  AtomicFile* json_file = a.json.empty() ? nullptr : &outputs.add(a.json);
   ExperimentObjective objective(p.experiments, p.names, p.combine, a.jobs);
   cluster::Session session;  // MPI when mpirun or srun started us
   cluster::ClusterObjective spread(session, objective, a.jobs);
   if (!session.is_root()) {
     spread.serve();
     return 0;
+  }
+  // The outputs are checked (and their temporary files made) before the tuning, and
+  // committed together after it, by rank 0 only (framework/io/output_files.h).
+  OutputSet outputs;
+  AtomicFile* parameters_file = nullptr;
+  AtomicFile* json_file = nullptr;
+  try {
+    if (!a.out.empty()) parameters_file = &outputs.add(a.out);
+    if (!a.json.empty()) json_file = &outputs.add(a.json);
+  } catch (...) {
+    spread.finish();  // the other ranks wait in serve(): let them go
+    throw;
   }
   TuneProgress progress(p.names, a.quiet);
   ScoreLog scores(spread);
