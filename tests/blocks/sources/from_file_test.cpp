@@ -1,6 +1,7 @@
 #include "blocks/sources/from_file.h"
 
 #include <gtest/gtest.h>
+#include <stdlib.h>
 
 #include <filesystem>
 #include <fstream>
@@ -17,8 +18,10 @@ namespace fs = std::filesystem;
 class FromFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "blocksim_from_file_test";
-    fs::create_directories(dir_);
+    // A folder of its own: ctest runs this fixture's tests in parallel processes.
+    std::string pattern = (fs::temp_directory_path() / "blocksim_from_file_XXXXXX").string();
+    ASSERT_NE(::mkdtemp(pattern.data()), nullptr) << pattern;
+    dir_ = pattern;
     // a ramps 0 -> 2 over [0, 1], then jumps to 5 at t = 2 (time written twice).
     std::ofstream(dir_ / "rec.csv") << "time,a,b\n0,0,10\n1,2,20\n2,2,20\n2,5,20\n3,5,40\n";
   }
