@@ -17,7 +17,14 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libsundials-dev, libsuitesparse-dev, libeigen3-dev, cmake (>= 3.24), g++")
 # libblocksim_cluster links Open MPI's library (a shlibdeps Depends); running on
 # several ranks also takes its launcher, mpirun (docs/cluster.md).
+set(recommends "")
 if(MPI_CXX_FOUND)
-  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "openmpi-bin")
+  list(APPEND recommends "openmpi-bin")
 endif()
+# The Python module (python/) is built for one interpreter version and imports NumPy.
+if(TARGET blocksim_python)
+  list(APPEND recommends "python3 (>= ${PYTHON_VERSION_MAJOR}.${PYTHON_VERSION_MINOR})"
+       "python3 (<< ${PYTHON_VERSION_MAJOR}.${PYTHON_VERSION_MINOR}.99)" "python3-numpy")
+endif()
+list(JOIN recommends ", " CPACK_DEBIAN_PACKAGE_RECOMMENDS)
 include(CPack)

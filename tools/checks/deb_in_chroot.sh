@@ -5,7 +5,8 @@
 #   1. run a shipped diagram from /usr/share/blocksim with the installed command;
 #   2. configure, build and test examples/out_of_tree against /usr (find_package);
 #   3. run its diagram, which loads the block library through <plugin>;
-#   4. generate a `blocksim new-block` skeleton, build and test it.
+#   4. generate a `blocksim new-block` skeleton, build and test it;
+#   5. import the Python module with the recommended python3-numpy and run a diagram.
 # Not part of tools/test (it downloads a Debian system, about 10 minutes); run it by
 # hand after tools/package, as root:
 #   tools/checks/deb_in_chroot.sh [CHROOT_DIR]
@@ -48,5 +49,10 @@ chroot "$chroot_dir" bash -euo pipefail -c '
   cmake -S skeleton -B skeleton/build >/dev/null
   cmake --build skeleton/build -j2 >/dev/null
   ctest --test-dir skeleton/build --output-on-failure | tail -n 1
+  if dpkg-deb -f blocksim.deb Recommends | grep -q python3-numpy; then
+    echo "deb_in_chroot: the Python module"
+    apt-get install -y -q python3-numpy >/dev/null 2>&1
+    python3 -c "import blocksim; r = blocksim.load(\"/usr/share/blocksim/diagrams/closed_loop_cascade.xml\").run(); assert len(r.time) > 10000; print(\"python: x(t_end) =\", r[\"x\"][-1])"
+  fi
 '
 echo "deb_in_chroot: ok"
