@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <ostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -82,6 +83,9 @@ struct Case {
   // Extra checks on the folder after the run (the outputs' absence is checked for all).
   std::function<void(const fs::path& dir)> after = {};
 };
+
+// GoogleTest prints a case by its name (else as the bytes of the struct).
+void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
 
 // `run` of the lag with these extra arguments; the CSV goes to out.csv unless they
 // give --out themselves.
