@@ -40,10 +40,11 @@ add_test(NAME PythonModule
                  BLOCKSIM_COMMAND=$<TARGET_FILE:blocksim> MPLBACKEND=Agg
                  ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(PythonModule PROPERTIES TIMEOUT 900)
+set_tests_properties(PythonModule PROPERTIES TIMEOUT 900 LABELS python)
 
 # tools/bench/bench_python.py still runs (one repetition: a few seconds).
 add_test(NAME BenchPythonSmoke
          COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} BLOCKSIM_COMMAND=$<TARGET_FILE:blocksim>
                  ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/bench/bench_python.py --reps 1
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(BenchPythonSmoke PROPERTIES LABELS python)

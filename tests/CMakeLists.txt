@@ -26,7 +26,7 @@ foreach(area framework analysis blocks models diagrams cluster tools)
       gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                            TEST_FILTER "-MpiCli.*")
       gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                           TEST_FILTER "MpiCli.*" PROPERTIES RESOURCE_LOCK mpirun TIMEOUT 120)
+                           TEST_FILTER "MpiCli.*" PROPERTIES RESOURCE_LOCK mpirun TIMEOUT 120 LABELS mpi)
     else()
       gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
     endif()
@@ -50,4 +50,4 @@ add_test(NAME LayeringCheck COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR
 # it builds the example and the new-block skeleton).
 add_test(NAME OutOfTreeExample COMMAND ${PROJECT_SOURCE_DIR}/tools/checks/out_of_tree.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(OutOfTreeExample PROPERTIES TIMEOUT 900 RESOURCE_LOCK mpirun)
+set_tests_properties(OutOfTreeExample PROPERTIES TIMEOUT 900 RESOURCE_LOCK mpirun LABELS packaging)

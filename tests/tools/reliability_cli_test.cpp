@@ -305,6 +305,20 @@ TEST_F(ReliabilityCli, OutputThroughASymlinkReplacesItsTarget) {
   EXPECT_EQ(cli_testing::slurp(path("real.csv")).rfind("time,y\n", 0), 0u);
 }
 
+// CPU bounds hold for the release build; AddressSanitizer and UBSan at -O1 (the
+// sanitizer stage) run this case about 18 times slower.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kSanitizerSlowdown = 20.0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr double kSanitizerSlowdown = 20.0;
+#else
+constexpr double kSanitizerSlowdown = 1.0;
+#endif
+#else
+constexpr double kSanitizerSlowdown = 1.0;
+#endif
+
 // The 4,000-loop algebraic system: `check` compiles and reports it without solving it.
 TEST_F(ReliabilityCli, CheckOfFourThousandCoupledLoopsIsQuick) {
   write_file(path("loops.xml"), coupled_loops(4000));
@@ -314,7 +328,7 @@ TEST_F(ReliabilityCli, CheckOfFourThousandCoupledLoopsIsQuick) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("algebraic loops: 1"));
   EXPECT_THAT(r.out, HasSubstr("(4000 unknowns)"));
-  EXPECT_LT(seconds, 3.0) << "CPU seconds; settling the loops took 9.5 s";
+  EXPECT_LT(seconds, 3.0 * kSanitizerSlowdown) << "CPU seconds; settling the loops took 9.5 s";
 }
 
 }  // namespace
