@@ -45,14 +45,8 @@ int blocksim::fuzzing::cli_options_input(const uint8_t* data, size_t size) {
 
   CLI::App app{"blocksim"};
   app.require_subcommand(1);
-  // The actions own the state their options write into (as tools/cli/main.cpp keeps
-  // them): dropping them before the parse would leave the options pointing at freed
-  // memory (what this target found in its first minute).
-  std::vector<Action> actions;
-  for (auto add : {add_run_command, add_check_command, add_blocks_command, add_reproduce_paper_command,
-                   add_tune_command, add_sweep_command, add_trim_command, add_linearize_command, add_bode_command,
-                   add_new_block_command})
-    actions.push_back(add(app));
+  // The actions own the state the options write into: kept until the parse is done.
+  const auto actions = add_all_commands(app);
   std::vector<const char*> argv;
   for (const auto& a : args) argv.push_back(a.c_str());
   try {

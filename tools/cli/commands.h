@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <map>
 
 namespace blocksim::cli {
 
@@ -20,5 +21,10 @@ Action add_trim_command(CLI::App& app);
 Action add_linearize_command(CLI::App& app);
 Action add_bode_command(CLI::App& app);
 Action add_new_block_command(CLI::App& app);
+
+// Every subcommand above registered on `app`, each with its action. The actions own
+// the state their options write into, so they must outlive the parse. main.cpp and
+// the option parser's fuzz target both register through here.
+std::map<CLI::App*, Action> add_all_commands(CLI::App& app);
 
 }  // namespace blocksim::cli

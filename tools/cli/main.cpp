@@ -11,21 +11,7 @@ int main(int argc, char** argv) {
   CLI::App app{"blocksim: block-diagram simulation of physical control systems"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "blocksim " BLOCKSIM_VERSION_STRING);
-  std::map<CLI::App*, blocksim::cli::Action> actions;
-  auto add = [&](blocksim::cli::Action (*make)(CLI::App&)) {
-    blocksim::cli::Action action = make(app);
-    actions[app.get_subcommands({}).back()] = std::move(action);
-  };
-  add(blocksim::cli::add_run_command);
-  add(blocksim::cli::add_check_command);
-  add(blocksim::cli::add_blocks_command);
-  add(blocksim::cli::add_reproduce_paper_command);
-  add(blocksim::cli::add_tune_command);
-  add(blocksim::cli::add_sweep_command);
-  add(blocksim::cli::add_trim_command);
-  add(blocksim::cli::add_linearize_command);
-  add(blocksim::cli::add_bode_command);
-  add(blocksim::cli::add_new_block_command);
+  const std::map<CLI::App*, blocksim::cli::Action> actions = blocksim::cli::add_all_commands(app);
   std::vector<std::string> plugins;
   blocksim::cli::add_plugin_options(app, plugins);
   try {
