@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.24)
-project(blocksim VERSION 0.2 LANGUAGES CXX)
+project(blocksim VERSION 0.2 LANGUAGES C CXX)  # C: FindHDF5 checks its library with the C compiler
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -35,6 +35,8 @@ find_package(benchmark QUIET)
 set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, not the removed C++ bindings
 find_package(MPI COMPONENTS CXX)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+find_package(HDF5 REQUIRED COMPONENTS C)                   # run --out FILE.h5 (framework/io/hdf5_row_writer.h)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)    # run --out FILE.mat (framework/io/mat_row_writer.h)
 
 add_library(blocksim_warnings INTERFACE)
 # -Wno-restrict: g++ 12 misreports std::string concatenation (GCC bug 105329).

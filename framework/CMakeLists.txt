@@ -59,9 +59,10 @@ blocksim_framework_layer(simulation simulation
 blocksim_framework_layer(loader loader
   PUBLIC blocksim::model blocksim::simulation
   PRIVATE tinyxml2::tinyxml2)
+# HDF5 and matio: the binary run files; private, no installed header includes them.
 blocksim_framework_layer(io io
   PUBLIC blocksim::simulation
-  PRIVATE tinyxml2::tinyxml2)
+  PRIVATE tinyxml2::tinyxml2 HDF5::HDF5 PkgConfig::MATIO)
 blocksim_framework_layer(studies studies
   PUBLIC blocksim::loader blocksim::io blocksim::simulation
   PRIVATE Threads::Threads NLopt::nlopt)

@@ -51,3 +51,18 @@ add_test(NAME LayeringCheck COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR
 add_test(NAME OutOfTreeExample COMMAND ${PROJECT_SOURCE_DIR}/tools/checks/out_of_tree.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(OutOfTreeExample PROPERTIES TIMEOUT 900 RESOURCE_LOCK mpirun LABELS packaging)
+
+# Long runs (docs/outputs.md): HDF5 and MAT outputs read back with h5py and
+# scipy.io.loadmat, and SIGINT/SIGTERM at each phase of run, sweep and tune.
+# Debian's interpreter, whose python3-h5py and python3-scipy tools/bootstrap installs.
+set(long_runs_python ${PYTHON_EXECUTABLE})
+if(NOT long_runs_python)
+  set(long_runs_python /usr/bin/python3)
+endif()
+if(EXISTS ${long_runs_python})
+  add_test(NAME LongRunsCli
+           COMMAND ${CMAKE_COMMAND} -E env BLOCKSIM_COMMAND=$<TARGET_FILE:blocksim>
+                   ${long_runs_python} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tools/long_runs
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(LongRunsCli PROPERTIES TIMEOUT 600 LABELS "python;slow")
+endif()

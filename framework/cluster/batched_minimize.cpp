@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <map>
 
+#include "framework/interrupt.h"
+
 namespace blocksim::cluster {
 
 namespace {
@@ -17,8 +19,11 @@ TuneResult minimize_in_batches(const std::vector<TunedParameter>& parameters, co
   BatchStats& count = stats ? *stats : local;
   if (batch_size <= 1) {
     TunerObjective one = [&](const std::vector<double>& x) {
+      throw_if_interrupted("tuning interrupted");
       ++count.evaluated;
-      return objective({x}).front();
+      auto value = objective({x}).front();
+      throw_if_interrupted("tuning interrupted");  // its runs were cut short: not a value
+      return value;
     };
     ++count.passes;
     return minimize(parameters, one, options);
@@ -40,6 +45,7 @@ TuneResult minimize_in_batches(const std::vector<TunedParameter>& parameters, co
         if (!speculating) guess = it->second;
         return it->second;
       }
+      throw_if_interrupted("tuning interrupted");  // known points replay; a new one is not evaluated
       speculating = true;
       // NLopt may ask for more points after the stop (DIRECT ends its iteration first).
       if (unknown.size() >= batch_size) throw BatchFull{};
@@ -54,6 +60,7 @@ TuneResult minimize_in_batches(const std::vector<TunedParameter>& parameters, co
     } catch (const BatchFull&) {
     }
     std::vector<std::pair<double, bool>> values = objective(unknown);
+    if (interrupt_requested()) continue;  // cut short: the next pass replays what is known and stops
     count.evaluated += static_cast<int>(unknown.size());
     for (size_t k = 0; k < unknown.size(); ++k) known.emplace(unknown[k], values[k]);
   }

@@ -1,5 +1,7 @@
 #include "framework/cluster/cluster_sweep.h"
 
+#include <algorithm>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -10,6 +12,7 @@
 #include "framework/cluster/sweep_journal.h"
 #include "framework/cluster/work_pool.h"
 #include "framework/error.h"
+#include "framework/interrupt.h"
 #include "framework/solvers/solver_choices.h"
 
 namespace blocksim::cluster {
@@ -95,7 +98,7 @@ void gather_sweep(WorkPool& pool, const std::vector<SweepRun>& plan, const Sweep
   pool.run_round("", todo, [&](size_t i, const std::string& line) {
     std::optional<SweepRow> row = parse_journal_line(line.substr(0, line.size() - 1));
     if (!row || row->run.index != i) throw IoError("cluster: a rank sent a garbled row");
-    journal->append(line);
+    if (row->status != "interrupted") journal->append(line);  // --resume runs it again
     rows[i] = std::move(*row);
     rows[i].run = plan[i];
     if (done) done(++finished, plan.size());
@@ -103,7 +106,11 @@ void gather_sweep(WorkPool& pool, const std::vector<SweepRun>& plan, const Sweep
   pool.finish();
   journal->close();
   write_sweep_csv(options.csv, spec, rows);
-  journal->remove();
+  // Interrupted: the CSV has every finished run (and says which were not), and the
+  // journal stays for --resume.
+  const bool cut = std::any_of(rows.begin(), rows.end(), [](const SweepRow& r) { return r.status == "interrupted"; });
+  result.interrupted = cut ? (interrupt_signal() ? interrupt_signal() : SIGINT) : 0;
+  if (!cut) journal->remove();
   result.rows = std::move(rows);
 }
 

@@ -28,6 +28,7 @@ struct ClusterSweepResult {
   bool torn_tail = false;      // the journal ended in a torn line (cut off)
   int ranks = 1;
   int threads = 1;             // computing threads over all ranks
+  int interrupted = 0;         // the signal of a stop request (framework/interrupt.h); the journal is kept
 };
 
 // What decides a sweep's rows, for its journal's header: the diagram file's bytes,

@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 
 #include "framework/error.h"
+#include "framework/io/csv_row_writer.h"
 
 namespace blocksim {
 
@@ -57,12 +57,17 @@ std::string checked_output_target(const std::string& path) {
   return target.string();
 }
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), target_(checked_output_target(path_)) {
+AtomicFile::AtomicFile(std::string path, Writer writer) : path_(std::move(path)), target_(checked_output_target(path_)) {
   fs::path p(target_);
   std::error_code ec;
   if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
   if (ec) refuse(path_, "cannot create its folder: " + ec.message());
   temp_ = target_ + ".tmp." + std::to_string(::getpid());
+  if (writer == Writer::Library) {
+    // The library creates the file; a stale one of a dead process with our pid goes.
+    fs::remove(temp_, ec);
+    return;
+  }
   out_.open(temp_, std::ios::binary | std::ios::trunc);
   if (!out_) refuse(path_, std::strerror(errno));
 }
@@ -77,6 +82,10 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::finish() {
   if (finished_) return;
+  if (!out_.is_open()) {  // a library wrote and closed the file
+    finished_ = true;
+    return;
+  }
   out_.flush();
   bool ok = static_cast<bool>(out_);
   out_.close();
@@ -101,9 +110,9 @@ void OutputSet::check_distinct(const std::string& path, const std::string& targe
   if (taken) throw InputError("two outputs share the path '" + path + "': give each its own file");
 }
 
-AtomicFile& OutputSet::add(const std::string& path) {
+AtomicFile& OutputSet::add(const std::string& path, AtomicFile::Writer writer) {
   check_distinct(path, checked_output_target(path));
-  files_.push_back(std::make_unique<AtomicFile>(path));
+  files_.push_back(std::make_unique<AtomicFile>(path, writer));
   return *files_.back();
 }
 
@@ -126,24 +135,10 @@ void write_csv(const std::string& path, const SimulationResult& result) {
 }
 
 void write_csv(std::ostream& out, const SimulationResult& result) {
-  std::string text;
-  for (size_t c = 0; c < result.columns.size(); ++c) (text += c ? "," : "") += result.columns[c];
-  text += '\n';
-  const size_t width = result.columns.size();
-  // Each value in the shortest text that reads back as the same double (to_chars'
-  // round trip: up to 17 significant digits, fewer where they suffice), the whole
-  // file built in memory and written at once.
-  text.reserve(text.size() + result.values.size() * 24);
-  char buffer[32];
-  for (size_t r = 0; r < result.rows(); ++r) {
-    for (size_t c = 0; c < width; ++c) {
-      if (c) text += ',';
-      const auto written = std::to_chars(buffer, buffer + sizeof buffer, result.values[r * width + c]);
-      text.append(buffer, written.ptr);
-    }
-    text += '\n';
-  }
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  CsvRowWriter writer(out);
+  writer.begin(result.columns, {});
+  writer.write(result.values.data(), result.columns.empty() ? 0 : result.values.size() / result.columns.size());
+  writer.flush();
 }
 
 namespace {

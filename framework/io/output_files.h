@@ -24,7 +24,12 @@ std::string checked_output_target(const std::string& path);
 
 class AtomicFile {
  public:
-  explicit AtomicFile(std::string path);  // checks the target; creates missing parent directories
+  // How the temporary file gets written: through stream(), or by a library that
+  // opens temporary_path() itself (HDF5, matio); either way it is renamed on publish
+  // and removed when not committed.
+  enum class Writer { Stream, Library };
+  // Checks the target; creates missing parent directories.
+  explicit AtomicFile(std::string path, Writer writer = Writer::Stream);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -49,7 +54,7 @@ class OutputSet {
  public:
   // InputError (exit 2) for a path already in the set (after following links);
   // IoError for one that may not be replaced.
-  AtomicFile& add(const std::string& path);
+  AtomicFile& add(const std::string& path, AtomicFile::Writer writer = AtomicFile::Writer::Stream);
   // An output another writer renames into place itself (a plot): checked as add()
   // does; returns the file to write (links followed).
   std::string claim(const std::string& path);
@@ -61,8 +66,7 @@ class OutputSet {
   std::vector<std::string> claimed_;
 };
 
-// CSV: header "time,col,...", one row per sample, each value in the shortest text
-// that reads back as the same double (std::to_chars), the whole text written at once.
+// CSV of a result's rows, as CsvRowWriter (framework/io/csv_row_writer.h) streams them.
 void write_csv(std::ostream& out, const SimulationResult& result);
 void write_csv(const std::string& path, const SimulationResult& result);
 

@@ -1,6 +1,7 @@
 #include "framework/io/plot.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -21,6 +22,7 @@
 #include <system_error>
 
 #include "framework/error.h"
+#include "framework/interrupt.h"
 #include "framework/text.h"
 
 extern char** environ;
@@ -236,6 +238,29 @@ std::string make_script(const PlotSpec& spec, const Headers& headers, const fs::
   return gp.str();
 }
 
+// gnuplot's exit status. An interrupt request (framework/interrupt.h) ends it:
+// gnuplot is killed and reaped (no zombie, no orphan drawing on), then Interrupted.
+// Polled every 10 ms rather than waited on, so no signal handler has to do it.
+int wait_for_gnuplot(pid_t pid) {
+  int status = 0;
+  for (;;) {
+    const pid_t done = ::waitpid(pid, &status, WNOHANG);
+    if (done == pid) break;
+    if (done < 0 && errno != EINTR)
+      throw IoError(std::string("plot: waitpid for gnuplot failed: ") + std::strerror(errno));
+    if (interrupt_requested()) {
+      ::kill(pid, SIGKILL);
+      while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      throw Interrupted(interrupt_signal(), "plot interrupted");
+    }
+    ::usleep(10000);
+  }
+  // Ctrl-C on a terminal reaches gnuplot too: its death is the interrupt's, not a failure.
+  throw_if_interrupted("plot interrupted");
+  return status;
+}
+
 // Runs `gnuplot script` with stdin from /dev/null and stdout+stderr into a file;
 // returns the exit status and what it printed.
 std::pair<int, std::string> run_gnuplot(const std::string& program, const fs::path& script) {
@@ -255,13 +280,7 @@ std::pair<int, std::string> run_gnuplot(const std::string& program, const fs::pa
     throw IoError("plot: cannot run '" + program + "': " + std::strerror(rc) +
                              (rc == ENOENT ? " (install it: apt-get install gnuplot-nox)" : ""));
   }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) {
-      throw IoError(std::string("plot: waitpid for gnuplot failed: ") +
-                               std::strerror(errno));
-    }
-  }
+  const int status = wait_for_gnuplot(pid);
   log.close();
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return {code, read_all(log.path())};

@@ -2,6 +2,7 @@
 // filled by the XML loader and the command line; simulate() reads it.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "framework/simulation/state_values.h"
@@ -29,8 +30,23 @@ struct SimulationOptions {
   std::vector<StateValue> initial_values;
 };
 
-// Sample times for the options: the grid t0, t0+dt, ..., t_end, or the listed times.
-// Throws InputError for a non-positive interval or listed times outside [t0, t_end].
+// The output times of the options without holding them: the grid t0, t0+dt, ...,
+// t_end computed on demand (a 20-million-row grid costs nothing), or the listed
+// times sorted and unique. Throws InputError for a non-positive interval, too many
+// rows, or listed times outside [t0, t_end] (after validate(options)).
+class OutputGrid {
+ public:
+  explicit OutputGrid(const SimulationOptions& options);
+  std::size_t size() const { return size_; }
+  double operator[](std::size_t k) const;
+
+ private:
+  std::vector<double> listed_;
+  double t0_ = 0, dt_ = 0, t_end_ = 0;
+  std::size_t size_ = 0;
+};
+
+// Sample times for the options, as a vector (OutputGrid's times).
 std::vector<double> output_times(const SimulationOptions& options);
 
 }  // namespace blocksim

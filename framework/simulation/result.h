@@ -2,6 +2,7 @@
 // warnings, and the failure if any (rows stop there).
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,7 +21,8 @@ struct ZeroCrossingEvent {
 
 struct SimulationResult {
   std::vector<std::string> columns;  // "time", then the logged columns
-  std::vector<double> values;        // row-major, columns.size() per row
+  std::vector<double> values;        // row-major, columns.size() per row (empty when streamed to sinks)
+  std::size_t streamed_rows = 0;     // rows handed to the run's sinks (framework/simulation/row_sink.h)
   std::string solver;
   std::string linear_solver;  // "dense", "band", "klu"; "" when the method has none
   std::string jacobian;       // "analytic", "fd"; "" when the method has none
@@ -28,12 +30,15 @@ struct SimulationResult {
   double solve_seconds = 0;
   std::optional<std::string> failure;  // set when the solver failed; rows stop there
   double failure_time = 0;
+  int interrupted = 0;   // the signal (SIGINT, SIGTERM) that stopped the run early; rows stop there
+  double end_time = 0;   // the time of the last row
   std::vector<ZeroCrossingEvent> events;  // in time order
   std::vector<std::string> warnings;      // chattering guard, detection not available
   long sample_hits = 0;                   // instants with a discrete sample hit
   long mode_repairs = 0;  // modes found behind their signals at an output time (see simulate)
 
-  size_t rows() const { return columns.empty() ? 0 : values.size() / columns.size(); }
+  // The rows the run produced: those kept in `values`, or else those streamed.
+  size_t rows() const { return columns.empty() || values.empty() ? streamed_rows : values.size() / columns.size(); }
   // One column by name; throws std::out_of_range naming it when absent.
   std::vector<double> column(const std::string& name) const;
 };

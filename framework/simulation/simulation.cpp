@@ -19,35 +19,50 @@ std::vector<double> SimulationResult::column(const std::string& name) const {
   return v;
 }
 
-std::vector<double> output_times(const SimulationOptions& o) {
+OutputGrid::OutputGrid(const SimulationOptions& o) : t0_(o.t0), dt_(o.output_interval), t_end_(o.t_end) {
   validate(o);  // the last line of defence: every setting in range, whoever set it
   if (!(o.t_end > o.t0)) throw InputError("t_end must be greater than the start time");
   if (!o.output_times.empty()) {
-    std::vector<double> t = o.output_times;
-    std::sort(t.begin(), t.end());
-    for (double ti : t)
+    listed_ = o.output_times;
+    std::sort(listed_.begin(), listed_.end());
+    for (double ti : listed_)
       if (ti < o.t0 || ti > o.t_end) {
         std::ostringstream s;
         s << "output time " << ti << " is outside [" << o.t0 << ", " << o.t_end << "]";
         throw InputError(s.str());
       }
-    t.erase(std::unique(t.begin(), t.end()), t.end());
-    return t;
+    listed_.erase(std::unique(listed_.begin(), listed_.end()), listed_.end());
+    size_ = listed_.size();
+    return;
   }
   if (!(o.output_interval > 0)) throw InputError("output interval must be > 0");
   double n_real = (o.t_end - o.t0) / o.output_interval;
   if (n_real > 5e7) throw InputError("output interval gives more than 5e7 rows; use a larger one");
-  auto n = static_cast<long>(std::floor(n_real + 1e-9));
-  std::vector<double> t;
-  t.reserve(n + 2);
-  for (long k = 0; k <= n; ++k) t.push_back(o.t0 + static_cast<double>(k) * o.output_interval);
-  if (o.t_end - t.back() > 1e-9 * o.output_interval) t.push_back(o.t_end);
-  else t.back() = o.t_end;
+  auto n = static_cast<std::size_t>(std::floor(n_real + 1e-9));
+  // The last grid point is t_end itself when it lies within 1e-9 intervals of it;
+  // otherwise t_end is one more row.
+  const double last = o.t0 + static_cast<double>(n) * o.output_interval;
+  size_ = n + (o.t_end - last > 1e-9 * o.output_interval ? 2 : 1);
+}
+
+double OutputGrid::operator[](std::size_t k) const {
+  if (!listed_.empty()) return listed_[k];
+  return k + 1 == size_ ? t_end_ : t0_ + static_cast<double>(k) * dt_;
+}
+
+std::vector<double> output_times(const SimulationOptions& o) {
+  const OutputGrid grid(o);
+  std::vector<double> t(grid.size());
+  for (std::size_t k = 0; k < t.size(); ++k) t[k] = grid[k];
   return t;
 }
 
 SimulationResult simulate(CompiledModel& model, const SimulationOptions& options) {
   return Simulator(model, options).run();
+}
+
+SimulationResult simulate(CompiledModel& model, const SimulationOptions& options, const std::vector<RowSink*>& sinks) {
+  return Simulator(model, options, sinks).run();
 }
 
 }  // namespace blocksim

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "framework/error.h"
+#include "framework/interrupt.h"
 #include "framework/jacobian/analytic_jacobian.h"
 #include "framework/simulation/progress.h"
 #include "framework/simulation/state_values.h"
@@ -30,27 +31,36 @@ std::string Simulator::non_finite_message(const NonFinite& nf) {
   return s.str();
 }
 
-std::vector<double> Simulator::checked_output_times(const CompiledModel& model, const SimulationOptions& o) {
-  std::vector<double> times = output_times(o);  // validates every setting first
+OutputGrid Simulator::checked_output_times(const CompiledModel& model, const SimulationOptions& o, bool keep_rows) {
+  OutputGrid times(o);  // validates every setting first
   validate_sample_rates(model, o);
-  validate_result_size(times.size(), model.log_columns().size() + 1);
+  if (keep_rows) validate_result_size(times.size(), model.log_columns().size() + 1);
   return times;
 }
 
-Simulator::Simulator(CompiledModel& model, const SimulationOptions& o)
+std::vector<RowSink*> Simulator::sinks_or_result(std::vector<RowSink*> sinks, SimulationResult& result) {
+  result.columns.push_back("time");
+  for (const auto& c : model_.log_columns()) result.columns.push_back(c);
+  if (sinks.empty()) {
+    keep_ = std::make_unique<ResultSink>(result);
+    sinks.push_back(keep_.get());
+  }
+  return sinks;
+}
+
+Simulator::Simulator(CompiledModel& model, const SimulationOptions& o, std::vector<RowSink*> sinks)
     : model_(model),
       o_(o),
-      times_(checked_output_times(model, o)),
+      times_(checked_output_times(model, o, sinks.empty())),
+      width_(model.log_columns().size() + 1),
+      rows_(width_, sinks_or_result(std::move(sinks), r_)),
       ode_(model),
       dae_(model),
       discontinuities_(model.discontinuities(o.t0, o.t_end)),
       eps_(1e-12 * std::max(1.0, std::abs(o.t_end))),
       clock_(model.sample_rates(), o.t0, eps_),
       nz_(model.num_zero_crossings()) {
-  r_.columns.push_back("time");
-  for (const auto& c : model.log_columns()) r_.columns.push_back(c);
-  width_ = r_.columns.size();
-  r_.values.reserve(times_.size() * width_);
+  if (keep_) r_.values.reserve(times_.size() * width_);
   ode_.enable_roots(o.zero_crossing);
   dae_.enable_roots(o.zero_crossing);
   solver_ = make_solver_for(o.solver);
@@ -104,6 +114,7 @@ void Simulator::initialize() {
 
 void Simulator::advance_to(double t_out) {
   for (;;) {
+    throw_if_interrupted();  // between segments; the CVODE back-end checks at every step
     // Integrate to this output time, or to the end of the segment before it.
     const bool inside = t_out < stop_ - eps_;
     const double target = inside ? t_out : stop_;
@@ -132,25 +143,39 @@ void Simulator::advance_to(double t_out) {
 
 SimulationResult Simulator::run() {
   start_ = std::chrono::steady_clock::now();
-  Progress progress(o_.t0, o_.t_end, o_.progress);
+  std::vector<std::string> units{"s"};
+  for (const auto& u : model_.log_units()) units.push_back(u);
+  rows_.begin(r_.columns, units);
   try {
     initialize();
-    for (double t_out : times_) {
-      if (t_out <= o_.t0 + eps_) {
-        record(o_.t0);
-        continue;
-      }
-      advance_to(t_out);
-      record(t_out);
-      repair_modes(t_out);
-      progress.update(t_out);
-    }
+    record_rows();
   } catch (const SolverError& e) {
     fail(e);
+  } catch (const Interrupted& e) {
+    r_.interrupted = e.signal();  // the rows so far are the result
   }
+  rows_.flush();
+  r_.streamed_rows = rows_.rows_written();
   r_.stats = solver_->stats();
   r_.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   return std::move(r_);
+}
+
+// A row at every output time; stops early (Interrupted) when asked to.
+void Simulator::record_rows() {
+  Progress progress(o_.t0, o_.t_end, o_.progress);
+  for (std::size_t k = 0; k < times_.size(); ++k) {
+    const double t_out = times_[k];
+    if (t_out <= o_.t0 + eps_) {
+      record(o_.t0);
+      continue;
+    }
+    throw_if_interrupted();
+    advance_to(t_out);
+    record(t_out);
+    repair_modes(t_out);
+    if (k % 64 == 0 && progress.due()) progress.update(t_out, solver_->stats().steps);
+  }
 }
 
 void Simulator::fail(const SolverError& e) {
@@ -167,11 +192,10 @@ void Simulator::fail(const SolverError& e) {
 
 void Simulator::record(double t) {
   if (!model_.compute_outputs(t, x_.data())) throw SolverError(t, non_finite_message(*model_.non_finite()));
-  // Rows go straight into the result (its capacity was reserved).
-  const size_t at = r_.values.size();
-  r_.values.resize(at + width_);
-  r_.values[at] = t;
-  model_.read_logs(r_.values.data() + at + 1);
+  double* row = rows_.next_row();
+  row[0] = t;
+  model_.read_logs(row + 1);
+  r_.end_time = t;
 }
 
 // A crossing the solver could not see (its surface was exactly zero when it

@@ -13,6 +13,7 @@
 #include "framework/simulation/model_ode.h"
 #include "framework/simulation/options.h"
 #include "framework/simulation/result.h"
+#include "framework/simulation/row_sink.h"
 #include "framework/simulation/sample_clock.h"
 #include "framework/solvers/solver.h"
 
@@ -72,11 +73,16 @@ namespace blocksim {
 // block whose crossings come max_consecutive_crossings times in a row, each within
 // chatter_interval of the previous one; its modes then follow its signals.
 //
+// Rows go to the sinks given (framework/simulation/row_sink.h) through a bounded
+// buffer; without sinks they are kept in the result.
+//
 // Solver failures do not throw from run(): the result keeps the rows up to the
-// failure and says why. Bad options throw InputError from the constructor.
+// failure and says why. An interrupt request (framework/interrupt.h) stops the run
+// at the solver's next step: the rows up to then are kept and the result says which
+// signal stopped it. Bad options throw InputError from the constructor.
 class Simulator {
  public:
-  Simulator(CompiledModel& model, const SimulationOptions& options);
+  Simulator(CompiledModel& model, const SimulationOptions& options, std::vector<RowSink*> sinks = {});
   ~Simulator();
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
@@ -104,19 +110,23 @@ class Simulator {
   void repair_modes(double t_out);
   double next_stop() const;
   void record(double t);
+  void record_rows();
   void fail(const SolverError& e);
   std::unique_ptr<Solver> make_solver_for(const SolverOptions& requested);
   static std::string non_finite_message(const NonFinite& nf);
-  // output_times(o), after the checks that need the model: the sample rates'
-  // hits and the result's memory (framework/simulation/validate.h).
-  static std::vector<double> checked_output_times(const CompiledModel& model, const SimulationOptions& o);
+  // The output times of o, after the checks that need the model: the sample rates'
+  // hits and, when the rows are kept, the result's memory (framework/simulation/validate.h).
+  static OutputGrid checked_output_times(const CompiledModel& model, const SimulationOptions& o, bool keep_rows);
+  std::vector<RowSink*> sinks_or_result(std::vector<RowSink*> sinks, SimulationResult& result);
   static constexpr int kMaxSweeps = 50;  // of settle_instant, per settle
 
   CompiledModel& model_;
   const SimulationOptions& o_;
-  const std::vector<double> times_;
   SimulationResult r_;
+  std::unique_ptr<ResultSink> keep_;  // when no sink was given
+  const OutputGrid times_;
   size_t width_ = 0;  // of a row
+  RowBuffer rows_;
   ModelOde ode_;
   ModelDae dae_;  // a model with algebraic loops runs on IDA, as the DAE of its states and loop unknowns
   std::unique_ptr<Solver> solver_;

@@ -42,6 +42,7 @@
 #include <sstream>
 
 #include "framework/error.h"
+#include "framework/interrupt.h"
 #include "framework/solvers/sparsity_pattern.h"
 #include "framework/solvers/backends.h"
 #include "framework/solvers/output_root_check.h"
@@ -124,6 +125,7 @@ class CvodeSolver : public RootLocatingSolver {
         last_message_ = why.str();
         fail(CV_TOO_MUCH_WORK, t_step_);
       }
+      throw_if_interrupted();  // a stop request ends the run at the next step (framework/interrupt.h)
       take_step(t_stop);
     }
     if (held_root_ && held_root_time_ <= t_out) {

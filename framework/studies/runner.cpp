@@ -21,25 +21,38 @@ void SimulationOverrides::apply(SimulationOptions& o) const {
   if (!initial_values.empty()) o.initial_values = initial_values;
 }
 
-RunOutcome run_diagram(const RunRequest& request) {
+LoadedRun load_run(const RunRequest& request) {
   using Clock = std::chrono::steady_clock;
   auto start = Clock::now();
   LoadedDiagram loaded = request.text.empty() ? load_diagram(request.diagram, request.load)
                                                : load_diagram_text(request.text, request.diagram, request.load);
-  RunOutcome out;
+  LoadedRun run;
+  RunOutcome& out = run.outcome;
   out.diagram_name = loaded.diagram.name();
   out.file = loaded.file;
   out.parameters = std::move(loaded.parameters);
   out.options = loaded.simulation;
   request.simulation.apply(out.options);
-  std::unique_ptr<CompiledModel> model = compile(std::move(loaded.diagram));
+  run.model = compile(std::move(loaded.diagram));
   out.load_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  out.num_blocks = model->num_blocks();
-  out.num_states = model->num_states();
+  out.num_blocks = run.model->num_blocks();
+  out.num_states = run.model->num_states();
   out.units.push_back("s");
-  for (const auto& u : model->log_units()) out.units.push_back(u);
-  out.result = simulate(*model, out.options);
-  return out;
+  for (const auto& u : run.model->log_units()) out.units.push_back(u);
+  return run;
+}
+
+void simulate_run(LoadedRun& run, const std::vector<RowSink*>& sinks) {
+  run.outcome.result = sinks.empty() ? simulate(*run.model, run.outcome.options)
+                                     : simulate(*run.model, run.outcome.options, sinks);
+  run.outcome.interrupted = run.outcome.result.interrupted;
+  if (run.outcome.interrupted) run.outcome.interrupted_phase = "solve";
+}
+
+RunOutcome run_diagram(const RunRequest& request) {
+  LoadedRun run = load_run(request);
+  simulate_run(run, {});
+  return std::move(run.outcome);
 }
 
 }  // namespace blocksim

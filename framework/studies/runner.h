@@ -44,11 +44,26 @@ struct RunOutcome {
   std::vector<std::string> units;  // per result column ("s" for time)
   SimulationResult result;
   double load_seconds = 0;  // parse, flatten and compile
-  double write_seconds = 0;  // writing the output files (blocksim run times it; 0 elsewhere)
+  double write_seconds = 0;  // finishing the output files (blocksim run times it; 0 elsewhere)
+  double plot_seconds = 0;   // drawing the plot (blocksim run --plot)
+  // A signal that stopped the command (the solve: result.interrupted; or later) and
+  // the phase it came in: "solve", "write" or "plot".
+  int interrupted = 0;
+  std::string interrupted_phase;
   int num_blocks = 0;
   int num_states = 0;
 };
 
 RunOutcome run_diagram(const RunRequest& request);
+
+// run_diagram in two steps, for a caller that streams the rows (blocksim run): the
+// diagram loaded and compiled (the outcome filled but for its result), then run
+// with its rows going to `sinks` (framework/simulation/row_sink.h).
+struct LoadedRun {
+  RunOutcome outcome;
+  std::unique_ptr<CompiledModel> model;
+};
+LoadedRun load_run(const RunRequest& request);
+void simulate_run(LoadedRun& run, const std::vector<RowSink*>& sinks);
 
 }  // namespace blocksim

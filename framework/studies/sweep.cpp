@@ -4,11 +4,14 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <numbers>
 #include <random>
 #include <sstream>
 
 #include "framework/error.h"
+#include "framework/interrupt.h"
+#include "framework/io/run_file_writer.h"
 #include "framework/studies/batch.h"
 #include "framework/studies/run_metrics.h"
 #include "framework/io/output_files.h"
@@ -85,15 +88,41 @@ std::vector<SweepRun> plan_sweep(const SweepSpec& spec) {
   return runs;
 }
 
+std::string kept_run_path(const SweepSpec& spec, size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "run_%04zu.", index);
+  return (std::filesystem::path(spec.keep_runs_dir) / (name + spec.keep_runs_format)).string();
+}
+
+namespace {
+// A finished run's series, with what it set, as DIR/run_NNNN.EXT.
+void keep_run(const SweepSpec& spec, const SweepRow& row, const RunOutcome& o) {
+  std::string values;
+  for (const auto& [name, value] : row.run.values) values += (values.empty() ? "" : "; ") + name + "=" + value;
+  write_run_file(kept_run_path(spec, row.run.index), o.result, o.units,
+                 {{"run", std::to_string(row.run.index)}, {"parameters", values}, {"status", row.status}});
+}
+}  // namespace
+
 SweepRow run_sweep_row(const DiagramTemplate& diagram, const SweepSpec& spec, const SweepRun& run) {
   SweepRow row;
   row.run = run;
   row.metrics.assign(spec.metrics.empty() ? 0 : metric_names(spec.metrics).size(), std::nullopt);
+  if (interrupt_requested()) {
+    row.status = "interrupted";
+    row.message = "not run: the sweep was interrupted";
+    return row;
+  }
   try {
     RunOutcome o = diagram.run(row.run.values, spec.simulation);
     row.stats = o.result.stats;
     row.solve_seconds = o.result.solve_seconds;
     row.load_seconds = o.load_seconds;
+    if (o.result.interrupted) {
+      row.status = "interrupted";
+      row.message = "interrupted at t = " + format_number(o.result.end_time);
+      return row;
+    }
     if (o.result.failure) {
       row.status = "failed";
       row.message = "solver failed at t = " + format_number(o.result.failure_time) + ": " + *o.result.failure;
@@ -101,6 +130,7 @@ SweepRow run_sweep_row(const DiagramTemplate& diagram, const SweepSpec& spec, co
       row.status = "ok";
       if (!row.metrics.empty()) row.metrics = metric_values(spec.metrics, o.result, spec.signal, spec.reference);
     }
+    if (!spec.keep_runs_dir.empty()) keep_run(spec, row, o);
   } catch (const std::exception& e) {
     row.status = "error";
     row.message = e.what();

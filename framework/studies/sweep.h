@@ -46,7 +46,14 @@ struct SweepSpec {
   std::string metrics;  // "", "step" or "tracking" (see metric_values)
   std::string signal = "x", reference = "x_ref";
   int jobs = 0;  // 0: one per core
+  // Keep every finished run's time series as DIR/run_NNNN.EXT (EXT: csv, h5 or mat;
+  // framework/io/run_file_writer.h); "" keeps none.
+  std::string keep_runs_dir;
+  std::string keep_runs_format = "csv";
 };
+
+// The file a kept run's series goes to: DIR/run_0007.csv.
+std::string kept_run_path(const SweepSpec& spec, size_t index);
 
 // One planned run: its index and the values it sets (grid axes, then distributions).
 struct SweepRun {
@@ -56,7 +63,10 @@ struct SweepRun {
 
 struct SweepRow {
   SweepRun run;
-  std::string status;  // "ok", "failed" (solver), "error" (the run could not start)
+  // "ok", "failed" (solver), "error" (the run could not start), "interrupted" (a
+  // stop request cut it short or came before it started: not journalled, so
+  // --resume runs it)
+  std::string status;
   std::string message;
   std::vector<std::optional<double>> metrics;  // per metric_names(spec.metrics)
   SolverStats stats;

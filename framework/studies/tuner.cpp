@@ -7,6 +7,7 @@
 #include <nlopt.hpp>
 
 #include "framework/error.h"
+#include "framework/interrupt.h"
 
 namespace blocksim {
 
@@ -75,6 +76,9 @@ class Search {
     std::pair<double, bool> r;
     try {
       r = objective_(x);
+    } catch (const Interrupted& e) {  // the point is not evaluated; the search ends with what it has
+      result_.interrupted = e.signal();
+      throw nlopt::forced_stop();
     } catch (...) {
       pending_ = std::current_exception();
       throw nlopt::forced_stop();
@@ -145,7 +149,7 @@ class Search {
       return "limited by round-off";
     } catch (const nlopt::forced_stop&) {
       if (pending_) std::rethrow_exception(pending_);
-      return "stopped";
+      return result_.interrupted ? "interrupted" : "stopped";
     } catch (const std::invalid_argument& e) {
       throw InputError(std::string("NLopt rejected the problem: ") + e.what());
     } catch (const std::runtime_error& e) {
@@ -159,7 +163,7 @@ class Search {
     try {
       evaluate(u);
     } catch (const nlopt::forced_stop&) {
-      std::rethrow_exception(pending_);
+      if (pending_) std::rethrow_exception(pending_);  // else interrupted: nothing evaluated
     }
   }
 
@@ -200,6 +204,10 @@ TuneResult minimize(const std::vector<TunedParameter>& params, const TunerObject
   s.start(u0);
   TuneResult& r = s.result();
   int left = o.max_evals - 1;
+  if (r.interrupted) {
+    r.stop_reason = "interrupted";
+    return s.result();
+  }
   if (global) {
     nlopt::srand(o.seed);
     int g = o.global_evals > 0 ? std::min(o.global_evals, left - 1) : left / 2;
@@ -207,6 +215,7 @@ TuneResult minimize(const std::vector<TunedParameter>& params, const TunerObject
     r.stop_reason = "global: " + s.stage(*global, "global " + o.global, gu, g, true);
     left = o.max_evals - r.evaluations;
   }
+  if (r.interrupted) return s.result();
   if (left > 0) {
     // From the best point so far; NLopt's first call there is answered from the start's value.
     std::vector<double> u = r.feasible ? s.to_u(r.best) : u0;

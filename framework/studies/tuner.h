@@ -57,10 +57,16 @@ struct TuneResult {
   int evaluations = 0;
   int infeasible = 0;        // evaluations that failed
   std::string stop_reason;   // NLopt's, in words
+  // The signal of an interrupt request (framework/interrupt.h) that stopped the
+  // search; best is then the best of the evaluations finished before it (the one
+  // under way when it came is left out: its runs were cut short).
+  int interrupted = 0;
 };
 
 // What the tuner minimises: the value at x and whether x is feasible (the value is
-// ignored when not). It may throw only for errors that should end the run.
+// ignored when not). It may throw only for errors that should end the run, and
+// Interrupted (framework/interrupt.h) when a stop was requested before x was
+// evaluated: the search then ends with the best point so far (TuneResult::interrupted).
 using TunerObjective = std::function<std::pair<double, bool>(const std::vector<double>& x)>;
 
 // Throws InputError for an unknown algorithm, empty or inverted bounds, a start

@@ -4,12 +4,17 @@
 #include <iostream>
 
 #include "framework/error.h"
+#include "framework/interrupt.h"
+#include "tools/cli/interrupts.h"
 
 namespace blocksim::cli {
 
 int run_reporting_errors(const std::function<int()>& action) {
   try {
     return action();
+  } catch (const Interrupted& e) {  // a stop request: what was finished is kept by whoever threw
+    std::cerr << "blocksim: " << e.what() << " (" << signal_name(e.signal()) << ")\n";
+    return interrupted_exit_code(e.signal());
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;

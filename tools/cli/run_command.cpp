@@ -1,5 +1,7 @@
-// blocksim run DIAGRAM.xml: simulate, write the CSV (atomically), optionally a JSON
-// summary, a PNG plot and performance metrics.
+// blocksim run DIAGRAM.xml: simulate, streaming the rows to the output (CSV, HDF5 or
+// MAT by its extension) as they are computed, optionally a JSON summary, an event
+// log, a PNG plot (drawn from the min/max envelope per pixel column) and metrics.
+// SIGINT/SIGTERM keep the rows so far in a complete output and exit 130/143.
 #include <unistd.h>
 
 #include <chrono>
@@ -9,13 +11,17 @@
 #include <nlohmann/json.hpp>
 
 #include "framework/error.h"
-#include "framework/studies/run_metrics.h"
+#include "framework/interrupt.h"
+#include "framework/io/envelope.h"
 #include "framework/io/output_files.h"
 #include "framework/io/parameter_file.h"
 #include "framework/io/plot.h"
+#include "framework/io/run_file_writer.h"
+#include "framework/studies/run_metrics.h"
 #include "framework/studies/runner.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/exit_codes.h"
+#include "tools/cli/interrupts.h"
 #include "tools/cli/run_support.h"
 #include "tools/cli/tuning_options.h"
 
@@ -28,56 +34,174 @@ struct RunArgs {
   std::string initial;
   SimulationOverrides sim;
   std::string output_times;
-  std::string out, json, plot, events;
+  std::string out, json, plot, events, plot_range;
   MetricArgs metrics;
-  bool quiet = false;
+  bool quiet = false, progress = false, units_row = false;
 };
 
-int run(const RunArgs& a) {
-  RunRequest request;
-  request.diagram = a.input.diagram;
-  request.load = a.input.load_options();
-  request.simulation = a.sim;
-  if (!a.initial.empty()) request.simulation.initial_values = read_parameter_file(a.initial).states;
-  if (!a.output_times.empty()) request.simulation.output_times = parse_number_list(a.output_times, "--output-times");
-  request.simulation.progress = ::isatty(STDERR_FILENO) != 0;
-  if (!a.metrics.set.empty()) for_option("--metrics", [&] { metric_set(a.metrics.set); });
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-  RunOutcome outcome = run_diagram(request);
-  const SimulationResult& r = outcome.result;
-  std::string csv = a.out.empty() ? default_output_path(a.input.diagram, ".csv") : a.out;
-  // Metrics first: a --signal or --ref that names no column is bad input (exit 2),
-  // and bad input writes no file.
-  nlohmann::json metrics;
-  if (!a.metrics.set.empty() && !r.failure)
-    metrics = metrics_json(r, a.metrics.set, a.metrics.signal, a.metrics.reference);
+// One `run`: the outputs claimed before the solve, the rows streamed during it, the
+// files finished, the plot drawn and everything committed together at the end.
+class RunCommand {
+ public:
+  explicit RunCommand(const RunArgs& a) : a_(a) {}
+  int execute();
+
+ private:
+  RunRequest request() const;
+  void check_metric_columns() const;
+  void open_outputs();
+  void finish_outputs();
+  void draw_plot();
+  void note_interrupt(const std::string& phase);
+  void phase(const std::string& what) const;
+  int report() const;
+
+  const RunArgs& a_;
+  LoadedRun run_;
+  std::string out_path_;
+  OutputSet outputs_;
+  AtomicFile* out_file_ = nullptr;
+  AtomicFile* events_file_ = nullptr;
+  AtomicFile* json_file_ = nullptr;
+  std::unique_ptr<RunFileWriter> writer_;
+  std::unique_ptr<EnvelopeSink> envelope_;
+  std::string plot_target_;
+  SimulationResult metric_rows_;  // the two columns --metrics reads
+  std::unique_ptr<ColumnsSink> metric_sink_;
+  nlohmann::json metrics_;
+};
+
+RunRequest RunCommand::request() const {
+  RunRequest request;
+  request.diagram = a_.input.diagram;
+  request.load = a_.input.load_options();
+  request.simulation = a_.sim;
+  if (!a_.initial.empty()) request.simulation.initial_values = read_parameter_file(a_.initial).states;
+  if (!a_.output_times.empty()) request.simulation.output_times = parse_number_list(a_.output_times, "--output-times");
+  request.simulation.progress = a_.progress || ::isatty(STDERR_FILENO) != 0;
+  return request;
+}
+
+// A --signal or --ref that names no logged column is bad input, found before the solve.
+void RunCommand::check_metric_columns() const {
+  const auto& logged = run_.model->log_columns();
+  for (const auto& column : {a_.metrics.signal, a_.metrics.reference})
+    if (std::find(logged.begin(), logged.end(), column) == logged.end())
+      throw InputError("--metrics " + a_.metrics.set + " needs a logged column '" + column + "' (columns: " +
+                       join(logged) + "; choose with --signal and --ref)");
+}
+
+void RunCommand::open_outputs() {
+  out_path_ = a_.out.empty() ? default_output_path(a_.input.diagram, ".csv") : a_.out;
+  const RunFileFormat format = run_file_format(out_path_);
+  if (a_.units_row && format != RunFileFormat::Csv)
+    throw InputError("--units-row: only a CSV output has a header row (HDF5 and MAT files carry the units)");
   // Every output is written under a temporary name and all are renamed together at
   // the end: a failing JSON or plot leaves no CSV behind (framework/io/output_files.h).
-  OutputSet outputs;
-  AtomicFile& csv_file = outputs.add(csv);
-  AtomicFile* events_file = a.events.empty() ? nullptr : &outputs.add(a.events);
-  AtomicFile* json_file = a.json.empty() ? nullptr : &outputs.add(a.json);
-  const std::string plot = a.plot.empty() ? "" : outputs.claim(a.plot);
-  const auto write_start = std::chrono::steady_clock::now();
-  write_csv(csv_file.stream(), r);
-  csv_file.finish();
-  if (events_file) write_events_csv(events_file->stream(), r);
-  outcome.write_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
-  if (json_file) {
-    nlohmann::json summary = summary_json(outcome);
-    if (!metrics.is_null()) summary["metrics"] = metrics;
-    json_file->stream() << summary.dump(2) << "\n";
+  out_file_ = &outputs_.add(out_path_, atomic_writer_for(format));
+  events_file_ = a_.events.empty() ? nullptr : &outputs_.add(a_.events);
+  json_file_ = a_.json.empty() ? nullptr : &outputs_.add(a_.json);
+  if (!a_.plot.empty()) {
+    plot_target_ = outputs_.claim(a_.plot);
+    const SimulationOptions& o = run_.outcome.options;
+    auto [from, to] = a_.plot_range.empty() ? std::pair{o.t0, o.t_end} : parse_plot_range(a_.plot_range);
+    envelope_ = std::make_unique<EnvelopeSink>(from, to, PlotSpec{}.width);
   }
-  if (!a.plot.empty() && r.rows() > 1) {
-    std::vector<std::string> columns(r.columns.begin(), r.columns.end());
-    plot_csv(default_plot(csv_file.temporary_path(), plot, outcome.diagram_name, columns, outcome.units));
+  RunFileOptions options;
+  options.units_row = a_.units_row;
+  options.expected_rows = OutputGrid(run_.outcome.options).size();
+  writer_ = make_run_file_writer(format, *out_file_, options);
+}
+
+void RunCommand::phase(const std::string& what) const {
+  if (a_.progress) std::fprintf(stderr, "blocksim: progress: %s\n", what.c_str()), std::fflush(stderr);
+}
+
+void RunCommand::note_interrupt(const std::string& phase) {
+  if (run_.outcome.interrupted || !interrupt_requested()) return;
+  run_.outcome.interrupted = interrupt_signal();
+  run_.outcome.interrupted_phase = phase;
+}
+
+// The output completed (with the summary so far as its attributes), the event log.
+// A signal here does not cut the file short: it is finished, then honoured.
+void RunCommand::finish_outputs() {
+  const auto start = Clock::now();
+  phase("writing " + out_path_);
+  writer_->close({{"summary", summary_json(run_.outcome).dump()}});
+  writer_.reset();
+  out_file_->finish();
+  if (events_file_) write_events_csv(events_file_->stream(), run_.outcome.result);
+  run_.outcome.write_seconds = seconds_since(start);
+  note_interrupt("write");
+}
+
+// The plot from the envelope; an interrupt kills gnuplot and leaves no plot.
+void RunCommand::draw_plot() {
+  if (!envelope_ || run_.outcome.interrupted || run_.outcome.result.rows() < 2) return;
+  const auto start = Clock::now();
+  phase("plotting " + a_.plot);
+  AtomicFile reduced(plot_target_ + ".envelope.csv");  // never published: removed when it goes
+  envelope_->write_csv(reduced.stream());
+  reduced.finish();
+  PlotSpec spec = default_plot(reduced.temporary_path(), plot_target_, run_.outcome.diagram_name,
+                               envelope_->columns(), run_.outcome.units);
+  if (!a_.plot_range.empty())
+    for (auto& panel : spec.panels) panel.x_range = parse_plot_range(a_.plot_range);
+  try {
+    plot_csv(spec);
+  } catch (const Interrupted&) {
+    note_interrupt("plot");
   }
-  outputs.commit();
-  if (!a.quiet) print_summary(std::cout, outcome, csv, metrics);
-  for (const auto& w : r.warnings) std::cerr << outcome.file << ": warning: " << w << "\n";
+  run_.outcome.plot_seconds = seconds_since(start);
+}
+
+int RunCommand::execute() {
+  InterruptHandlers handlers;
+  run_ = load_run(request());
+  if (!a_.metrics.set.empty()) {
+    for_option("--metrics", [&] { metric_set(a_.metrics.set); });
+    check_metric_columns();
+  }
+  open_outputs();
+  std::vector<RowSink*> sinks{writer_.get()};
+  if (envelope_) sinks.push_back(envelope_.get());
+  if (!a_.metrics.set.empty()) {
+    metric_sink_ = std::make_unique<ColumnsSink>(metric_rows_, std::vector{a_.metrics.signal, a_.metrics.reference});
+    sinks.push_back(metric_sink_.get());
+  }
+  simulate_run(run_, sinks);
+  const SimulationResult& r = run_.outcome.result;
+  if (!a_.metrics.set.empty() && !r.failure && !r.interrupted)
+    metrics_ = metrics_json(metric_rows_, a_.metrics.set, a_.metrics.signal, a_.metrics.reference);
+  finish_outputs();
+  draw_plot();
+  if (json_file_) {
+    nlohmann::json summary = summary_json(run_.outcome);
+    if (!metrics_.is_null()) summary["metrics"] = metrics_;
+    json_file_->stream() << summary.dump(2) << "\n";
+  }
+  outputs_.commit();
+  return report();
+}
+
+int RunCommand::report() const {
+  const RunOutcome& o = run_.outcome;
+  const SimulationResult& r = o.result;
+  if (!a_.quiet) print_summary(std::cout, o, out_path_, metrics_);
+  for (const auto& w : r.warnings) std::cerr << o.file << ": warning: " << w << "\n";
+  if (o.interrupted) {
+    std::cerr << "blocksim: interrupted (" << signal_name(o.interrupted) << ") during the " << o.interrupted_phase
+              << " at t = " << r.end_time << " s: the " << r.rows() << " rows computed are in " << out_path_
+              << (o.interrupted_phase == "plot" ? " (no plot)" : "") << "\n";
+    return interrupted_exit_code(o.interrupted);
+  }
   if (r.failure) {
-    std::cerr << outcome.file << ": error: solver failed at t = " << r.failure_time << ": " << *r.failure
-              << "\n  the CSV keeps the " << r.rows() << " rows computed before the failure: " << csv << "\n";
+    std::cerr << o.file << ": error: solver failed at t = " << r.failure_time << ": " << *r.failure << "\n  the "
+              << "output keeps the " << r.rows() << " rows computed before the failure: " << out_path_ << "\n";
     return kExitSolverFailure;
   }
   return 0;
@@ -87,19 +211,24 @@ int run(const RunArgs& a) {
 
 Action add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
-  CLI::App* run_app = app.add_subcommand("run", "simulate a diagram and write its logged signals as CSV");
+  CLI::App* run_app = app.add_subcommand("run", "simulate a diagram and write its logged signals (CSV, HDF5 or MAT)");
   add_diagram_options(*run_app, args->input);
   run_app->add_option("--initial", args->initial,
                       "initial states by name from an operating-point file (as `trim --out` writes)")
       ->check(CLI::ExistingFile);
   add_simulation_options(*run_app, args->sim, args->output_times);
-  run_app->add_option("--out", args->out, "CSV file (default out/<diagram>.csv)");
+  run_app->add_option("--out", args->out,
+                      "output file, by its extension: .csv (default out/<diagram>.csv), .h5 (HDF5), .mat (MATLAB)");
+  run_app->add_flag("--units-row", args->units_row, "CSV: a second header line with each column's unit");
   run_app->add_option("--json", args->json, "JSON summary: parameters, solver statistics, wall times, metrics");
   run_app->add_option("--events", args->events, "event log CSV: time, block, surface, direction of every zero crossing");
-  run_app->add_option("--plot", args->plot, "PNG plot of the logged signals (gnuplot)");
+  run_app->add_option("--plot", args->plot, "PNG plot of the logged signals (gnuplot; min/max per pixel column)");
+  run_app->add_option("--plot-range", args->plot_range, "time span of the plot, T0:T1 [s] (default the whole run)");
+  run_app->add_flag("--progress", args->progress,
+                    "progress lines on stderr even when it is not a terminal (a terminal always gets one line)");
   add_metric_options(*run_app, args->metrics);
   run_app->add_flag("--quiet,-q", args->quiet, "print nothing on success");
-  return [args]() { return run(*args); };
+  return [args]() { return RunCommand(*args).execute(); };
 }
 
 }  // namespace blocksim::cli

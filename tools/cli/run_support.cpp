@@ -1,5 +1,6 @@
 #include "tools/cli/run_support.h"
 
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -34,6 +35,27 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
   } catch (const ParamError& e) {
     throw InputError(option + ": " + e.what());
   }
+}
+
+std::pair<double, double> parse_plot_range(const std::string& text) {
+  const auto colon = text.find(':');
+  const auto bad = [&](const std::string& why) {
+    return InputError("--plot-range '" + text + "': " + why + " (expected T0:T1 in seconds, e.g. 0.4:0.6)");
+  };
+  if (colon == std::string::npos) throw bad("no ':'");
+  double ends[2] = {0, 0};
+  const std::string parts[2] = {text.substr(0, colon), text.substr(colon + 1)};
+  for (int i = 0; i < 2; ++i) {
+    try {
+      size_t used = 0;
+      ends[i] = std::stod(parts[i], &used);
+      if (used != parts[i].size()) throw bad("'" + parts[i] + "' is not a number");
+    } catch (const std::logic_error&) {
+      throw bad("'" + parts[i] + "' is not a number");
+    }
+  }
+  if (!std::isfinite(ends[0]) || !std::isfinite(ends[1]) || !(ends[0] < ends[1])) throw bad("needs finite T0 < T1");
+  return {ends[0], ends[1]};
 }
 
 std::string default_output_path(const std::string& diagram, const std::string& ext) {
@@ -148,10 +170,17 @@ nlohmann::json summary_json(const RunOutcome& o) {
                  {"mode_repairs", r.mode_repairs},
                  {"root_evals", r.stats.root_evals}};
   j["warnings"] = r.warnings;
-  j["wall_s"] = {{"load", o.load_seconds}, {"solve", r.solve_seconds}, {"write", o.write_seconds}};
-  j["status"] = r.failure ? "failed" : "ok";
+  j["wall_s"] = {{"load", o.load_seconds}, {"solve", r.solve_seconds}, {"write", o.write_seconds},
+                 {"plot", o.plot_seconds}};
+  j["status"] = r.failure ? "failed" : o.interrupted ? "interrupted" : "ok";
   if (r.failure) j["failure"] = {{"time", r.failure_time}, {"message", *r.failure}};
+  // The time reached: the last row's (the rows are complete up to it).
+  if (o.interrupted)
+    j["interrupted"] = {{"signal", o.interrupted == SIGINT ? "SIGINT" : o.interrupted == SIGTERM ? "SIGTERM" : "other"},
+                        {"phase", o.interrupted_phase},
+                        {"time", r.end_time}};
   j["columns"] = r.columns;
+  j["units"] = o.units;
   return j;
 }
 
@@ -176,7 +205,9 @@ void print_summary(std::ostream& out, const RunOutcome& o, const std::string& cs
   if (!r.events.empty() || r.sample_hits > 0)
     out << "  events: " << r.events.size() << " zero crossings, " << r.sample_hits << " sample hits\n";
   out << std::fixed << std::setprecision(4) << "  wall: load " << o.load_seconds << " s, solve " << r.solve_seconds
-      << " s, write " << o.write_seconds << " s\n" << std::defaultfloat;
+      << " s, write " << o.write_seconds << " s";
+  if (o.plot_seconds > 0) out << ", plot " << o.plot_seconds << " s";
+  out << "\n" << std::defaultfloat;
   if (!metrics.is_null()) {
     out << "  metrics (" << metrics["kind"].get<std::string>() << ", " << metrics["signal"].get<std::string>()
         << " vs " << metrics["reference"].get<std::string>() << "):";

@@ -29,6 +29,8 @@ auto for_option(const std::string& option, F&& f) -> decltype(f()) {
 std::vector<std::pair<std::string, std::string>> parse_sets(const std::vector<std::string>& sets);
 // "0.4,4,40" -> numbers; InputError naming the option otherwise.
 std::vector<double> parse_number_list(const std::string& text, const std::string& option);
+// "T0:T1" -> {T0, T1} (finite, T0 < T1); InputError naming --plot-range otherwise.
+std::pair<double, double> parse_plot_range(const std::string& text);
 // out/<diagram stem><ext>
 std::string default_output_path(const std::string& diagram, const std::string& ext);
 

@@ -17,7 +17,9 @@
 #include "framework/studies/run_metrics.h"
 #include "framework/text.h"
 #include "framework/studies/sweep.h"
+#include "framework/io/plot.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/interrupts.h"
 #include "tools/cli/run_support.h"
 #include "tools/cli/tuning_options.h"
 
@@ -34,6 +36,7 @@ struct SweepArgs {
   int jobs = 0;
   SimulationOverrides sim;
   std::string output_times, out, journal;
+  std::string keep_runs, runs_format = "csv", plot, plot_signal;
   bool quiet = false, resume = false;
 };
 
@@ -67,7 +70,36 @@ SweepSpec sweep_spec(const SweepArgs& a, bool seed_given) {
   spec.simulation = a.sim;
   if (!a.output_times.empty()) spec.simulation.output_times = parse_number_list(a.output_times, "--output-times");
   spec.simulation.progress = false;
+  spec.keep_runs_dir = a.keep_runs;
+  spec.keep_runs_format = a.runs_format;
+  if (!a.plot.empty() && (a.keep_runs.empty() || a.runs_format != "csv"))
+    throw InputError("--plot '" + a.plot + "': the family of runs is drawn from the kept CSVs: give --keep-runs DIR "
+                     "(with --runs-format csv)");
   return spec;
+}
+
+// The family of runs in one plot: the column `signal` of every kept run that
+// finished, each labelled with the values it set.
+void plot_family(const SweepSpec& spec, const std::vector<SweepRow>& rows, const DiagramTemplate& diagram,
+                 const std::string& png, std::string signal) {
+  const auto& logged = diagram.log_columns();
+  if (signal.empty() && !logged.empty()) signal = logged.front();
+  PlotSpec plot;
+  plot.png = png;
+  plot.title = diagram.name() + ": " + signal + " over " + std::to_string(rows.size()) + " runs";
+  PlotPanel panel;
+  panel.y_label = signal;
+  for (const auto& r : rows) {
+    if (r.status != "ok" && r.status != "failed") continue;
+    std::string label;
+    for (const auto& [name, value] : r.run.values) label += (label.empty() ? "" : ", ") + name + "=" + value;
+    panel.series.push_back({signal, label.empty() ? "run " + std::to_string(r.run.index) : label,
+                            kept_run_path(spec, r.run.index)});
+  }
+  if (panel.series.empty()) return;
+  plot.csv = panel.series.front().csv;
+  plot.panels.push_back(std::move(panel));
+  plot_csv(plot);
 }
 
 // InputError unless the diagram has every swept parameter and logs what the metrics read.
@@ -75,8 +107,10 @@ void check_against_diagram(const SweepSpec& spec, const SweepArgs& a, const Diag
   for (size_t i = 0; i < spec.grid.size(); ++i) require_parameter(diagram, spec.grid[i].name, "--grid", a.grid[i]);
   for (size_t i = 0; i < spec.distributions.size(); ++i)
     require_parameter(diagram, spec.distributions[i].name, "--dist", a.dists[i]);
-  if (spec.metrics.empty()) return;
   const auto& logged = diagram.log_columns();
+  if (!a.plot_signal.empty() && std::find(logged.begin(), logged.end(), a.plot_signal) == logged.end())
+    throw InputError("--plot-signal '" + a.plot_signal + "' is not a logged column (columns: " + join(logged) + ")");
+  if (spec.metrics.empty()) return;
   for (const auto& column : {spec.signal, spec.reference})
     if (std::find(logged.begin(), logged.end(), column) == logged.end())
       throw InputError("--metrics " + spec.metrics + " needs a logged column '" + column + "' (columns: " +
@@ -88,23 +122,26 @@ void print_summary(const std::string& name, const cluster::ClusterSweepResult& r
                    double load_seconds, const std::string& out) {
   const std::vector<SweepRow>& rows = result.rows;
   int threads = std::min<int>(result.threads, static_cast<int>(std::max<size_t>(1, rows.size())));
-  size_t ok = 0, failed = 0, errors = 0;
-  for (const auto& r : rows) (r.status == "ok" ? ok : r.status == "failed" ? failed : errors)++;
+  size_t ok = 0, failed = 0, errors = 0, cut = 0;
+  for (const auto& r : rows)
+    (r.status == "ok" ? ok : r.status == "failed" ? failed : r.status == "interrupted" ? cut : errors)++;
   std::string ranks = result.ranks > 1 ? std::to_string(result.ranks) + " ranks, " : "";
   std::string resumed =
       result.resumed ? " (" + std::to_string(result.resumed) + " resumed from the journal)" : "";
   double computed = static_cast<double>(rows.size() - result.resumed);
   std::cout << "sweep: " << name << ", " << rows.size() << " runs (" << ok << " ok, " << failed
-            << " solver failures, " << errors << " bad input) on " << ranks << threads << " thread"
+            << " solver failures, " << errors << " bad input" << (cut ? ", " + std::to_string(cut) + " interrupted" : "")
+            << ") on " << ranks << threads << " thread"
             << (threads == 1 ? "" : "s") << resumed << " in " << std::fixed << std::setprecision(2) << wall << " s, "
             << std::setprecision(1) << (wall > 0 ? computed / wall : 0.0) << " runs/s (load and compile once: "
             << std::setprecision(4) << load_seconds << " s) -> " << out << "\n"
             << std::defaultfloat;
   for (const auto& r : rows)
-    if (r.status != "ok") std::cout << "  run " << r.run.index << ": " << r.status << ": " << r.message << "\n";
+    if (r.status != "ok" && r.status != "interrupted") std::cout << "  run " << r.run.index << ": " << r.status << ": " << r.message << "\n";
 }
 
 int sweep(const SweepArgs& a, bool seed_given) {
+  InterruptHandlers handlers;  // SIGINT/SIGTERM: finished runs kept, the journal left for --resume
   using Clock = std::chrono::steady_clock;
   const SweepSpec spec = sweep_spec(a, seed_given);
   auto load_start = Clock::now();
@@ -132,6 +169,12 @@ int sweep(const SweepArgs& a, bool seed_given) {
   double wall = std::chrono::duration<double>(Clock::now() - started).count();
   if (terminal) std::fprintf(stderr, "\r%40s\r", "");
   if (session.is_root() && !a.quiet) print_summary(diagram->name(), result, wall, load_seconds, out);
+  if (result.interrupted) {
+    std::cerr << "blocksim: sweep interrupted (" << signal_name(result.interrupted) << "): " << out
+              << " has the finished runs; continue with --resume (journal " << distribution.journal << ")\n";
+    return interrupted_exit_code(result.interrupted);
+  }
+  if (session.is_root() && !a.plot.empty()) plot_family(spec, result.rows, *diagram, a.plot, a.plot_signal);
   return 0;
 }
 
@@ -152,6 +195,11 @@ Action add_sweep_command(CLI::App& app) {
   sub->add_option("--out", a->out, "results CSV (default out/<diagram>_sweep.csv)");
   sub->add_flag("--resume", a->resume, "continue an interrupted sweep from its journal: run only what is missing");
   sub->add_option("--journal", a->journal, "journal of finished runs (default RESULTS.csv.journal; removed when done)");
+  sub->add_option("--keep-runs", a->keep_runs, "keep every run's time series in DIR as run_NNNN.csv (or --runs-format)");
+  sub->add_option("--runs-format", a->runs_format, "format of the kept runs: csv, h5 or mat (default csv)")
+      ->check(CLI::IsMember({"csv", "h5", "mat"}));
+  sub->add_option("--plot", a->plot, "PNG of the family of runs: --plot-signal of every kept run (needs --keep-runs)");
+  sub->add_option("--plot-signal", a->plot_signal, "logged column the family plot draws (default the first logged)");
   sub->add_flag("--quiet,-q", a->quiet, "print nothing on success");
   return [a, seed]() { return sweep(*a, seed->count() > 0); };
 }

@@ -23,6 +23,7 @@
 #include "framework/studies/tuner.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/exit_codes.h"
+#include "tools/cli/interrupts.h"
 #include "tools/cli/run_support.h"
 #include "tools/cli/tuning_options.h"
 #include "framework/text.h"
@@ -319,6 +320,7 @@ void write_tune_json(std::ostream& out, const TuneProblem& p, const TuneResult& 
   j["evaluations"] = r.evaluations;
   j["infeasible"] = r.infeasible;
   j["stop"] = r.stop_reason;
+  j["status"] = r.interrupted ? "interrupted" : "ok";
   j["wall_s"] = wall;
   j["start_value"] = r.start_feasible ? nlohmann::json(r.start_value) : nlohmann::json(nullptr);
   j["best_value"] = r.best_value;
@@ -337,6 +339,7 @@ void write_tune_json(std::ostream& out, const TuneProblem& p, const TuneResult& 
 }
 
 int tune(const TuneArgs& a) {
+  InterruptHandlers handlers;  // SIGINT/SIGTERM end the search with the best point so far
   using Clock = std::chrono::steady_clock;
   auto started = Clock::now();
   const TuneProblem p = tune_problem(a);
@@ -374,6 +377,11 @@ int tune(const TuneArgs& a) {
   }
   spread.finish();
   progress.finish();
+  if (r.interrupted && r.evaluations == 0) {
+    std::cerr << "blocksim: tune interrupted (" << signal_name(r.interrupted)
+              << ") before its first evaluation finished: nothing written\n";
+    return interrupted_exit_code(r.interrupted);
+  }
   scores.keep_result(r);
   double wall = std::chrono::duration<double>(Clock::now() - started).count();
 
@@ -394,6 +402,11 @@ int tune(const TuneArgs& a) {
   }
   if (json_file) write_tune_json(json_file->stream(), p, r, scores, wall);
   outputs.commit();
+  if (r.interrupted) {
+    std::cerr << "blocksim: tune interrupted (" << signal_name(r.interrupted) << ") after " << r.evaluations
+              << " evaluations: the best of them is kept\n";
+    return interrupted_exit_code(r.interrupted);
+  }
   return 0;
 }
 
