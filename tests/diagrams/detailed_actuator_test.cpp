@@ -11,6 +11,7 @@
 #include "framework/io/parameter_file.h"
 #include "framework/studies/metrics.h"
 #include "framework/studies/runner.h"
+#include "tests/scratch_dir.h"
 
 namespace blocksim {
 namespace {
@@ -25,8 +26,7 @@ double at(const SimulationResult& r, const std::string& column, double t) {
 }
 
 TEST(DetailedActuator, OpenLoopStepRunsIntoBothStopsWithSensorsWithinTheirNoise) {
-  const fs::path dir = fs::temp_directory_path() / "blocksim_detailed_actuator_test";
-  fs::create_directories(dir);
+  const testing::ScratchDir dir("blocksim_detailed_actuator");
   std::ofstream(dir / "e1a.xml") << R"(<diagram name="e1a_detailed">
   <include file=")" << BLOCKSIM_SOURCE_DIR << R"(/diagrams/variants/detailed_actuator/lib/pneumatic_actuator.xml"/>
   <block type="Step" name="up" time="0.1" final="2"/>
@@ -47,7 +47,6 @@ TEST(DetailedActuator, OpenLoopStepRunsIntoBothStopsWithSensorsWithinTheirNoise)
   RunRequest request;
   request.diagram = (dir / "e1a.xml").string();
   RunOutcome o = run_diagram(request);
-  fs::remove_all(dir);
   ASSERT_FALSE(o.result.failure) << *o.result.failure;
   const SimulationResult& r = o.result;
   // Extends into the far stop under +2 V, then retracts under -2 V.

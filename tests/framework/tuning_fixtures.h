@@ -2,23 +2,20 @@
 // written to a temporary directory.
 #pragma once
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "tests/scratch_dir.h"
+
 namespace blocksim::testing {
 
-// A scratch directory per test process.
+// A scratch directory per test process, removed when the process ends (a folder
+// named after the pid was left behind by every test process: hundreds per suite).
 inline std::filesystem::path scratch_dir() {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("blocksim_tuning_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const ScratchDir dir("blocksim_tuning");
+  return dir.path();
 }
 
 inline std::string write_file(const std::string& name, const std::string& text) {

@@ -15,6 +15,7 @@
 #include "framework/model/compiled_model.h"
 #include "framework/error.h"
 #include "framework/simulation/simulation.h"
+#include "tests/scratch_dir.h"
 
 namespace blocksim {
 namespace {
@@ -54,25 +55,7 @@ double final_value(LoadedDiagram loaded, const std::string& column) {
   return r.column(column).back();
 }
 
-// A temporary directory, removed at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "blocksim_xml_XXXXXX").string();
-    path_ = ::mkdtemp(pattern.data());
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  fs::path write(const std::string& relative, const std::string& text) const {
-    fs::path p = path_ / relative;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p;
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using TempDir = testing::ScratchDir;
 
 // --- error classes ------------------------------------------------------------
 

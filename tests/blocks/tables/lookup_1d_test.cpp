@@ -8,6 +8,7 @@
 
 #include "framework/testing/block_harness.h"
 #include "framework/testing/partials_check.h"
+#include "tests/scratch_dir.h"
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
@@ -99,8 +100,8 @@ TEST(Lookup1D, PartialsAreTheSegmentSlope) {
 }
 
 TEST(Lookup1D, ReadsItsTableFromACsvFileByColumnName) {
-  const auto path = std::filesystem::temp_directory_path() / "blocksim_lookup1d_test.csv";
-  std::ofstream(path) << "# valve characteristic\nvoltage,flow,other\n0,0,9\n5,1e-3,9\n10,4e-3,9\n";
+  const testing::ScratchDir dir("blocksim_lookup1d");
+  const auto path = dir.write("valve.csv", "# valve characteristic\nvoltage,flow,other\n0,0,9\n5,1e-3,9\n10,4e-3,9\n");
   BlockHarness h("Lookup1D", {{"file", path.string()}, {"x_column", "voltage"}, {"y_column", "flow"}});
   EXPECT_DOUBLE_EQ(at(h, 7.5), 2.5e-3);
   EXPECT_TRUE(test_support::rejects_param("Lookup1D", {{"file", path.string()}, {"y_column", "flwo"}}, "y_column",

@@ -7,6 +7,7 @@
 
 #include "framework/testing/block_harness.h"
 #include "framework/testing/partials_check.h"
+#include "tests/scratch_dir.h"
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
@@ -66,11 +67,10 @@ TEST(Lookup2D, SplineOfASeparableTableIsTheProductOfOneDimensionalSplines) {
 }
 
 TEST(Lookup2D, ReadsAMatrixCsv) {
-  const auto path = std::filesystem::temp_directory_path() / "blocksim_lookup2d_test.csv";
-  std::ofstream(path) << "u1\\u2,0,10\n0,0,1\n2,2,3\n";
+  const testing::ScratchDir dir("blocksim_lookup2d");
+  const auto path = dir.write("table.csv", "u1\\u2,0,10\n0,0,1\n2,2,3\n");
   BlockHarness h("Lookup2D", {{"file", path.string()}});
   EXPECT_DOUBLE_EQ(at(h, 1, 5), 1.5);
-  std::filesystem::remove(path);
 }
 
 TEST(Lookup2D, RejectsATableOfTheWrongSize) {
