@@ -85,13 +85,16 @@ RunRequest RunCommand::request() const {
   return request;
 }
 
-// A --signal or --ref that names no logged column is bad input, found before the solve.
+// A --signal or --ref that names no logged column is bad input, found before the
+// solve, in the words metrics_json would use after it.
 void RunCommand::check_metric_columns() const {
-  const auto& logged = run_.model->log_columns();
-  for (const auto& column : {a_.metrics.signal, a_.metrics.reference})
-    if (std::find(logged.begin(), logged.end(), column) == logged.end())
-      throw InputError("--metrics " + a_.metrics.set + " needs a logged column '" + column + "' (columns: " +
-                       join(logged) + "; choose with --signal and --ref)");
+  SimulationResult shape;  // the run's columns, no rows
+  shape.columns.push_back("time");
+  for (const auto& c : run_.model->log_columns()) shape.columns.push_back(c);
+  for_option("--metrics " + a_.metrics.set, [&] {
+    for (const auto& column : {a_.metrics.signal, a_.metrics.reference})
+      logged_column(shape, column, "the " + a_.metrics.set + " metrics");
+  });
 }
 
 void RunCommand::open_outputs() {
@@ -200,8 +203,10 @@ int RunCommand::report() const {
     return interrupted_exit_code(o.interrupted);
   }
   if (r.failure) {
+    const RunFileFormat format = run_file_format(out_path_);
+    const char* kind = format == RunFileFormat::Csv ? "CSV" : format == RunFileFormat::Hdf5 ? "HDF5 file" : "MAT file";
     std::cerr << o.file << ": error: solver failed at t = " << r.failure_time << ": " << *r.failure << "\n  the "
-              << "output keeps the " << r.rows() << " rows computed before the failure: " << out_path_ << "\n";
+              << kind << " keeps the " << r.rows() << " rows computed before the failure: " << out_path_ << "\n";
     return kExitSolverFailure;
   }
   return 0;

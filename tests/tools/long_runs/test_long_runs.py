@@ -62,12 +62,17 @@ def leftovers(folder):
     return sorted(p.name for p in folder.rglob("*") if ".tmp" in p.name or p.name.startswith("blocksim-"))
 
 
+def run_as_csv_and(folder, out):
+    """The same run written as a.csv and as `out`: the CSV's header and rows."""
+    d = diagram(folder)
+    for target in ("a.csv", out):
+        r = run(["run", d, "--out", target, "-q"], folder)
+        assert r.returncode == 0, r.stderr
+    return read_csv(folder / "a.csv")
+
+
 def test_hdf5_output_holds_the_csv_rows_units_and_summary(tmp_path):
-    d = diagram(tmp_path)
-    assert run(["run", d, "--out", "a.csv", "-q"], tmp_path).returncode == 0
-    r = run(["run", d, "--out", "a.h5", "-q"], tmp_path)
-    assert r.returncode == 0, r.stderr
-    header, rows = read_csv(tmp_path / "a.csv")
+    header, rows = run_as_csv_and(tmp_path, "a.h5")
     with h5py.File(tmp_path / "a.h5", "r") as f:
         for c, name in enumerate(header):
             np.testing.assert_array_equal(f[name][:], rows[:, c])  # the same doubles, bit for bit
@@ -82,11 +87,7 @@ def test_hdf5_output_holds_the_csv_rows_units_and_summary(tmp_path):
 
 
 def test_mat_output_reads_with_loadmat(tmp_path):
-    d = diagram(tmp_path)
-    assert run(["run", d, "--out", "a.csv", "-q"], tmp_path).returncode == 0
-    r = run(["run", d, "--out", "a.mat", "-q"], tmp_path)
-    assert r.returncode == 0, r.stderr
-    header, rows = read_csv(tmp_path / "a.csv")
+    header, rows = run_as_csv_and(tmp_path, "a.mat")
     m = scipy.io.loadmat(tmp_path / "a.mat")
     for c, name in enumerate(header):
         np.testing.assert_array_equal(m[name].ravel(), rows[:, c])
