@@ -14,6 +14,7 @@
 #include "framework/io/output_files.h"
 #include "framework/model/compiled_model.h"
 #include "framework/model/diagram.h"
+#include "framework/simulation/progress.h"
 #include "framework/simulation/simulation.h"
 
 namespace blocksim {
@@ -151,6 +152,18 @@ TEST(Interrupt, ARequestStopsTheRunKeepingTheRowsSoFar) {
   SimulationResult again = simulate(*model, span(10.0, 1e-3));
   EXPECT_EQ(again.interrupted, 0);
   EXPECT_EQ(again.rows(), 10001u);
+}
+
+}  // namespace
+}  // namespace blocksim
+
+namespace blocksim {
+namespace {
+
+TEST(Progress, LineGivesTimeStepsRateAndTimeLeft) {
+  // 12.5 s of 100 s simulated in 2 s of wall: 6.25 s/s, 87.5 s left -> 14 s.
+  EXPECT_EQ(Progress::line(0, 100, 12.5, 3456, 2.0), "t = 12.5 s of 100 s (12%), 3456 steps, 6.25 s/s, ETA 14 s");
+  EXPECT_EQ(Progress::line(0, 100, 0, 0, 0.0), "t = 0 s of 100 s (0%), 0 steps, 0 s/s, ETA ?");
 }
 
 }  // namespace

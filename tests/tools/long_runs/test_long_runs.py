@@ -113,6 +113,7 @@ def test_units_row_and_plot_range(tmp_path):
     assert r.returncode == 0, r.stderr
     lines = (tmp_path / "u.csv").read_text().splitlines()
     assert lines[0] == "time,e,x" and lines[1] == "s,m/s,m" and len(lines) == 1003
+    assert r.stderr == ""  # not a terminal and no --progress: no progress
     assert (tmp_path / "p.png").read_bytes()[:4] == b"\x89PNG"
     bad = run(["run", d, "--plot", "p.png", "--plot-range", "0.4:0.2"], tmp_path)
     assert bad.returncode == 2 and "--plot-range '0.4:0.2'" in bad.stderr
@@ -279,3 +280,25 @@ def test_sweep_keeps_runs_in_hdf5_and_plots_the_family(tmp_path):
              "--plot-signal", "x", "-q"], tmp_path)
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "f.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_progress_on_a_terminal_is_one_refreshed_line(tmp_path):
+    import pty
+    d = diagram(tmp_path, t_end=3000.0, dt=1e-3)  # 3e6 rows: well over the first half second
+    master, slave = pty.openpty()
+    proc = subprocess.Popen([BLOCKSIM, "run", d, "--out", "t.csv", "-q"], cwd=tmp_path, env=environment(tmp_path),
+                            stdout=subprocess.DEVNULL, stderr=slave)
+    os.close(slave)
+    shown = b""
+    while True:
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:  # the other end closed
+            break
+        if not chunk:
+            break
+        shown += chunk
+    assert proc.wait(timeout=120) == 0
+    text = shown.decode()
+    assert "\rblocksim: t = " in text and " steps, " in text and "s/s, ETA " in text
+    assert "\n" not in text  # one line, refreshed in place and erased at the end
