@@ -44,8 +44,9 @@ void validate_sample_rates(const CompiledModel& model, const SimulationOptions& 
 // The result's memory (rows x columns x 8 bytes) against the limit of
 // result_memory_limit(); InputError saying both when it does not fit.
 void validate_result_size(size_t rows, size_t columns);
-// Half of the machine's physical memory: the result is held whole before it is
-// written, and the CSV writer and the model need room beside it.
+// Half of the machine's physical memory: a result kept in memory (simulate()
+// without sinks: Python, sweeps, the tuner) is held whole, and the model needs room
+// beside it. `blocksim run` streams its rows instead (row_sink.h) and is not held to it.
 double result_memory_limit();
 
 }  // namespace blocksim

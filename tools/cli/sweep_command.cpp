@@ -17,6 +17,7 @@
 #include "framework/studies/run_metrics.h"
 #include "framework/text.h"
 #include "framework/studies/sweep.h"
+#include "framework/io/output_files.h"
 #include "framework/io/plot.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/interrupts.h"
@@ -151,6 +152,7 @@ int sweep(const SweepArgs& a, bool seed_given) {
   check_against_diagram(spec, a, *diagram);
 
   std::string out = a.out.empty() ? default_output_path(a.input.diagram, "_sweep.csv") : a.out;
+  if (!a.plot.empty()) checked_output_target(a.plot);  // a plot that could not be written fails before the runs
   cluster::ClusterSweepOptions distribution;
   distribution.csv = out;
   distribution.journal = a.journal.empty() ? out + ".journal" : a.journal;
