@@ -27,6 +27,7 @@ find_package(tinyxml2 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(NLopt REQUIRED)
+find_package(Ceres REQUIRED)  # libceres-dev 2.1: Levenberg-Marquardt of `blocksim fit`
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 find_package(benchmark QUIET)

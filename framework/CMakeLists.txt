@@ -64,7 +64,7 @@ blocksim_framework_layer(io io
   PRIVATE tinyxml2::tinyxml2)
 blocksim_framework_layer(studies studies
   PUBLIC blocksim::loader blocksim::io blocksim::simulation
-  PRIVATE Threads::Threads NLopt::nlopt)
+  PRIVATE Threads::Threads NLopt::nlopt Ceres::ceres Eigen3::Eigen)
 blocksim_framework_layer(embed embed
   PUBLIC blocksim::studies)
 

@@ -184,4 +184,28 @@ double itae(std::span<const double> t, std::span<const double> e) {
   return abs_integral(t, e, [t0](double ti) { return ti - t0; });
 }
 
+TravelMetrics travel_metrics(std::span<const double> t, std::span<const double> x, double band_fraction) {
+  check_samples("travel_metrics", t, x);
+  if (!(band_fraction > 0.0 && band_fraction < 0.5))
+    throw std::invalid_argument("metrics::travel_metrics: band_fraction must lie in (0, 0.5)");
+  const auto [lowest, highest] = std::minmax_element(x.begin(), x.end());
+  const double band = band_fraction * (*highest - *lowest);
+  TravelMetrics m;
+  const std::size_t n = x.size();
+  std::size_t i = 0;
+  while (i < n && std::abs(x[i] - x[0]) <= band) ++i;
+  if (i == n || band == 0.0) return m;
+  const double moved = t[i];
+  while (i < n && x[i] < *highest - band) ++i;
+  if (i == n) return m;
+  m.extend_time = t[i] - moved;
+  while (i < n && x[i] >= *highest - band) ++i;
+  if (i == n) return m;
+  const double left = t[i];
+  const double floor = *std::min_element(x.begin() + static_cast<std::ptrdiff_t>(i), x.end());
+  while (i < n && x[i] > floor + band) ++i;
+  if (i < n) m.retract_time = t[i] - left;
+  return m;
+}
+
 }  // namespace blocksim::metrics

@@ -39,6 +39,19 @@ struct StepMetrics {
 StepMetrics step_metrics(std::span<const double> t, std::span<const double> x,
                          double x_ref_final, double x0, double tail_window = 1.0);
 
+// Travel of an open-loop stroke (the paper's Fig. 6a: "less than 1 s is required in
+// charging whilst 2 s elapsed in discharging"), with a band of band_fraction times the
+// signal's range (max - min): the extension runs from the first time x leaves x(0) by
+// more than the band to the first time it comes within the band of its maximum; the
+// retraction from the first time after that it leaves the band below the maximum to
+// the first time it comes within the band of the minimum that follows. nullopt where
+// the signal never moves, never reaches its maximum band or never comes back.
+struct TravelMetrics {
+  std::optional<double> extend_time;   // [s]
+  std::optional<double> retract_time;  // [s]
+};
+TravelMetrics travel_metrics(std::span<const double> t, std::span<const double> x, double band_fraction = 0.02);
+
 // RMSE = sqrt(1/T * integral e^2 dt), T = t.back() - t.front() (MODEL.md section 3,
 // paper eq. 16), trapezoid rule on e^2.
 double rmse(std::span<const double> t, std::span<const double> e);

@@ -15,9 +15,11 @@ const std::vector<MetricName>& metric_set(const std::string& set) {
                                             {"steady_state_error", ""},
                                             {"peak_time", "s"}};
   static const std::vector<MetricName> tracking{{"rmse", ""}, {"ise", ""}, {"iae", ""}, {"itae", ""}};
+  static const std::vector<MetricName> travel{{"extend_time", "s"}, {"retract_time", "s"}};
   if (set == "step") return step;
   if (set == "tracking") return tracking;
-  throw InputError("unknown metric set '" + set + "' (step, tracking)");
+  if (set == "travel") return travel;
+  throw InputError("unknown metric set '" + set + "' (step, tracking, travel)");
 }
 
 std::vector<std::string> metric_names(const std::string& set) {
@@ -41,6 +43,10 @@ std::vector<std::optional<double>> metric_values(const std::string& set, const S
   const std::string needed_by = "the " + set + " metrics";
   const std::vector<double> t = logged_column(result, "time", needed_by);
   const std::vector<double> x = logged_column(result, signal, needed_by);
+  if (set == "travel") {
+    const metrics::TravelMetrics m = metrics::travel_metrics(t, x);
+    return {m.extend_time, m.retract_time};
+  }
   const std::vector<double> xr = logged_column(result, reference, needed_by);
   if (set == "step") {
     const metrics::StepMetrics m = metrics::step_metrics(t, x, xr.back(), x.front());

@@ -20,7 +20,9 @@ struct MetricName {
 
 // Set "step": rise_time, settling_time, overshoot_percent, steady_state_error,
 // peak_time, of `signal` against the final value of `reference`. Set "tracking":
-// rmse, ise, iae, itae of reference - signal. InputError for another set.
+// rmse, ise, iae, itae of reference - signal. Set "travel": extend_time, retract_time
+// of an open-loop stroke of `signal` (metrics::travel_metrics; no reference read).
+// InputError for another set.
 const std::vector<MetricName>& metric_set(const std::string& set);
 std::vector<std::string> metric_names(const std::string& set);
 

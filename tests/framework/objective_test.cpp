@@ -88,7 +88,7 @@ TEST(Objective, SweepMetricsAreNamedAndComplete) {
   ASSERT_EQ(tracking.size(), metric_names("tracking").size());
   EXPECT_NEAR(*tracking[1], 0.125, 1e-6);  // ISE of x_ref - x
   EXPECT_THAT([] { metric_names("steps"); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("unknown metric set 'steps' (step, tracking)")));
+              ::testing::ThrowsMessage<InputError>(HasSubstr("unknown metric set 'steps' (step, tracking, travel)")));
   EXPECT_THAT([&] { metric_values("step", r, "y", "x_ref"); },
               ::testing::ThrowsMessage<InputError>(
                   HasSubstr("no logged column 'y' for the step metrics (columns: time, e, x, x_ref)")));

@@ -85,7 +85,7 @@ TEST_F(TuneSweepCli, BadOptionTextsAndUnknownNamesExit2NamingTheOption) {
        "error: --dist 'K=normal(1,2)': give the number of samples with --monte-carlo N"},
       {{"sweep", loop_, "--monte-carlo", "3", "--out", out}, "error: --monte-carlo 3: give the distributions"},
       {{"sweep", loop_, "--grid", "K=1,2", "--seed", "3", "--out", out}, "error: --seed: only Monte Carlo"},
-      {{"sweep", loop_, "--grid", "K=1,2", "--metrics", "stepp", "--out", out}, "error: --metrics: unknown metric set 'stepp' (step, tracking)"},
+      {{"sweep", loop_, "--grid", "K=1,2", "--metrics", "stepp", "--out", out}, "error: --metrics: unknown metric set 'stepp' (step, tracking, travel)"},
       {{"sweep", loop_, "--grid", "K=1,2", "--metrics", "step", "--signal", "y", "--out", out},
        "error: --metrics step needs a logged column 'y'"},
   };

@@ -16,6 +16,7 @@ Action add_check_command(CLI::App& app);
 Action add_blocks_command(CLI::App& app);
 Action add_reproduce_paper_command(CLI::App& app);
 Action add_tune_command(CLI::App& app);
+Action add_fit_command(CLI::App& app);
 Action add_sweep_command(CLI::App& app);
 Action add_trim_command(CLI::App& app);
 Action add_linearize_command(CLI::App& app);

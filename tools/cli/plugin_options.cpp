@@ -5,7 +5,7 @@
 namespace blocksim::cli {
 
 void add_plugin_options(CLI::App& app, std::vector<std::string>& files) {
-  for (const char* command : {"run", "check", "blocks", "tune", "sweep"})
+  for (const char* command : {"run", "check", "blocks", "tune", "fit", "sweep"})
     app.get_subcommand(command)->add_option(
         "--plugin", files,
         "block library to load (libNAME.so built with blocksim_add_block_library; repeatable); "

@@ -23,6 +23,7 @@
 #include "framework/studies/tuner.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/exit_codes.h"
+#include "tools/cli/progress_line.h"
 #include "tools/cli/run_support.h"
 #include "tools/cli/tuning_options.h"
 #include "framework/text.h"
@@ -46,71 +47,16 @@ struct TuneArgs {
   bool quiet = false;
 };
 
-std::string g(double v, int digits = 6) {
-  std::ostringstream s;
-  s << std::setprecision(digits) << v;
-  return s.str();
-}
-
-std::string point_text(const std::vector<std::string>& names, const std::vector<double>& x) {
-  std::vector<std::string> items;
-  for (size_t i = 0; i < names.size() && i < x.size(); ++i) items.push_back(names[i] + "=" + g(x[i], 5));
-  return join(items, " ");
-}
-
-// Progress on stderr: a bar redrawn in place on a terminal, one line per evaluation otherwise.
-class TuneProgress {
- public:
-  TuneProgress(std::vector<std::string> names, bool quiet)
-      : names_(std::move(names)), terminal_(stderr_is_terminal()), quiet_(quiet) {}
-  ~TuneProgress() { finish(); }
-
-  void update(const TunerProgress& p, const Score& score) {
-    if (quiet_) return;
-    std::string best = p.best_feasible ? g(p.best_value, 5) : "none feasible";
-    if (!terminal_) {
-      std::string value = p.feasible ? g(p.value, 6) : "infeasible (" + first_error(score) + ")";
-      std::fprintf(stderr, "tune: eval %d/%d [%s] J = %s, best %s, %s\n", p.evaluation, p.max_evals,
-                   p.stage.c_str(), value.c_str(), best.c_str(), point_text(names_, p.x).c_str());
-      return;
+// tune's progress: the tuner's step with the score's first failure.
+ProgressStep progress_step(const TunerProgress& p, const Score& score) {
+  ProgressStep step{p.evaluation, p.max_evals, p.stage, p.x, p.feasible, p.value, "", p.best_feasible,
+                    p.best_value, p.best_x};
+  for (const auto& e : score.experiments)
+    if (!e.ok) {
+      step.failure = e.error;
+      break;
     }
-    const int width = 24;
-    int filled = p.max_evals > 0 ? width * p.evaluation / p.max_evals : 0;
-    std::string bar = "[" + std::string(static_cast<size_t>(std::min(filled, width)), '#') +
-                      std::string(static_cast<size_t>(width - std::min(filled, width)), '.') + "]";
-    std::string line = bar + " " + std::to_string(p.evaluation) + "/" + std::to_string(p.max_evals) + " " +
-                       p.stage + "  best " + best + "  " + point_text(names_, p.best_x);
-    size_t cols = static_cast<size_t>(terminal_columns() - 1);
-    if (line.size() > cols) line.resize(cols);
-    std::fprintf(stderr, "\r%-*s", static_cast<int>(cols), line.c_str());
-    std::fflush(stderr);
-    shown_ = true;
-  }
-  void finish() {
-    if (shown_) std::fprintf(stderr, "\n");
-    shown_ = false;
-  }
-
- private:
-  static std::string first_error(const Score& s) {
-    for (const auto& e : s.experiments)
-      if (!e.ok) return e.error.size() > 120 ? e.error.substr(0, 117) + "..." : e.error;
-    return "?";
-  }
-  std::vector<std::string> names_;
-  bool terminal_, quiet_, shown_ = false;
-};
-
-std::vector<VarySpec> parse_varies(const std::vector<std::string>& texts) {
-  if (texts.empty()) throw InputError("--vary: give at least one parameter to tune, as NAME=LO:HI[:START]");
-  std::vector<VarySpec> vary;
-  for (const auto& text : texts) {
-    vary.push_back(parse_vary(text));
-    for (size_t i = 0; i + 1 < vary.size(); ++i)
-      if (vary[i].name == vary.back().name)
-        throw InputError("--vary '" + text + "': " + vary.back().name + " is varied twice");
-  }
-  return vary;
+  return step;
 }
 
 Combine parse_combine(const std::string& text) {
@@ -118,21 +64,6 @@ Combine parse_combine(const std::string& text) {
   if (text == "max") return Combine::Max;
   throw InputError("--combine must be 'sum' or 'max', got '" + text + "'");
 }
-
-// The diagrams of the experiments, each read and compiled once.
-class TemplateCache {
- public:
-  explicit TemplateCache(LoadOptions base) : base_(std::move(base)) {}
-  std::shared_ptr<const DiagramTemplate> get(const std::string& path) {
-    auto& t = templates_[path];
-    if (!t) t = DiagramTemplate::load(path, base_);
-    return t;
-  }
-
- private:
-  LoadOptions base_;
-  std::map<std::string, std::shared_ptr<const DiagramTemplate>> templates_;
-};
 
 // InputError unless the experiment's diagram logs every column its objective reads.
 void require_objective_columns(const Experiment& x) {
@@ -359,10 +290,10 @@ int tune(const TuneArgs& a) {
     spread.finish();  // the other ranks wait in serve(): let them go
     throw;
   }
-  TuneProgress progress(p.names, a.quiet);
+  ProgressLine progress("tune", "J", p.names, a.quiet);
   ScoreLog scores(spread);
   TunerOptions o = tuner_options(a);
-  o.progress = [&](const TunerProgress& step) { progress.update(step, scores.at(step.x)); };
+  o.progress = [&](const TunerProgress& step) { progress.update(progress_step(step, scores.at(step.x))); };
   TuneResult r;
   try {
     r = cluster::minimize_in_batches(

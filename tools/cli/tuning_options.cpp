@@ -3,6 +3,7 @@
 #include <sys/ioctl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "framework/error.h"
@@ -149,10 +150,13 @@ Distribution parse_distribution(const std::string& text) {
   return d;
 }
 
-ExperimentSpec parse_experiment(const std::string& text) {
+ExperimentSpec parse_experiment(const std::string& text, const std::vector<std::string>& extra_keys) {
   const std::string option = "--experiment";
   ExperimentSpec e;
   e.text = trim(text);
+  std::vector<std::string> keys{"diagram", "objective", "weight", "t-end", "error"};
+  keys.insert(keys.end(), extra_keys.begin(), extra_keys.end());
+  const std::string key_list = join(keys, ", ");
   std::vector<std::string> items = split_top_level(text, ";,");
   if (items.empty()) throw bad(option, text, "empty experiment (give NAME=VALUE items separated by ';')");
   for (const auto& item : items) {
@@ -163,7 +167,7 @@ ExperimentSpec parse_experiment(const std::string& text) {
       continue;
     }
     if (colon == std::string::npos)
-      throw bad(option, text, "'" + item + "' is neither NAME=VALUE nor KEY:VALUE (diagram, objective, weight, t-end, error)");
+      throw bad(option, text, "'" + item + "' is neither NAME=VALUE nor KEY:VALUE (" + key_list + ")");
     std::string key = trim(item.substr(0, colon)), value = trim(item.substr(colon + 1));
     if (value.empty()) throw bad(option, text, "'" + key + ":' needs a value");
     if (key == "diagram") e.diagram = value;
@@ -174,11 +178,31 @@ ExperimentSpec parse_experiment(const std::string& text) {
       if (*e.weight < 0) throw bad(option, text, "weight must be >= 0");
     } else if (key == "t-end") {
       e.t_end = parse_constant(value, option, text);
+    } else if (std::find(extra_keys.begin(), extra_keys.end(), key) != extra_keys.end()) {
+      e.extras.emplace_back(key, value);
     } else {
-      throw bad(option, text, "unknown key '" + key + "' (diagram, objective, weight, t-end, error)");
+      throw bad(option, text, "unknown key '" + key + "' (" + key_list + ")");
     }
   }
   return e;
+}
+
+std::vector<VarySpec> parse_varies(const std::vector<std::string>& texts) {
+  if (texts.empty()) throw InputError("--vary: give at least one parameter to tune, as NAME=LO:HI[:START]");
+  std::vector<VarySpec> vary;
+  for (const auto& text : texts) {
+    vary.push_back(parse_vary(text));
+    for (size_t i = 0; i + 1 < vary.size(); ++i)
+      if (vary[i].name == vary.back().name)
+        throw InputError("--vary '" + text + "': " + vary.back().name + " is varied twice");
+  }
+  return vary;
+}
+
+std::shared_ptr<const DiagramTemplate> TemplateCache::get(const std::string& path) {
+  auto& t = templates_[path];
+  if (!t) t = DiagramTemplate::load(path, base_);
+  return t;
 }
 
 void require_parameter(const DiagramTemplate& diagram, const std::string& name, const std::string& option,

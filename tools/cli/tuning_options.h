@@ -4,6 +4,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -48,8 +50,24 @@ struct ExperimentSpec {
   Overrides overrides;
   std::optional<std::string> diagram, objective, error;
   std::optional<double> weight, t_end;
+  std::vector<std::pair<std::string, std::string>> extras;  // KEY:VALUE items of the caller's extra keys, in order
 };
-ExperimentSpec parse_experiment(const std::string& text);
+// `extra_keys`: further KEY:VALUE keys a command accepts (fit's data, match, target).
+ExperimentSpec parse_experiment(const std::string& text, const std::vector<std::string>& extra_keys = {});
+
+// Every --vary text parsed; InputError for none or a name varied twice.
+std::vector<VarySpec> parse_varies(const std::vector<std::string>& texts);
+
+// The diagrams of a study's experiments, each read and compiled once.
+class TemplateCache {
+ public:
+  explicit TemplateCache(LoadOptions base) : base_(std::move(base)) {}
+  std::shared_ptr<const DiagramTemplate> get(const std::string& path);
+
+ private:
+  LoadOptions base_;
+  std::map<std::string, std::shared_ptr<const DiagramTemplate>> templates_;
+};
 
 // InputError "OPTION 'TEXT': diagram FILE has no parameter 'NAME' (parameters: ...)"
 // unless the template has it.

@@ -1,5 +1,6 @@
 #include "tools/paper/paper_experiments.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -38,6 +39,10 @@ Planned plan(const Options& o, std::string name, std::string experiment, std::st
   p.run.f = f;
   p.request.diagram = (fs::path(o.diagram_dir) / diagram).string();
   sets.emplace_back("ML", key(ML));
+  // A subsystem's parameters (plant/Fc) apply to every run, the diagram's own (the
+  // gains) to the closed loops only: the open-loop diagrams have none.
+  for (const auto& m : o.model_overrides)
+    if (controller != "open" || m.first.find('/') != std::string::npos) sets.push_back(m);
   if (controller != "open") {
     for (const auto& g : o.gain_overrides)
       if (controller == "cascade" || g.first != "Kv") sets.push_back(g);
@@ -142,32 +147,83 @@ void print_tables(std::ostream& out, const Study& s) {
   }
 }
 
+void use_calibrated_model(Options& o) {
+  o.model_overrides = read_parameter_file((fs::path(o.diagram_dir) / "calibrated_model.xml").string()).overrides();
+}
+
 void use_tuned_gains(Options& o) {
   o.cascade_gain_overrides = read_parameter_file((fs::path(o.diagram_dir) / "tuned_gains_cascade.xml").string()).overrides();
   o.pid_gain_overrides = read_parameter_file((fs::path(o.diagram_dir) / "tuned_gains_pid.xml").string()).overrides();
 }
 
 void print_comparison(std::ostream& out, const Study& p, const Study& t) {
-  out << "Table 2: step response, x_ref = 0.35 m from x(0) = 0.25 m (E2; cascade 10 s, PID 15 s)\n";
-  out << "  ML [kg]  controller  gains  rise time [s]  settling time [s]  overshoot [%]  ess [mm]\n";
-  for (size_t i = 0; i < p.table2.size() && i < t.table2.size(); ++i)
-    for (const auto* row : {&p.table2[i], &t.table2[i]}) {
-      char line[160];
-      std::snprintf(line, sizeof line, "  %-7s  %-10s  %-5s  %13s  %17s  %13.2f  %8.3f\n", key(row->ML).c_str(),
-                    row->controller.c_str(), row == &p.table2[i] ? "paper" : "tuned",
-                    fixed(row->m.rise_time, 3, "n/a").c_str(), fixed(row->m.settling_time, 3).c_str(),
-                    row->m.overshoot_percent, 1e3 * row->m.steady_state_error);
+  print_comparison(out, {{"paper", &p}, {"tuned", &t}}, false);
+}
+
+const std::vector<PublishedStepRow>& published_table2() {
+  static const std::vector<PublishedStepRow> rows{
+      {2.5, "cascade", 0.280, 1.270, 7.801, 0.029}, {2.5, "pid", 0.230, 12.120, 35.501, 5.002},
+      {5.0, "cascade", 0.290, 1.302, 8.670, 0.033}, {5.0, "pid", 0.210, 9.350, 35.301, 5.030},
+      {8.0, "cascade", 0.290, 1.204, 7.806, 0.039}, {8.0, "pid", 0.191, 5.610, 35.404, 8.210}};
+  return rows;
+}
+
+namespace {
+
+void print_step_row(std::ostream& out, const StepRow& row, const std::string& label, int width) {
+  char line[200];
+  std::snprintf(line, sizeof line, "  %-7s  %-10s  %-*s  %13s  %17s  %13.2f  %8.3f\n", key(row.ML).c_str(),
+                row.controller.c_str(), width, label.c_str(), fixed(row.m.rise_time, 3, "n/a").c_str(),
+                fixed(row.m.settling_time, 3).c_str(), row.m.overshoot_percent, 1e3 * row.m.steady_state_error);
+  out << line;
+}
+
+void print_published_row(std::ostream& out, double ML, const std::string& controller, int width) {
+  for (const auto& p : published_table2())
+    if (p.ML == ML && p.controller == controller) {
+      char line[200];
+      std::snprintf(line, sizeof line, "  %-7s  %-10s  %-*s  %13.3f  %17.3f  %13.2f  %8.3f\n", key(ML).c_str(),
+                    controller.c_str(), width, "published", p.rise_time, p.settling_time, p.overshoot_percent,
+                    p.ess_mm);
       out << line;
     }
+}
+
+}  // namespace
+
+void print_comparison(std::ostream& out, const std::vector<std::pair<std::string, const Study*>>& studies,
+                      bool with_published) {
+  int width = with_published ? 9 : 5;
+  for (const auto& [label, s] : studies) width = std::max(width, static_cast<int>(label.size()));
+  const Study& first = *studies.front().second;
+  out << "Table 2: step response, x_ref = 0.35 m from x(0) = 0.25 m (E2; cascade 10 s, PID 15 s)\n";
+  char head[200];
+  std::snprintf(head, sizeof head, "  ML [kg]  controller  %-*s  rise time [s]  settling time [s]  overshoot [%%]  ess [mm]\n",
+                width, with_published ? "model" : "gains");
+  out << head;
+  for (size_t i = 0; i < first.table2.size(); ++i) {
+    if (with_published) print_published_row(out, first.table2[i].ML, first.table2[i].controller, width);
+    for (const auto& [label, s] : studies)
+      if (i < s->table2.size()) print_step_row(out, s->table2[i], label, width);
+  }
   out << "\nTable 3: tracking RMSE [mm], x_ref = 0.25 + 0.1 sin(2 pi f t) m over 10 s (E3)\n";
-  out << "                   cascade gains      PID gains\n";
-  out << "  ML [kg]  f [Hz]  paper    tuned     paper    tuned\n";
-  for (size_t i = 0; i < p.table3.size() && i < t.table3.size(); ++i) {
-    char line[120];
-    std::snprintf(line, sizeof line, "  %-7s  %-6s  %7.3f  %7.3f   %7.3f  %7.3f\n", key(p.table3[i].ML).c_str(),
-                  key(p.table3[i].f).c_str(), p.table3[i].rmse_cascade_mm, t.table3[i].rmse_cascade_mm,
-                  p.table3[i].rmse_pid_mm, t.table3[i].rmse_pid_mm);
+  std::string labels;
+  for (const auto& [label, s] : studies) labels += "  " + std::string(static_cast<size_t>(std::max(0, 7 - static_cast<int>(label.size()))), ' ') + label;
+  out << "                 cascade" << std::string(labels.size() > 7 ? labels.size() - 7 : 0, ' ') << "PID\n";
+  out << "  ML [kg]  f [Hz]" << labels << " " << labels << "\n";
+  for (size_t i = 0; i < first.table3.size(); ++i) {
+    char line[64];
+    std::snprintf(line, sizeof line, "  %-7s  %-6s", key(first.table3[i].ML).c_str(), key(first.table3[i].f).c_str());
     out << line;
+    for (bool cascade : {true, false}) {
+      if (!cascade) out << " ";
+      for (const auto& [label, s] : studies) {
+        std::snprintf(line, sizeof line, "  %*.3f", std::max(7, static_cast<int>(label.size())),
+                      cascade ? s->table3[i].rmse_cascade_mm : s->table3[i].rmse_pid_mm);
+        out << line;
+      }
+    }
+    out << "\n";
   }
 }
 

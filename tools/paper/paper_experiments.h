@@ -29,7 +29,15 @@ struct Options {
   std::vector<std::pair<std::string, std::string>> gain_overrides;
   // Then each controller's own (tuned gains differ between them), after gain_overrides.
   std::vector<std::pair<std::string, std::string>> cascade_gain_overrides, pid_gain_overrides;
+  // The model's parameters for every run, before the gains (the calibrated model:
+  // plant/Fc, ...; a top-level name such as Ki reaches the closed loops only).
+  std::vector<std::pair<std::string, std::string>> model_overrides;
 };
+
+// The calibrated model shipped with the diagrams (DIR/calibrated_model.xml, written
+// by tools/paper/calibrate_model.sh) as Options::model_overrides. Throws InputError
+// when it is missing or malformed.
+void use_calibrated_model(Options& options);
 
 // The tuned gains shipped with the diagrams (DIR/tuned_gains_cascade.xml and
 // DIR/tuned_gains_pid.xml, written by `blocksim tune --out`) as Options overrides.
@@ -75,6 +83,19 @@ std::string key(double v);
 void print_tables(std::ostream& out, const Study& study);
 // Tables 2 and 3 with the paper's gains and the tuned gains side by side.
 void print_comparison(std::ostream& out, const Study& paper_gains, const Study& tuned_gains);
+// Tables 2 and 3 of several studies side by side, each row labelled; with_published
+// adds the paper's own Table 2 row (published_table2()) above each.
+void print_comparison(std::ostream& out, const std::vector<std::pair<std::string, const Study*>>& studies,
+                      bool with_published);
+
+// The paper's Table 2, with Table 1's gains: rise time [s], settling time [s],
+// overshoot [%], steady-state error [mm].
+struct PublishedStepRow {
+  double ML;
+  std::string controller;
+  double rise_time, settling_time, overshoot_percent, ess_mm;
+};
+const std::vector<PublishedStepRow>& published_table2();
 nlohmann::json tables_json(const Study& study);
 
 // Writes every run's CSV to DIR/csv/ and the nine figures (paper Figs. 4-12) to DIR.

@@ -1,0 +1,163 @@
+#include "framework/studies/fit.h"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "framework/error.h"
+#include "framework/studies/fit_evaluator.h"
+
+namespace blocksim {
+
+namespace {
+
+void check_problem(const std::vector<FitExperiment>& experiments, const std::vector<TunedParameter>& params) {
+  if (params.empty()) throw InputError("nothing to fit: give at least one parameter to vary");
+  if (experiments.empty()) throw InputError("nothing to fit to: no experiment");
+  std::vector<std::string> names;
+  for (const auto& p : params) {
+    if (!(std::isfinite(p.lower) && std::isfinite(p.upper) && p.lower < p.upper))
+      throw InputError("parameter '" + p.name + "': the bounds must be finite with LO < HI");
+    if (!(p.start >= p.lower && p.start <= p.upper))
+      throw InputError("parameter '" + p.name + "': the start value is outside [LO, HI]");
+    names.push_back(p.name);
+  }
+  for (const auto& x : experiments) check_fit_experiment(x, names);
+}
+
+// The central-difference Jacobian at x (row-major, residuals x parameters), its runs
+// in one parallel batch; one-sided where x sits on a bound.
+std::vector<double> difference_jacobian(FitEvaluator& evaluator, const std::vector<TunedParameter>& params,
+                                        const std::vector<double>& x, double step_fraction) {
+  const size_t n = params.size();
+  std::vector<std::vector<double>> points{x};
+  std::vector<double> spans(n);
+  for (size_t j = 0; j < n; ++j) {
+    double h = step_fraction * std::max(std::abs(x[j]), 0.01 * (params[j].upper - params[j].lower));
+    std::vector<double> plus = x, minus = x;
+    plus[j] = std::min(x[j] + h, params[j].upper);
+    minus[j] = std::max(x[j] - h, params[j].lower);
+    spans[j] = plus[j] - minus[j];
+    points.push_back(plus);
+    points.push_back(minus);
+  }
+  std::vector<const PointResiduals*> r = evaluator.evaluate(points, "jacobian");
+  const size_t m = evaluator.residual_count();
+  std::vector<double> jacobian(m * n);
+  for (size_t j = 0; j < n; ++j)
+    for (size_t i = 0; i < m; ++i)
+      jacobian[i * n + j] = (r[1 + 2 * j]->residuals[i] - r[2 + 2 * j]->residuals[i]) / spans[j];
+  return jacobian;
+}
+
+// The fit's residuals as one Ceres residual block over one parameter block.
+class SimulationResiduals : public ceres::CostFunction {
+ public:
+  SimulationResiduals(FitEvaluator& evaluator, const std::vector<TunedParameter>& params, double step_fraction)
+      : evaluator_(evaluator), params_(params), step_fraction_(step_fraction) {
+    set_num_residuals(static_cast<int>(evaluator.residual_count()));
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(params.size()));
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    std::vector<double> x(parameters[0], parameters[0] + params_.size());
+    const PointResiduals& r = evaluator_.at(x, "levenberg-marquardt");
+    std::copy(r.residuals.begin(), r.residuals.end(), residuals);
+    // No Jacobian where the runs fail: Ceres then takes the point as a failed step.
+    if (jacobians && jacobians[0] && !r.ok) return false;
+    if (jacobians && jacobians[0]) {
+      std::vector<double> J = difference_jacobian(evaluator_, params_, x, step_fraction_);
+      std::copy(J.begin(), J.end(), jacobians[0]);
+    }
+    return true;
+  }
+
+ private:
+  FitEvaluator& evaluator_;
+  const std::vector<TunedParameter>& params_;
+  double step_fraction_;
+};
+
+// Stage 1: the tuner's global method on S from the start; returns the best point.
+std::vector<double> global_stage(FitEvaluator& evaluator, const std::vector<TunedParameter>& params,
+                                 const FitOptions& o, FitResult& result) {
+  const int evals = o.global_evals > 0 ? o.global_evals : 30 * static_cast<int>(params.size());
+  TunerOptions t;
+  t.global = o.global;
+  t.local = "bobyqa";
+  t.max_evals = evals + 1;  // the local stage gets one evaluation: Levenberg-Marquardt does the rest
+  t.global_evals = evals;
+  t.seed = o.seed;
+  TuneResult r = minimize(
+      params,
+      [&](const std::vector<double>& x) {
+        const PointResiduals& p = evaluator.at(x, "global " + o.global);
+        return std::pair<double, bool>(p.cost, p.ok);
+      },
+      t);
+  result.global_stop = r.stop_reason;
+  return evaluator.best();
+}
+
+// Stage 2: Levenberg-Marquardt with bounds from x, which it leaves at the estimate.
+void least_squares_stage(FitEvaluator& evaluator, const std::vector<TunedParameter>& params, const FitOptions& o,
+                         std::vector<double>& x, FitResult& result) {
+  ceres::Problem problem;
+  problem.AddResidualBlock(new SimulationResiduals(evaluator, params, o.step_fraction), nullptr, x.data());
+  for (size_t j = 0; j < params.size(); ++j) {
+    problem.SetParameterLowerBound(x.data(), static_cast<int>(j), params[j].lower);
+    problem.SetParameterUpperBound(x.data(), static_cast<int>(j), params[j].upper);
+  }
+  ceres::Solver::Options options;
+  options.minimizer_type = ceres::TRUST_REGION;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = o.max_iterations;
+  options.function_tolerance = o.function_tolerance;
+  options.parameter_tolerance = o.parameter_tolerance;
+  options.num_threads = 1;  // the runs of a Jacobian are what runs in parallel
+  // With bounds Ceres would follow each step with a projected line search, a
+  // Jacobian (2n runs) per trial point: the trust region alone is enough.
+  options.max_num_line_search_step_size_iterations = 0;
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  result.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  result.stop_reason = ceres::TerminationTypeToString(summary.termination_type) + std::string(": ") + summary.message;
+}
+
+}  // namespace
+
+FitResult fit(const std::vector<FitExperiment>& experiments, const std::vector<TunedParameter>& params,
+              const FitOptions& o) {
+  check_problem(experiments, params);
+  std::vector<std::string> names;
+  for (const auto& p : params) names.push_back(p.name);
+  const int n = static_cast<int>(params.size());
+  const int global_budget = o.global.empty() ? 0 : (o.global_evals > 0 ? o.global_evals : 30 * n);
+  FitEvaluator evaluator(experiments, names, o, 1 + global_budget + (o.max_iterations + 2) * (2 * n + 1));
+
+  FitResult result;
+  for (const auto& p : params) result.start.push_back(p.start);
+  const PointResiduals& start = evaluator.at(result.start, "start");
+  result.start_cost = start.cost;
+  result.start_ok = start.ok;
+  std::vector<double> x = o.global.empty() ? result.start : global_stage(evaluator, params, o, result);
+  least_squares_stage(evaluator, params, o, x, result);
+  // Ceres returns its best point; the record's best can only differ if every point failed.
+  const PointResiduals& final_point = evaluator.at(x, "levenberg-marquardt");
+  result.estimate = x;
+  result.cost = final_point.cost;
+  result.ok = final_point.ok;
+  result.experiments = final_point.experiments;
+  for (size_t j = 0; j < params.size(); ++j)
+    result.at_bound.push_back(x[j] <= params[j].lower || x[j] >= params[j].upper);
+  std::vector<double> J = difference_jacobian(evaluator, params, x, o.step_fraction);
+  result.uncertainty = fit_uncertainty(J, final_point.residuals, n, o.identifiability);
+  result.evaluations = evaluator.evaluations();
+  result.failed_evaluations = evaluator.failed();
+  return result;
+}
+
+}  // namespace blocksim
