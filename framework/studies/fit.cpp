@@ -79,20 +79,24 @@ class SimulationResiduals : public ceres::CostFunction {
   double step_fraction_;
 };
 
-// Stage 1: the tuner's global method on S from the start; returns the best point.
-std::vector<double> global_stage(FitEvaluator& evaluator, const std::vector<TunedParameter>& params,
-                                 const FitOptions& o, FitResult& result) {
-  const int evals = o.global_evals > 0 ? o.global_evals : 30 * static_cast<int>(params.size());
+// Stage 1: the tuner's global method on S from the start, then its BOBYQA for
+// local_evals runs; returns the best point.
+std::vector<double> derivative_free_stage(FitEvaluator& evaluator, const std::vector<TunedParameter>& params,
+                                          const FitOptions& o, FitResult& result) {
+  const int evals = o.global.empty() ? 0 : (o.global_evals > 0 ? o.global_evals : 30 * static_cast<int>(params.size()));
   TunerOptions t;
   t.global = o.global;
   t.local = "bobyqa";
-  t.max_evals = evals + 1;  // the local stage gets one evaluation: Levenberg-Marquardt does the rest
+  // Without local runs the tuner's local stage gets one: Levenberg-Marquardt does the rest.
+  t.max_evals = evals + 1 + std::max(o.local_evals, o.global.empty() ? 1 : 0);
   t.global_evals = evals;
   t.seed = o.seed;
+  const std::string stage = o.global.empty() ? "local bobyqa" : o.local_evals > 0 ? "global " + o.global + ", bobyqa"
+                                                                                  : "global " + o.global;
   TuneResult r = minimize(
       params,
       [&](const std::vector<double>& x) {
-        const PointResiduals& p = evaluator.at(x, "global " + o.global);
+        const PointResiduals& p = evaluator.at(x, stage);
         return std::pair<double, bool>(p.cost, p.ok);
       },
       t);
@@ -135,7 +139,7 @@ FitResult fit(const std::vector<FitExperiment>& experiments, const std::vector<T
   std::vector<std::string> names;
   for (const auto& p : params) names.push_back(p.name);
   const int n = static_cast<int>(params.size());
-  const int global_budget = o.global.empty() ? 0 : (o.global_evals > 0 ? o.global_evals : 30 * n);
+  const int global_budget = (o.global.empty() ? 0 : (o.global_evals > 0 ? o.global_evals : 30 * n)) + o.local_evals;
   FitEvaluator evaluator(experiments, names, o, 1 + global_budget + (o.max_iterations + 2) * (2 * n + 1));
 
   FitResult result;
@@ -143,7 +147,8 @@ FitResult fit(const std::vector<FitExperiment>& experiments, const std::vector<T
   const PointResiduals& start = evaluator.at(result.start, "start");
   result.start_cost = start.cost;
   result.start_ok = start.ok;
-  std::vector<double> x = o.global.empty() ? result.start : global_stage(evaluator, params, o, result);
+  const bool derivative_free = !o.global.empty() || o.local_evals > 0;
+  std::vector<double> x = derivative_free ? derivative_free_stage(evaluator, params, o, result) : result.start;
   least_squares_stage(evaluator, params, o, x, result);
   // Ceres returns its best point; the record's best can only differ if every point failed.
   const PointResiduals& final_point = evaluator.at(x, "levenberg-marquardt");

@@ -9,6 +9,8 @@
 // 1. optionally a derivative-free global search over the box (NLopt's DIRECT-L or
 //    CRS2 through the tuner, framework/studies/tuner.h) on S, for residuals that are
 //    not smooth (metric targets, stick-slip) or a start far from the optimum;
+//    then, optionally, the tuner's BOBYQA from the best point (local_evals runs): a
+//    derivative-free polish where difference quotients of the residuals are noise;
 // 2. Levenberg-Marquardt with bounds (Ceres Solver's trust-region minimiser, dense
 //    QR) from the best point found, with the Jacobian from central differences over
 //    whole simulations,
@@ -48,6 +50,7 @@ struct FitProgress {
 struct FitOptions {
   std::string global;      // "" (none) | direct | crs2
   int global_evals = 0;    // 0: 30 per parameter
+  int local_evals = 0;     // BOBYQA runs after the global stage (or from the start); 0: none
   int max_iterations = 30;  // of Levenberg-Marquardt
   double step_fraction = 1e-3;
   double failure_residual = 1e3;  // every residual of a failed run

@@ -28,7 +28,7 @@ struct FitArgs {
   std::vector<std::string> vary, experiments, matches, targets;
   std::string data, time_column = "time", signal = "x", ref = "x_ref";
   std::string global = "auto";
-  int global_evals = 0, max_iterations = 30, jobs = 0;
+  int global_evals = 0, local_evals = 0, max_iterations = 30, jobs = 0;
   double step = 1e-3, failure_residual = 1e3;
   unsigned long seed = 1;
   SimulationOverrides sim;
@@ -136,6 +136,7 @@ FitOptions fit_options(const FitArgs& a, const FitProblem& p) {
                                 [](const FitExperiment& x) { return !x.targets.empty(); });
   o.global = a.global == "auto" ? (any_target ? "direct" : "") : (a.global == "none" ? "" : a.global);
   o.global_evals = a.global_evals;
+  o.local_evals = a.local_evals;
   o.max_iterations = a.max_iterations;
   o.step_fraction = a.step;
   o.failure_residual = a.failure_residual;
@@ -205,6 +206,9 @@ Action add_fit_command(CLI::App& app) {
                   "global first stage: auto (direct with metric targets, default) | none | direct | crs2")
       ->check(CLI::IsMember({"auto", "none", "direct", "crs2"}));
   sub->add_option("--global-evals", a->global_evals, "runs of the global stage (default 30 per parameter)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--local-evals", a->local_evals,
+                  "BOBYQA runs after the global stage, before Levenberg-Marquardt (default 0)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--max-iterations", a->max_iterations, "Levenberg-Marquardt iterations (default 30)")
       ->check(CLI::Range(1, 100000));

@@ -15,7 +15,9 @@ namespace blocksim::cli {
 
 namespace {
 
-std::string method(const FitOptions& o) { return (o.global.empty() ? "" : o.global + "+") + "levenberg-marquardt"; }
+std::string method(const FitOptions& o) {
+  return (o.global.empty() ? "" : o.global + "+") + (o.local_evals > 0 ? "bobyqa+" : "") + "levenberg-marquardt";
+}
 
 bool is_state(const std::string& name) { return name.rfind(kInitialStatePrefix, 0) == 0; }
 
@@ -98,7 +100,7 @@ void print_fit_report(std::ostream& out, const FitProblem& p, const FitOptions& 
       << " experiment" << (p.experiments.size() == 1 ? "" : "s") << ", " << u.residuals << " residuals, "
       << method(o) << ": " << r.evaluations << " runs (" << r.failed_evaluations << " failed) in " << std::fixed
       << std::setprecision(1) << wall << " s\n" << std::defaultfloat;
-  if (!r.global_stop.empty()) out << "  global stage: " << r.global_stop << "\n";
+  if (!r.global_stop.empty()) out << "  derivative-free stage: " << r.global_stop << "\n";
   out << "  levenberg-marquardt: " << r.iterations << " iterations, " << r.stop_reason << "\n";
   out << "  sum of squared residuals: start " << (r.start_ok ? g(r.start_cost) : "failed") << " -> " << g(r.cost);
   if (std::isfinite(u.residual_variance))
@@ -135,8 +137,9 @@ void write_fit_parameters(std::ostream& out, const FitProblem& p, const FitOptio
                               (r.uncertainty.unidentifiable[j] ? ", not identifiable" : ""),
                           0});
   }
-  pf.tuning = {{"objective", "weighted least squares over " + std::to_string(p.experiments.size()) +
-                                 " experiments, " + std::to_string(r.uncertainty.residuals) + " residuals"},
+  const size_t n = p.experiments.size();
+  pf.tuning = {{"objective", "weighted least squares over " + std::to_string(n) + (n == 1 ? " experiment, " : " experiments, ") +
+                                 std::to_string(r.uncertainty.residuals) + " residuals"},
                {"value", format_number(r.cost)},
                {"start_value", r.start_ok ? format_number(r.start_cost) : "infeasible"},
                {"evaluations", std::to_string(r.evaluations)},

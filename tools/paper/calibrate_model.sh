@@ -4,7 +4,9 @@
 # and steady-state error of both controllers for ML = 2.5, 5 and 8 kg, with Table 1's
 # gains fixed) and Fig. 6a's open-loop timing (the +2 V stroke in under 1 s, the
 # return in about 2 s), as one weighted least-squares problem of `blocksim fit`:
-# DIRECT-L over the bounds below, then Levenberg-Marquardt with bounds.
+# DIRECT-L over the bounds below, BOBYQA from its best point (the metrics jump where
+# a response starts or stops settling, so difference quotients are mostly noise), then
+# Levenberg-Marquardt with bounds.
 #
 #   tools/paper/calibrate_model.sh [BLOCKSIM] [OUT_DIR] [READING]
 #     defaults: build/bin/blocksim, diagrams, parallel
@@ -66,5 +68,6 @@ vary=(
   --vary plant/Mp=0.1:0.4:0.15 --vary plant/drod=0.004:0.008:0.006
 )
 "$blocksim" fit diagrams/closed_loop_cascade.xml "${vary[@]}" "${experiments[@]}" \
-  --global direct --global-evals "${CALIBRATE_GLOBAL_EVALS:-330}" --max-iterations "${CALIBRATE_ITERATIONS:-12}" \
+  --global direct --global-evals "${CALIBRATE_GLOBAL_EVALS:-350}" --local-evals "${CALIBRATE_LOCAL_EVALS:-300}" \
+  --max-iterations "${CALIBRATE_ITERATIONS:-12}" \
   --jobs "$jobs" --out "$out/$name.xml" --json "$out/$name.json"
