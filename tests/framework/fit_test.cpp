@@ -111,13 +111,19 @@ std::string synthetic_lag_data(const DiagramTemplate& lag, const std::string& na
   return testing::write_file(name, csv);
 }
 
-TEST(Fit, RecoversTheLagsParametersWithinTwoStandardErrors) {
+// The lag fitted to its own synthetic data, written to `file`.
+FitExperiment lag_experiment(const std::string& file) {
   auto lag = DiagramTemplate::load(kLag);
   FitExperiment x;
   x.label = "lag";
   x.diagram = lag;
-  x.data = std::make_shared<const MeasuredData>(MeasuredData::read(synthetic_lag_data(*lag, "lag_data.csv")));
+  x.data = std::make_shared<const MeasuredData>(MeasuredData::read(synthetic_lag_data(*lag, file)));
   x.matches = {{"y", "y_measured", 0.02}};
+  return x;
+}
+
+TEST(Fit, RecoversTheLagsParametersWithinTwoStandardErrors) {
+  FitExperiment x = lag_experiment("lag_data.csv");
   FitOptions o;
   o.jobs = 2;
   FitResult r = fit({x}, {{"K", 0.5, 5, 1.2}, {"tau", 0.05, 3, 1.0}}, o);
@@ -175,12 +181,7 @@ TEST(Fit, FlagsTwoGainsThatOnlyAppearAsAProduct) {
 
 // A run that fails scores the failure residual; the fit goes on from the start.
 TEST(Fit, AFailingRunIsAFiniteResidualNotACrash) {
-  auto lag = DiagramTemplate::load(kLag);
-  FitExperiment x;
-  x.label = "lag";
-  x.diagram = lag;
-  x.data = std::make_shared<const MeasuredData>(MeasuredData::read(synthetic_lag_data(*lag, "fail_data.csv")));
-  x.matches = {{"y", "y_measured", 0.02}};
+  FitExperiment x = lag_experiment("fail_data.csv");
   ExperimentResiduals bad = evaluate_fit_experiment(x, {"tau"}, {0.0}, 1e3);
   EXPECT_FALSE(bad.ok);
   EXPECT_FALSE(bad.error.empty());
@@ -188,11 +189,7 @@ TEST(Fit, AFailingRunIsAFiniteResidualNotACrash) {
 }
 
 TEST(Fit, RejectsBadProblemsBeforeRunning) {
-  auto lag = DiagramTemplate::load(kLag);
-  FitExperiment x;
-  x.label = "lag";
-  x.diagram = lag;
-  x.data = std::make_shared<const MeasuredData>(MeasuredData::read(synthetic_lag_data(*lag, "bad_data.csv")));
+  FitExperiment x = lag_experiment("bad_data.csv");
   x.matches = {{"y", "nope", 0.02}};
   EXPECT_THAT([&] { fit({x}, {{"K", 0.5, 5, 1}}, {}); }, ThrowsMessage<InputError>(HasSubstr("no column 'nope'")));
   x.matches = {{"why", "y_measured", 0.02}};

@@ -94,6 +94,8 @@ TEST_F(FitCli, BadInputExits2NamingTheOptionAndWritesNothing) {
        "bad.csv:3: error: column 'y_meas': 'oops' is not a finite number"},
       {{"--vary", "K=0.5:5", "--data", data_, "--time-column", "t"}, "data without --match"},
       {{"--vary", "K=0.5:5"}, "nothing to fit to"},
+      {{"--vary", "initial:lag.xx=-1:1", "--data", data_, "--time-column", "t", "--match", "y=y_meas"},
+       "no state 'lag.xx' (did you mean 'lag.x'?)"},
       {{"--vary", "K=0.5:5", "--experiment", "objective:ise", "--target", "rise_time_s=1"}, "tune's"},
   };
   for (const auto& c : cases) {
