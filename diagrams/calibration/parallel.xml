@@ -11,5 +11,5 @@
     <param name="plant/V0B" value="1.8722222222222223e-05" unit="m^3" doc="fitted in [1e-06, 3e-05] from 5e-06, standard error 6.679184013518549e-05, not identifiable"/>
     <param name="plant/Mp" value="0.31666666666666665" unit="kg" doc="fitted in [0.1, 0.4] from 0.15, standard error 1.4642019467950353, not identifiable"/>
     <param name="plant/drod" value="0.006" unit="m" doc="fitted in [0.004, 0.008] from 0.006, standard error 0.014994352886816885, not identifiable"/>
-    <tuning objective="weighted least squares over 7 experiments, 26 residuals" value="1411.3777314358638" start_value="21565.85964797467" evaluations="382" infeasible="20" algorithm="direct+levenberg-marquardt" stop="CONVERGENCE: Parameter tolerance reached. Relative step_norm: 1.037561e-09 &lt;= 1.000000e-08."/>
+    <tuning objective="weighted least squares over 7 experiments, 26 residuals" value="1411.3777314358638" start_value="21565.85964797467" evaluations="441" infeasible="22" algorithm="direct+bobyqa+levenberg-marquardt" stop="NO_CONVERGENCE: Maximum number of iterations reached. Number of iterations: 3."/>
 </parameters>

@@ -70,8 +70,8 @@ fit_reading() {  # READING GAINS
     --vary plant/Mp=0.1:0.4:0.15 --vary plant/drod=0.004:0.008:0.006
   )
   "$blocksim" fit diagrams/closed_loop_cascade.xml "${vary[@]}" "${experiments[@]}" \
-    --global direct --global-evals "${CALIBRATE_GLOBAL_EVALS:-350}" --local-evals "${CALIBRATE_LOCAL_EVALS:-0}" \
-    --max-iterations "${CALIBRATE_ITERATIONS:-12}" --jobs "$jobs" -q \
+    --global direct --global-evals "${CALIBRATE_GLOBAL_EVALS:-350}" --local-evals "${CALIBRATE_LOCAL_EVALS:-200}" \
+    --max-iterations "${CALIBRATE_ITERATIONS:-3}" --jobs "$jobs" -q \
     --out "$out/calibration/$1.xml" --json "$out/calibration/$1.json" > "$out/calibration/$1.txt"
 }
 
