@@ -35,6 +35,7 @@ find_package(benchmark QUIET)
 set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, not the removed C++ bindings
 find_package(MPI COMPONENTS CXX)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)  # libgraphviz-dev: blocksim draw, the report
 
 add_library(blocksim_warnings INTERFACE)
 # -Wno-restrict: g++ 12 misreports std::string concatenation (GCC bug 105329).

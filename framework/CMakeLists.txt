@@ -59,9 +59,12 @@ blocksim_framework_layer(simulation simulation
 blocksim_framework_layer(loader loader
   PUBLIC blocksim::model blocksim::simulation
   PRIVATE tinyxml2::tinyxml2)
+# libgvc draws diagrams in the process (io/graphviz_render.h); the report embeds the
+# plotting library web/report installs (io/report_assets.cmake).
 blocksim_framework_layer(io io
   PUBLIC blocksim::simulation
-  PRIVATE tinyxml2::tinyxml2)
+  PRIVATE tinyxml2::tinyxml2 PkgConfig::GVC nlohmann_json::nlohmann_json)
+include(io/report_assets.cmake)
 blocksim_framework_layer(studies studies
   PUBLIC blocksim::loader blocksim::io blocksim::simulation
   PRIVATE Threads::Threads NLopt::nlopt)

@@ -5,8 +5,9 @@ foreach(area framework analysis blocks models diagrams cluster tools)
   file(GLOB_RECURSE area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
   if(area_tests)
     add_executable(${area}_tests ${area_tests})
+    # tinyxml2: suites that check that a written SVG or XML file parses.
     target_link_libraries(${area}_tests PRIVATE blocksim::all blocksim::testing GTest::gtest_main
-                          GTest::gmock blocksim::warnings)
+                          GTest::gmock blocksim::warnings tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
     target_compile_definitions(${area}_tests PRIVATE
       BLOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BLOCKSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
     add_dependencies(${area}_tests test_plugins)
@@ -24,7 +25,10 @@ foreach(area framework analysis blocks models diagrams cluster tools)
       # that keeps them from oversubscribing each other (and OutOfTreeExample's
       # mpirun) under ctest -j; other tests still run beside them.
       gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                           TEST_FILTER "-MpiCli.*")
+                           TEST_FILTER "-MpiCli.*:ReportBrowser.*")
+      # The report in headless chromium (tests/tools/report_browser_test.cpp).
+      gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                           TEST_FILTER "ReportBrowser.*" PROPERTIES TIMEOUT 120 LABELS browser)
       gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                            TEST_FILTER "MpiCli.*" PROPERTIES RESOURCE_LOCK mpirun TIMEOUT 120 LABELS mpi)
     else()

@@ -23,6 +23,8 @@ struct DiagramRecipe {
     SourceLocation where;
     int eval_scope = -1;  // scope the text is evaluated in; -1: its own
     std::string doc;      // the <param>'s doc attribute
+    std::string origin = "default";  // as ParameterRecord::origin
+    SourceLocation set_at;
   };
   struct Scope {
     std::string path;   // "" for the diagram, "plant", "ctrl/position" for instances

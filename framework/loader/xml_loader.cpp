@@ -3,6 +3,8 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <cctype>
 #include <filesystem>
 #include <list>
@@ -95,7 +97,7 @@ class Loader {
     if (const char* v = root->Attribute("version"); v && std::string(v) != "1")
       throw InputError({file, root->GetLineNum()}, "unsupported diagram version '" + std::string(v) + "' (this blocksim reads version 1)");
 
-    LoadedDiagram out{Diagram(name), {}, {}, file, {}};
+    LoadedDiagram out{Diagram(name), {}, {}, file, {}, {}};
     diagram_ = &out.diagram;
     loaded_files_.insert(fs::weakly_canonical(file).string());
     // On the stack too, so a library that includes the diagram back is a cycle.
@@ -115,11 +117,16 @@ class Loader {
 
     const auto& recorded = recipe_.scopes.front().entries;  // the same names, in the same order
     for (const auto& [entry, value] : scope.evaluated()) {
-      out.parameters.push_back({entry.name, entry.text, entry.unit, value, "", ""});
+      out.parameters.push_back({entry.name, entry.text, entry.unit, value, "", "", "default", {}});
       for (const auto& r : recorded)
-        if (r.name == entry.name) out.parameters.back().doc = r.doc;
+        if (r.name == entry.name) {
+          out.parameters.back().doc = r.doc;
+          out.parameters.back().origin = r.origin;
+          out.parameters.back().set_at = r.set_at;
+        }
     }
     read_simulation(root, file, scope, out.simulation);
+    out.outline = std::move(outline_);
     out.recipe = std::make_shared<const DiagramRecipe>(std::move(recipe_));
     return out;
   }
@@ -218,7 +225,8 @@ class Loader {
               const std::string& doc, const SourceLocation& where, const ParameterScope* eval_scope = nullptr) {
     scope.define(name, text, unit, where, eval_scope);
     recipe_.scopes[scope_index_.at(&scope)].entries.push_back(
-        {name, text, unit, where, eval_scope ? scope_index_.at(eval_scope) : -1, doc});
+        {name, text, unit, where, eval_scope ? scope_index_.at(eval_scope) : -1, doc,
+         eval_scope ? "instance" : "default", where});
   }
 
   // <parameters><param name value unit doc/></parameters>. For a subsystem instance,
@@ -251,7 +259,7 @@ class Loader {
     if (instance) {
       for (const auto* a = instance->FirstAttribute(); a; a = a->Next()) {
         std::string n = a->Name();
-        if (n == "type" || n == "name" || declared.count(n)) continue;
+        if (n == "type" || n == "name" || declared.count(n) || is_position_attribute(n)) continue;
         throw InputError({instance_file, instance->GetLineNum()},
                          "subsystem '" + std::string(instance->Attribute("name") ? instance->Attribute("name") : "?") +
                              "' has no parameter '" + n + "' (parameters: " + join_or(declared, "none") + ")");
@@ -272,6 +280,8 @@ class Loader {
         if (entry.name == name) {
           entry.text = value;
           entry.eval_scope = -1;
+          entry.origin = at != override_locations_.end() ? "the parameter file" : overrides_origin_;
+          entry.set_at = at != override_locations_.end() ? at->second : SourceLocation{};
         }
     }
   }
@@ -338,8 +348,11 @@ class Loader {
     std::map<std::string, std::string> given;
     for (const auto* a = el->FirstAttribute(); a; a = a->Next()) {
       std::string n = a->Name();
-      if (n != "type" && n != "name") given[n] = a->Value();
+      if (n == "type" || n == "name") continue;
+      if (is_position_attribute(n) && !(t && t->schema.find(n))) continue;
+      given[n] = a->Value();
     }
+    read_position(el, where, path, t ? &t->schema : nullptr, nullptr);
     if (t) resolve_file_paths(t->schema, file, given);
     try {
       diagram_->add_block(path, type, t->create(bind_params(t->schema, given, level.scope->lookup_function())), where);
@@ -385,6 +398,8 @@ class Loader {
                                   " -> ... -> " + instantiating_.back() + " -> " + type + ")");
     auto& scope = new_scope(path, "subsystem '" + path + "' (" + type + ")", level.scope);
     define_parameters(def.element, def.file, scope, el, level.scope, file);
+    read_position(el, where, path, nullptr, &scope);
+    outline_.subsystems.push_back({path, type, where, def.inports, def.outports});
     apply_overrides(path, scope);
     instance_where_[path] = where;
     Level child{path, "subsystem '" + path + "' (" + type + ")", &scope, &def, {}, {}};
@@ -475,8 +490,10 @@ class Loader {
 
   // Follows subsystem ports back to the block output that drives them; `unit` gets
   // the unit declared on the outermost subsystem outport passed, if any.
-  PortRef trace(End e, const SourceLocation& where, std::string* unit = nullptr) {
+  PortRef trace(End e, const SourceLocation& where, std::string* unit = nullptr,
+                std::vector<PortCrossing>* via = nullptr) {
     for (int depth = 0; e.is_virtual; ++depth) {
+      if (via) via->insert(via->begin(), crossing_of(e.key));
       if (auto u = port_units_.find(e.key); unit && unit->empty() && u != port_units_.end()) *unit = u->second;
       auto it = drivers_.find(e.key);
       if (it == drivers_.end()) {
@@ -493,7 +510,11 @@ class Loader {
   }
 
   void resolve_pending() {
-    for (const auto& p : pending_) diagram_->connect(trace(p.from, p.where), p.to, p.where);
+    for (const auto& p : pending_) {
+      std::vector<PortCrossing> via;
+      diagram_->connect(trace(p.from, p.where, nullptr, &via), p.to, p.where);
+      outline_.connection_via.push_back(std::move(via));
+    }
     for (const auto& l : pending_logs_) {
       std::string unit = l.unit;
       PortRef signal = trace(l.signal, l.where, &unit);
@@ -521,6 +542,34 @@ class Loader {
     recipe_.simulation_where = {file, s->GetLineNum()};
     for (const auto* a = s->FirstAttribute(); a; a = a->Next()) recipe_.simulation.emplace_back(a->Name(), a->Value());
     apply_simulation_attributes(recipe_, scope, sim);
+  }
+
+  // x and y on <block> and <subsystem> are layout positions (DiagramOutline), unless
+  // the block type or the subsystem declares a parameter of that name, which keeps it.
+  static bool is_position_attribute(const std::string& name) { return name == "x" || name == "y"; }
+
+  void read_position(const XMLElement* el, const SourceLocation& where, const std::string& path,
+                     const ParamSchema* schema, const ParameterScope* scope) {
+    double xy[2] = {0, 0};
+    int found = 0;
+    for (int k = 0; k < 2; ++k) {
+      const char* name = k == 0 ? "x" : "y";
+      const char* text = el->Attribute(name);
+      if (!text || (schema && schema->find(name)) || (scope && scope->defines(name))) continue;
+      char* end = nullptr;
+      xy[k] = std::strtod(text, &end);
+      if (end == text || *end != '\0' || !std::isfinite(xy[k]))
+        throw InputError(where, "'" + path + "': layout position " + name + "=\"" + text + "\" is not a finite number");
+      ++found;
+    }
+    if (found == 1) throw InputError(where, "'" + path + "': a layout position needs both x and y");
+    if (found == 2) outline_.positions[path] = {xy[0], xy[1]};
+  }
+
+  // "plant#out.x" (virtual_end's key) as a crossing.
+  static PortCrossing crossing_of(const std::string& key) {
+    const auto hash = key.find('#'), dot = key.find('.', hash);
+    return {key.substr(0, hash), key.compare(hash + 1, 3, "out") == 0, key.substr(dot + 1)};
   }
 
   static void check_attributes(const XMLElement* el, const std::string& file, const std::vector<std::string>& allowed) {
@@ -587,6 +636,7 @@ class Loader {
   std::list<std::unique_ptr<ParameterScope>> scopes_;
   std::map<const ParameterScope*, int> scope_index_;  // into recipe_.scopes
   DiagramRecipe recipe_;
+  DiagramOutline outline_;
   std::map<std::string, std::pair<End, SourceLocation>> drivers_;
   std::map<std::string, SourceLocation> instance_where_;
   std::map<std::string, std::string> port_units_;  // subsystem outport key -> declared unit

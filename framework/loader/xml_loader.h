@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "framework/model/diagram.h"
+#include "framework/model/diagram_outline.h"
 #include "framework/simulation/options.h"
 
 namespace blocksim {
@@ -39,6 +40,10 @@ struct ParameterRecord {
   double value = 0;
   std::string doc;    // the <param>'s doc attribute
   std::string scope;  // "" for the diagram's, the instance path ("plant") for a subsystem's
+  // Where the value was set: "default" (the <param>), "instance" (an attribute of the
+  // subsystem instance), or the override's origin ("--set", "the parameter file").
+  std::string origin = "default";
+  SourceLocation set_at;  // that line; empty for a command-line override
 };
 
 struct LoadedDiagram {
@@ -48,6 +53,7 @@ struct LoadedDiagram {
   std::string file;
   // What DiagramTemplate needs to rebuild the blocks with other parameter values.
   std::shared_ptr<const DiagramRecipe> recipe;
+  DiagramOutline outline;  // subsystems, x/y positions, the ports wires pass through
 };
 
 LoadedDiagram load_diagram(const std::string& path, const LoadOptions& options = {});

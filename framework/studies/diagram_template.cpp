@@ -108,8 +108,12 @@ void DiagramTemplate::find_dependencies() {
     d->of_block.push_back(std::move(texts));
     d->params.push_back(bind_params(t.schema, rb.given, scopes->scopes[rb.scope]->lookup_function()));
   }
-  for (const auto& [entry, value] : scopes->scopes.front()->evaluated())
-    d->top.push_back({entry.name, entry.text, entry.unit, value});
+  for (const auto& [entry, value] : scopes->scopes.front()->evaluated()) {
+    ParameterRecord record{entry.name, entry.text, entry.unit, value, "", "", "default", {}};
+    for (const auto& recorded : r.scopes.front().entries)
+      if (recorded.name == entry.name) record.doc = recorded.doc, record.origin = recorded.origin, record.set_at = recorded.set_at;
+    d->top.push_back(std::move(record));
+  }
   apply_simulation_attributes(r, *scopes->scopes.front(), d->simulation);
   for (const auto& [name, text] : r.simulation)
     if (name != "solver" && name != "linear_solver" && name != "jacobian")
@@ -309,7 +313,8 @@ std::vector<ParameterRecord> DiagramTemplate::parameter_table(const Overrides& o
         return o.first == (recipe_->scopes[i].path.empty() ? e.name : recipe_->scopes[i].path + "/" + e.name);
       });
       table.push_back({e.name, set == overrides.end() ? e.text : set->second, e.unit, value, e.doc,
-                       recipe_->scopes[i].path});
+                       recipe_->scopes[i].path, set == overrides.end() ? e.origin : "override",
+                       set == overrides.end() ? e.set_at : SourceLocation{}});
     }
   }
   return table;

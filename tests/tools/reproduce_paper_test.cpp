@@ -1,13 +1,18 @@
 // reproduce-paper: the study covers every mass, frequency and controller, its
 // tables agree with metrics computed independently from the runs' own signals, the
 // JSON has the documented shape, and --out-dir gives every CSV and the nine figures.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <sstream>
 
+#include "framework/io/html_report.h"
+#include "tools/cli/paper_report.h"
 #include "tools/paper/paper_experiments.h"
 
 namespace blocksim::paper {
@@ -107,6 +112,34 @@ TEST(ReproducePaper, OutDirHoldsEveryCsvAndNineFigures) {
   }
   for (const auto& r : study().runs) EXPECT_TRUE(fs::exists(dir / "csv" / (r.name + ".csv"))) << r.name;
   fs::remove_all(dir);
+}
+
+// --report: Tables 2 and 3, then every run with its plots, each diagram drawn once.
+TEST(ReproducePaper, ReportIsTheWholeStudyOnOnePage) {
+  const std::vector<std::pair<std::string, Study>> studies{{"paper", study()}};
+  const HtmlReport report = cli::paper_report(studies);
+  ASSERT_EQ(report.tables.size(), 2u);
+  EXPECT_EQ(report.tables[0].rows.size(), study().table2.size());
+  EXPECT_EQ(report.tables[1].rows.size(), study().table3.size());
+  ASSERT_EQ(report.runs.size(), study().runs.size());
+  std::set<std::string> files;
+  size_t drawn = 0;
+  for (size_t k = 0; k < report.runs.size(); ++k) {
+    files.insert(study().runs[k].outcome.file);
+    drawn += !report.runs[k].drawing_svg.empty();
+    EXPECT_EQ(report.runs[k].result, &studies[0].second.runs[k].outcome.result);
+    EXPECT_THAT(report.runs[k].heading, ::testing::StartsWith(study().runs[k].name + " (paper gains)"));
+  }
+  EXPECT_EQ(drawn, files.size());
+  std::ostringstream out;
+  write_html_report(out, report);
+  const std::string html = out.str();
+  size_t sections = 0, svgs = 0;
+  for (size_t at = html.find("<section class=\"run\""); at != std::string::npos; at = html.find("<section class=\"run\"", at + 1)) ++sections;
+  for (size_t at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1)) ++svgs;
+  EXPECT_EQ(sections, study().runs.size());
+  EXPECT_EQ(svgs, files.size());
+  EXPECT_NE(html.find("<caption>Table 2 (paper gains): step responses (E2)</caption>"), std::string::npos);
 }
 
 }  // namespace

@@ -7,13 +7,14 @@
 #include "framework/io/output_files.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/installed_paths.h"
+#include "tools/cli/paper_report.h"
 #include "tools/paper/paper_experiments.h"
 
 namespace blocksim::cli {
 
 namespace {
 struct PaperArgs {
-  std::string out_dir, json, diagrams = shipped_diagram_dir(), gains = "paper";
+  std::string out_dir, json, report, diagrams = shipped_diagram_dir(), gains = "paper";
   int jobs = 0;
 };
 
@@ -43,6 +44,11 @@ int reproduce(const PaperArgs& a) {
     wall += s.wall_seconds;
   }
   std::cout << "\n" << runs << " runs in " << wall << " s wall\n";
+  if (!a.report.empty()) {
+    AtomicFile file(a.report);
+    write_html_report(file.stream(), paper_report(studies));
+    file.commit();
+  }
   if (!a.json.empty()) {
     nlohmann::json j;
     if (studies.size() == 2) {
@@ -72,6 +78,7 @@ Action add_reproduce_paper_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("reproduce-paper", "run the paper's E2/E3 studies and print Tables 2 and 3");
   sub->add_option("--out-dir", args->out_dir, "also write every run's CSV and the figures (Figs. 4-12) here");
   sub->add_option("--json", args->json, "write the tables as JSON");
+  sub->add_option("--report", args->report, "the whole study as one HTML page: tables, drawings, plots of every run");
   sub->add_option("--jobs,-j", args->jobs, "parallel runs (default: one per core)")->check(CLI::NonNegativeNumber);
   sub->add_option("--gains", args->gains,
                   "paper (Table 1, default) | tuned (diagrams/tuned_gains_*.xml) | both, side by side")

@@ -13,9 +13,11 @@
 #include "framework/io/output_files.h"
 #include "framework/io/parameter_file.h"
 #include "framework/io/plot.h"
+#include "framework/studies/diagram_template.h"
 #include "framework/studies/runner.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/exit_codes.h"
+#include "tools/cli/run_report.h"
 #include "tools/cli/run_support.h"
 #include "tools/cli/tuning_options.h"
 
@@ -28,10 +30,20 @@ struct RunArgs {
   std::string initial;
   SimulationOverrides sim;
   std::string output_times;
-  std::string out, json, plot, events;
+  std::string out, json, plot, events, report;
   MetricArgs metrics;
   bool quiet = false;
 };
+
+// The parameters of every scope with where each was set (DiagramTemplate), the
+// drawing, the summary's figures and the plots.
+void write_report(std::ostream& out, const RunOutcome& outcome, const LoadOptions& load, const nlohmann::json& metrics) {
+  const auto parameters = DiagramTemplate::load(outcome.file, load)->parameter_table();
+  DrawingCache drawings;
+  HtmlReport report{outcome.diagram_name + ": blocksim run", {}, {}};
+  report.runs.push_back(report_run(outcome, parameters, metrics, drawings.svg_of(outcome.file, load)));
+  write_html_report(out, report);
+}
 
 int run(const RunArgs& a) {
   RunRequest request;
@@ -57,6 +69,7 @@ int run(const RunArgs& a) {
   AtomicFile& csv_file = outputs.add(csv);
   AtomicFile* events_file = a.events.empty() ? nullptr : &outputs.add(a.events);
   AtomicFile* json_file = a.json.empty() ? nullptr : &outputs.add(a.json);
+  AtomicFile* report_file = a.report.empty() ? nullptr : &outputs.add(a.report);
   const std::string plot = a.plot.empty() ? "" : outputs.claim(a.plot);
   const auto write_start = std::chrono::steady_clock::now();
   write_csv(csv_file.stream(), r);
@@ -68,6 +81,7 @@ int run(const RunArgs& a) {
     if (!metrics.is_null()) summary["metrics"] = metrics;
     json_file->stream() << summary.dump(2) << "\n";
   }
+  if (report_file) write_report(report_file->stream(), outcome, request.load, metrics);
   if (!a.plot.empty() && r.rows() > 1) {
     std::vector<std::string> columns(r.columns.begin(), r.columns.end());
     plot_csv(default_plot(csv_file.temporary_path(), plot, outcome.diagram_name, columns, outcome.units));
@@ -97,6 +111,9 @@ Action add_run_command(CLI::App& app) {
   run_app->add_option("--json", args->json, "JSON summary: parameters, solver statistics, wall times, metrics");
   run_app->add_option("--events", args->events, "event log CSV: time, block, surface, direction of every zero crossing");
   run_app->add_option("--plot", args->plot, "PNG plot of the logged signals (gnuplot)");
+  run_app->add_option("--report", args->report,
+                      "one self-contained HTML page: the drawing, parameters, solver statistics, events, metrics "
+                      "and interactive plots (docs/seeing.md)");
   add_metric_options(*run_app, args->metrics);
   run_app->add_flag("--quiet,-q", args->quiet, "print nothing on success");
   return [args]() { return run(*args); };
