@@ -60,8 +60,8 @@ GraphNode block_node(const BlockInstance& b, const DiagramOutline& outline) {
 GraphNode subsystem_node(const SubsystemOutline& s, const DiagramOutline& outline) {
   GraphNode n{s.path, last_part(s.path), s.type, parent_of(s.path), true, false, {}, {}, position_of(outline, s.path),
               s.where};
-  for (const auto& in : s.inports) n.inputs.push_back({in, ""});
-  for (const auto& out : s.outports) n.outputs.push_back({out, ""});
+  for (size_t k = 0; k < s.inports.size(); ++k) n.inputs.push_back({s.inports[k], s.inport_units[k]});
+  for (size_t k = 0; k < s.outports.size(); ++k) n.outputs.push_back({s.outports[k], s.outport_units[k]});
   return n;
 }
 

@@ -49,6 +49,7 @@ struct Definition {
   const XMLElement* element;
   std::string file;
   std::vector<std::string> inports, outports;
+  std::vector<std::string> inport_units, outport_units;
 };
 
 // A signal end before flattening: a real block port, or a subsystem port ("virtual",
@@ -197,7 +198,7 @@ class Loader {
                                                      it->second.file + ":" + std::to_string(it->second.element->GetLineNum()) + ")");
     if (Registry::instance().find(name))
       throw InputError({file, el->GetLineNum()}, "subsystem type '" + name + "' has the name of a block type");
-    Definition d{name, el, file, {}, {}};
+    Definition d{name, el, file, {}, {}, {}, {}};
     for (const XMLElement* c = el->FirstChildElement(); c; c = c->NextSiblingElement()) {
       std::string tag = c->Name();
       if (tag == "inport" || tag == "outport") {
@@ -207,6 +208,7 @@ class Loader {
         if (std::find(list.begin(), list.end(), port) != list.end())
           throw InputError({file, c->GetLineNum()}, "duplicate " + tag + " '" + port + "' in subsystem type '" + name + "'");
         list.push_back(port);
+        (tag == "inport" ? d.inport_units : d.outport_units).push_back(c->Attribute("unit") ? c->Attribute("unit") : "");
       }
     }
     collect_definitions(el, file);  // nested <define>s are global too
@@ -399,7 +401,7 @@ class Loader {
     auto& scope = new_scope(path, "subsystem '" + path + "' (" + type + ")", level.scope);
     define_parameters(def.element, def.file, scope, el, level.scope, file);
     read_position(el, where, path, nullptr, &scope);
-    outline_.subsystems.push_back({path, type, where, def.inports, def.outports});
+    outline_.subsystems.push_back({path, type, where, def.inports, def.outports, def.inport_units, def.outport_units});
     apply_overrides(path, scope);
     instance_where_[path] = where;
     Level child{path, "subsystem '" + path + "' (" + type + ")", &scope, &def, {}, {}};

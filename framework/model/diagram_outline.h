@@ -24,6 +24,7 @@ struct SubsystemOutline {
   std::string type;  // the <define>'s name
   SourceLocation where;
   std::vector<std::string> inports, outports;  // in definition order
+  std::vector<std::string> inport_units, outport_units;  // as declared ("" for none), the same order
 };
 
 // One subsystem port a wire passes through on its way from the driving block to

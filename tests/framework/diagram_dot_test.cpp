@@ -70,9 +70,7 @@ TEST(DiagramDot, HasEveryBlockPortSignalAndCluster) {
   EXPECT_THAT(dot, HasSubstr("\"e\":o0:e -> \"plant/k\":i0:w [label=\"error\"]"));
   EXPECT_THAT(dot, HasSubstr("\"r\":o0:e -> \"e\":i0:w [label=\"r.y\"]"));  // not logged
   EXPECT_THAT(dot, HasSubstr("pos=\"0,-40!\""));
-  // A unit in small print beside its port; none for a port without one.
-  EXPECT_THAT(dot, HasSubstr(">pos<font point-size=\"7\"> [m]</font></td>"));
-  EXPECT_THAT(dot, Not(HasSubstr("<font point-size=\"7\"></font>")));
+  EXPECT_THAT(dot, Not(HasSubstr("<font point-size=\"7\"></font>")));  // no unit, no font
   EXPECT_THAT(dot, Not(HasSubstr("(torn)")));
 }
 
@@ -82,7 +80,9 @@ TEST(DiagramDot, CollapsedSubsystemIsOneNodeWithItsPorts) {
   EXPECT_THAT(dot, Not(HasSubstr("plant/k")));
   EXPECT_THAT(dot, HasSubstr("\"plant\" [label=<<table border=\"3\""));
   EXPECT_THAT(dot, HasSubstr("\"plant\":o0:e -> \"e\":i1:w [label=\"position\"]"));
-  EXPECT_THAT(dot, HasSubstr(">pos<"));
+  // The outport's declared unit in small print beside it; the inport declares none.
+  EXPECT_THAT(dot, HasSubstr(">pos<font point-size=\"7\"> [m]</font></td>"));
+  EXPECT_THAT(dot, HasSubstr("bgcolor=\"#f4f4f4\">u</td>"));
 }
 
 TEST(DiagramDot, TornSignalAndLoopAreMarked) {

@@ -12,6 +12,7 @@ namespace blocksim {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 class ReportBrowser : public cli_testing::CliTest {
  protected:
@@ -19,14 +20,17 @@ class ReportBrowser : public cli_testing::CliTest {
   // that parallel tests never share one.
   std::string rendered_dom(const std::filesystem::path& page) const {
     const std::filesystem::path dom = path("dom.html"), log = path("chromium.log");
-    const std::string cmd = "timeout 90 chromium --headless --no-sandbox --disable-gpu --no-first-run "
+    // --enable-logging=stderr: the page's console, an uncaught exception included, goes to the log.
+    const std::string cmd = "timeout 90 chromium --headless --no-sandbox --disable-gpu --no-first-run --enable-logging=stderr "
                             "--user-data-dir=" + cli_testing::quote(path("profile").string()) +
                             " --dump-dom " + cli_testing::quote("file://" + page.string()) + " > " +
                             cli_testing::quote(dom.string()) + " 2> " + cli_testing::quote(log.string());
     const int status = std::system(cmd.c_str());
     EXPECT_EQ(status, 0) << cli_testing::slurp(log);
+    log_ = cli_testing::slurp(log);
     return cli_testing::slurp(dom);
   }
+  mutable std::string log_;  // chromium's stderr of the last page
 };
 
 size_t count_of(const std::string& text, const std::string& what) {
@@ -43,6 +47,7 @@ TEST_F(ReportBrowser, TheReportsScriptRunsAndDrawsEveryPanel) {
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string dom = rendered_dom(path("c.html"));
   EXPECT_THAT(dom, HasSubstr("data-report-status=\"ok\""));
+  EXPECT_THAT(log_, Not(HasSubstr("Uncaught"))) << log_;
   // One panel per distinct unit of the logged signals: m, V, m/s, Pa, kg/s, N.
   std::smatch panels;
   ASSERT_TRUE(std::regex_search(dom, panels, std::regex("<body[^>]*data-panels=\"(\\d+)\"")));

@@ -1,9 +1,9 @@
 // The plots of a blocksim run report (framework/io/html_report.h), drawn with uPlot.
-// Each <section class="run"> holds its data in <script class="signal-data"> blocks;
+// Each run's section (section.run) holds its data in JSON blocks (script.signal-data);
 // its signals are drawn one panel per unit, the panels of a run sharing the cursor
 // and the time range. Drag: zoom; wheel: zoom about the cursor; shift+wheel or the
 // arrow keys: pan; double-click: the whole run. The legend shows the values under
-// the cursor. When done, <body data-report-status> is "ok" (or the error), which
+// the cursor. When done, the body's data-report-status is "ok" (or the error), which
 // the headless-browser test reads.
 (function () {
   "use strict";
