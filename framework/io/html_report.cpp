@@ -103,8 +103,9 @@ void write_run(std::ostream& out, const ReportRun& run, size_t index) {
     out << "<figure class=\"drawing\">\n"
         << (svg == std::string::npos ? run.drawing_svg : run.drawing_svg.substr(svg)) << "</figure>\n";
   }
-  for (const auto& table : run.tables) write_table(out, table);
+  // The plots first: they are what a reader opens the page for.
   if (run.result) write_plots(out, run);
+  for (const auto& table : run.tables) write_table(out, table);
   out << "</section>\n";
 }
 

@@ -1,7 +1,7 @@
 // One self-contained HTML page for one run or a whole study: per run, the diagram's
-// drawing (inline SVG), tables (parameters with units and where they were set,
-// solver statistics, events, metrics) and interactive plots of every logged signal
-// (uPlot, framework/io/report_assets.h: drag to zoom, wheel to zoom, shift-drag or
+// drawing (inline SVG), interactive plots of every logged signal, then tables
+// (parameters with units and where they were set, solver statistics, events, metrics)
+// (uPlot, framework/io/report_assets.h: drag to zoom, wheel to zoom, shift+wheel or
 // the arrow keys to pan, double-click to reset, values under the cursor in the
 // legend). Nothing is loaded from the network: the script and style are inline.
 //
