@@ -95,14 +95,14 @@ TEST_F(DrawCli, RunReportHasTheDrawingParametersAndEverySignal) {
                   path("lag.html").string(), "--metrics", "step", "--signal", "y", "--ref", "u", "--quiet"});
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string html = cli_testing::slurp(path("lag.html"));
-  EXPECT_THAT(html, HasSubstr("<svg"));
-  EXPECT_THAT(html, HasSubstr("var uPlot="));
-  EXPECT_THAT(html, HasSubstr("<caption>Parameters</caption>"));
-  EXPECT_THAT(html, HasSubstr("<td>tau</td><td class=\"number\">0.7</td><td>s</td><td>0.7</td><td>--set</td><td></td>"));
-  EXPECT_THAT(html, HasSubstr("<td>K</td><td class=\"number\">2</td><td>-</td><td>2</td><td>default</td><td>" + kLag +
-                              ":6</td><td>static gain</td>"));
-  EXPECT_THAT(html, HasSubstr("<caption>Solver statistics</caption>"));
-  EXPECT_THAT(html, HasSubstr("<caption>Metrics</caption>"));
+  // The page is large (the plotting library is inline): say what is missing, not the page.
+  for (const std::string& part :
+       {std::string("<svg"), std::string("var uPlot="), std::string("<caption>Parameters</caption>"),
+        std::string("<td>tau</td><td class=\"number\">0.7</td><td>s</td><td class=\"number\">0.7</td><td>--set</td><td></td>"),
+        "<td>K</td><td class=\"number\">2</td><td>-</td><td class=\"number\">2</td><td>default</td><td>" + kLag +
+            ":6</td><td>static gain</td>",
+        std::string("<caption>Solver statistics</caption>"), std::string("<caption>Metrics</caption>")})
+    EXPECT_NE(html.find(part), std::string::npos) << "missing: " << part;
   // One block per CSV column, each with the CSV's rows.
   const std::string csv = cli_testing::slurp(path("lag.csv"));
   const int rows = static_cast<int>(std::count(csv.begin(), csv.end(), '\n')) - 1;
