@@ -38,6 +38,7 @@ find_package(MPI COMPONENTS CXX)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 find_package(HDF5 REQUIRED COMPONENTS C)                   # run --out FILE.h5 (framework/io/hdf5_row_writer.h)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)    # run --out FILE.mat (framework/io/mat_row_writer.h)
+pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)  # libgraphviz-dev: blocksim draw, the report
 
 add_library(blocksim_warnings INTERFACE)
 # -Wno-restrict: g++ 12 misreports std::string concatenation (GCC bug 105329).

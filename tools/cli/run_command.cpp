@@ -17,11 +17,13 @@
 #include "framework/io/parameter_file.h"
 #include "framework/io/plot.h"
 #include "framework/io/run_file_writer.h"
+#include "framework/studies/diagram_template.h"
 #include "framework/studies/run_metrics.h"
 #include "framework/studies/runner.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/exit_codes.h"
 #include "tools/cli/interrupts.h"
+#include "tools/cli/run_report.h"
 #include "tools/cli/run_support.h"
 #include "tools/cli/tuning_options.h"
 
@@ -34,13 +36,31 @@ struct RunArgs {
   std::string initial;
   SimulationOverrides sim;
   std::string output_times;
-  std::string out, json, plot, events, plot_range;
+  std::string out, json, plot, events, plot_range, report;
   MetricArgs metrics;
   bool quiet = false, progress = false, units_row = false;
 };
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// Runs of up to this many rows are reported from every row (the report reduces them
+// to its own envelope); longer ones from a min/max envelope gathered while they run,
+// so --report keeps memory bounded as the streamed output does.
+constexpr std::size_t kReportKeepsEveryRowUpTo = 100000;
+
+// The parameters of every scope with where each was set (DiagramTemplate), the
+// drawing, the summary's figures and the plots of `rows`.
+void write_report(std::ostream& out, RunOutcome outcome, SimulationResult&& rows, const LoadOptions& load,
+                  const nlohmann::json& metrics) {
+  outcome.result.columns = std::move(rows.columns);  // the streamed run kept no rows itself
+  outcome.result.values = std::move(rows.values);
+  const auto parameters = DiagramTemplate::load(outcome.file, load)->parameter_table();
+  DrawingCache drawings;
+  HtmlReport report{outcome.diagram_name + ": blocksim run", {}, {}};
+  report.runs.push_back(report_run(outcome, parameters, metrics, drawings.svg_of(outcome.file, load)));
+  write_html_report(out, report);
+}
 
 // One `run`: the outputs claimed before the solve, the rows streamed during it, the
 // files finished, the plot drawn and everything committed together at the end.
@@ -55,6 +75,7 @@ class RunCommand {
   void open_outputs();
   void finish_outputs();
   void draw_plot();
+  RowSink* report_sink();
   void note_interrupt(const std::string& phase);
   void phase(const std::string& what) const;
   int report() const;
@@ -68,6 +89,10 @@ class RunCommand {
   AtomicFile* json_file_ = nullptr;
   std::unique_ptr<RunFileWriter> writer_;
   std::unique_ptr<EnvelopeSink> envelope_;
+  AtomicFile* report_file_ = nullptr;
+  SimulationResult report_rows_;  // every row (short runs) or the envelope's rows
+  std::unique_ptr<RowSink> report_sink_;
+  std::unique_ptr<EnvelopeSink> report_envelope_;
   std::string plot_target_;
   SimulationResult metric_rows_;  // the two columns --metrics reads
   std::unique_ptr<ColumnsSink> metric_sink_;
@@ -107,6 +132,7 @@ void RunCommand::open_outputs() {
   out_file_ = &outputs_.add(out_path_, atomic_writer_for(format));
   events_file_ = a_.events.empty() ? nullptr : &outputs_.add(a_.events);
   json_file_ = a_.json.empty() ? nullptr : &outputs_.add(a_.json);
+  report_file_ = a_.report.empty() ? nullptr : &outputs_.add(a_.report);
   if (!a_.plot.empty()) {
     plot_target_ = outputs_.claim(a_.plot);
     const SimulationOptions& o = run_.outcome.options;
@@ -162,6 +188,17 @@ void RunCommand::draw_plot() {
   run_.outcome.plot_seconds = seconds_since(start);
 }
 
+// What --report plots: every row of a short run, the min/max envelope of a long one.
+RowSink* RunCommand::report_sink() {
+  const SimulationOptions& o = run_.outcome.options;
+  if (OutputGrid(o).size() <= kReportKeepsEveryRowUpTo) {
+    report_sink_ = std::make_unique<ColumnsSink>(report_rows_, run_.model->log_columns());
+    return report_sink_.get();
+  }
+  report_envelope_ = std::make_unique<EnvelopeSink>(o.t0, o.t_end, kPlotColumns);
+  return report_envelope_.get();
+}
+
 int RunCommand::execute() {
   InterruptHandlers handlers;
   run_ = load_run(request());
@@ -176,6 +213,7 @@ int RunCommand::execute() {
     metric_sink_ = std::make_unique<ColumnsSink>(metric_rows_, std::vector{a_.metrics.signal, a_.metrics.reference});
     sinks.push_back(metric_sink_.get());
   }
+  if (report_file_) sinks.push_back(report_sink());
   simulate_run(run_, sinks);
   const SimulationResult& r = run_.outcome.result;
   if (!a_.metrics.set.empty() && !r.failure && !r.interrupted)
@@ -186,6 +224,10 @@ int RunCommand::execute() {
     nlohmann::json summary = summary_json(run_.outcome);
     if (!metrics_.is_null()) summary["metrics"] = metrics_;
     json_file_->stream() << summary.dump(2) << "\n";
+  }
+  if (report_file_) {
+    if (report_envelope_) report_rows_.values = report_envelope_->reduced_rows(), report_rows_.columns = report_envelope_->columns();
+    write_report(report_file_->stream(), run_.outcome, std::move(report_rows_), a_.input.load_options(), metrics_);
   }
   outputs_.commit();
   return report();
@@ -229,6 +271,9 @@ Action add_run_command(CLI::App& app) {
   run_app->add_option("--events", args->events, "event log CSV: time, block, surface, direction of every zero crossing");
   run_app->add_option("--plot", args->plot, "PNG plot of the logged signals (gnuplot; min/max per pixel column)");
   run_app->add_option("--plot-range", args->plot_range, "time span of the plot, T0:T1 [s] (default the whole run)");
+  run_app->add_option("--report", args->report,
+                      "one self-contained HTML page: the drawing, parameters, solver statistics, events, metrics "
+                      "and interactive plots (docs/seeing.md)");
   run_app->add_flag("--progress", args->progress,
                     "progress lines on stderr even when it is not a terminal (a terminal always gets one line)");
   add_metric_options(*run_app, args->metrics);
