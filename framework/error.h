@@ -33,12 +33,16 @@ class InputError : public std::runtime_error {
 // The loader turns it into an InputError naming the file, line and block path.
 class ParamError : public std::runtime_error {
  public:
-  ParamError(std::string param, const std::string& message)
-      : std::runtime_error(message), param_(std::move(param)) {}
+  ParamError(std::string param, const std::string& message, std::string unknown_name = "")
+      : std::runtime_error(message), param_(std::move(param)), unknown_name_(std::move(unknown_name)) {}
   const std::string& param() const { return param_; }
+  // The name an expression used and no scope defines ("" for another error): whoever
+  // knows the names in scope adds "did you mean" (ParameterScope::did_you_mean).
+  const std::string& unknown_name() const { return unknown_name_; }
 
  private:
   std::string param_;
+  std::string unknown_name_;
 };
 
 // The integration failed (solver flag, non-finite value, ...). Exit code 3.

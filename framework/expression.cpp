@@ -125,7 +125,7 @@ std::vector<double> evaluate_expressions(const std::string& text, const NameLook
     prepare(p, storage, text);
     for (const auto& [name, ptr] : p.GetUsedVar()) {
       std::optional<double> v = resolve(name, lookup);
-      if (!v) throw ParamError("", "unknown name '" + name + "' in '" + text + "'");
+      if (!v) throw ParamError("", "unknown name '" + name + "' in '" + text + "'", name);
       *ptr = *v;
     }
     int n = 0;

@@ -1,7 +1,6 @@
 #include "framework/param.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "framework/error.h"
 #include "framework/text.h"
@@ -59,6 +58,11 @@ ParamSchema& ParamSchema::allow_infinite() {
   return *this;
 }
 
+ParamSchema& ParamSchema::sets_port_count(std::string ports) {
+  if (!specs_.empty()) specs_.back().sets_port_count = std::move(ports);
+  return *this;
+}
+
 ParamSchema& ParamSchema::file_path() {
   if (!specs_.empty() && specs_.back().kind == ParamKind::Text) specs_.back().file_path = true;
   return *this;
@@ -101,16 +105,11 @@ const std::map<std::string, double>& Params::scope_values(const std::string& nam
 
 namespace checks {
 namespace {
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // Applies a per-number predicate to a scalar, an integer or every vector element.
 ParamCheck each_number(std::function<bool(double)> ok, std::string requirement) {
   return [ok = std::move(ok), requirement = std::move(requirement)](const ParamValue& v) {
-    auto bad = [&](double x) { return "must be " + requirement + ", got " + fmt(x); };
+    auto bad = [&](double x) { return "must be " + requirement + ", got " + message_number(x); };
     if (v.kind == ParamKind::Vector) {
       for (double x : v.vector)
         if (!ok(x)) return bad(x);
@@ -124,11 +123,11 @@ ParamCheck each_number(std::function<bool(double)> ok, std::string requirement) 
 ParamCheck positive() { return each_number([](double x) { return x > 0; }, "> 0"); }
 ParamCheck nonnegative() { return each_number([](double x) { return x >= 0; }, ">= 0"); }
 ParamCheck greater_than(double lo) {
-  return each_number([lo](double x) { return x > lo; }, "> " + fmt(lo));
+  return each_number([lo](double x) { return x > lo; }, "> " + message_number(lo));
 }
 ParamCheck in_range(double lo, double hi) {
   return each_number([lo, hi](double x) { return x >= lo && x <= hi; },
-                     "in [" + fmt(lo) + ", " + fmt(hi) + "]");
+                     "in [" + message_number(lo) + ", " + message_number(hi) + "]");
 }
 ParamCheck not_empty() {
   return [](const ParamValue& v) {
@@ -163,9 +162,9 @@ ParamCheck port_count(int lo) {
   return [lo](const ParamValue& v) {
     const double n = v.kind == ParamKind::Text ? static_cast<double>(v.text.size()) : v.scalar;
     if (n >= lo && n <= limits::kMaxPorts) return std::string();
-    return std::string(v.kind == ParamKind::Text ? "must hold " : "must be ") + "between " + fmt(lo) + " and " +
-           fmt(limits::kMaxPorts) + (v.kind == ParamKind::Text ? " characters (one per port), got " : " ports, got ") +
-           fmt(n);
+    return std::string(v.kind == ParamKind::Text ? "must hold " : "must be ") + "between " + message_number(lo) + " and " +
+           message_number(limits::kMaxPorts) + (v.kind == ParamKind::Text ? " characters (one per port), got " : " ports, got ") +
+           message_number(n);
   };
 }
 }  // namespace checks

@@ -47,6 +47,7 @@ struct ParamSpec {
   bool allow_infinite = false;        // +-inf accepted (an absent limit); NaN never
   OwnNames own_names = {};            // set: a Text that is an expression over its scope
   bool file_path = false;             // a Text naming a file, relative to its diagram file
+  std::string sets_port_count;        // "inputs" / "outputs": its value sets how many the block has
 };
 
 // What a block type declares in its static `declare_params(ParamSchema&)`.
@@ -74,6 +75,11 @@ class ParamSchema {
   // in (as it does <include>), so a diagram finds its data wherever it is run from;
   // an empty text stays empty (no file).
   ParamSchema& file_path();
+  // Applies to the parameter declared last: its value sets how many `ports` ("inputs"
+  // or "outputs") the block has (a Sum's signs, a Mux's inputs), so that a message
+  // about a port that does not exist or is not connected can say which parameter to
+  // change.
+  ParamSchema& sets_port_count(std::string ports);
 
   const std::vector<ParamSpec>& specs() const { return specs_; }
   const ParamSpec* find(const std::string& name) const;

@@ -1,5 +1,5 @@
 // Small string helpers that error messages, the loader and the command line all
-// need: trimming white space and joining names into a list.
+// need: trimming white space, joining names into a list, numbers in messages.
 #pragma once
 
 #include <iterator>
@@ -12,6 +12,11 @@ namespace blocksim {
 // into `text` for the hot paths that must not allocate.
 std::string_view trim_view(std::string_view text);
 inline std::string trim(std::string_view text) { return std::string(trim_view(text)); }
+
+// `v` as an error message shows it: six significant digits, as std::ostream prints
+// a double ("0.5", "1e-09", "inf"); format_number (framework/io) gives the shortest
+// text that reads back exactly, for files.
+std::string message_number(double v);
 
 // The items, each passed through `format`, with `separator` between them:
 // join(names) gives "a, b, c"; join(pairs, " ", [](auto& p) { ... }) formats each.

@@ -18,7 +18,8 @@ void Fcn::declare_params(ParamSchema& s) {
          "expression in u1..uN (or u when N = 1) and the parameters in scope, e.g. \"K*u1*sin(u2)\"",
          checks::not_empty())
       .expression_of(is_input_name)
-      .integer("inputs", "1", "number of scalar inputs N", checks::port_count());
+      .integer("inputs", "1", "number of scalar inputs N", checks::port_count())
+      .sets_port_count("inputs");
 }
 
 bool Fcn::is_input_name(const std::string& name) {
@@ -58,7 +59,8 @@ Fcn::Fcn(const Params& p) : parser_(std::make_unique<mu::Parser>()) {
     for (const auto& name : used)
       if (!parser_->GetVar().count(name) && !parser_->GetConst().count(name))
         throw ParamError("expr", "parameter 'expr': cannot compile '" + expr + "': unknown name '" + name +
-                                     "' (it may use " + names + ", pi, e and the parameters in scope)");
+                                     "' (it may use " + names + ", pi, e and the parameters in scope)",
+                         name);
     parser_->SetExpr(expr);
     // muparser parses lazily: the first Eval compiles to bytecode and reports syntax
     // errors and unknown names, so do it here rather than in the first RHS call.

@@ -11,7 +11,8 @@ namespace blocksim::blocks {
 
 void Product::declare_params(ParamSchema& s) {
   s.text("ops", "**", "one '*' or '/' per input, in port order: \"*/\" is in1/in2",
-         checks::all_of({checks::chars_in("*/"), checks::port_count()}));
+         checks::all_of({checks::chars_in("*/"), checks::port_count()}))
+      .sets_port_count("inputs");
 }
 
 Product::Product(const Params& p) {

@@ -10,7 +10,8 @@
 namespace blocksim::blocks {
 
 void Sum::declare_params(ParamSchema& s) {
-  s.text("signs", "++", "one '+' or '-' per input, in port order", checks::all_of({checks::chars_in("+-"), checks::port_count()}));
+  s.text("signs", "++", "one '+' or '-' per input, in port order", checks::all_of({checks::chars_in("+-"), checks::port_count()}))
+      .sets_port_count("inputs");
 }
 
 Sum::Sum(const Params& p) {

@@ -7,7 +7,8 @@
 namespace blocksim::blocks {
 
 void Demux::declare_params(ParamSchema& s) {
-  s.integer("outputs", "2", "number of outputs, the width of u", checks::port_count());
+  s.integer("outputs", "2", "number of outputs, the width of u", checks::port_count())
+      .sets_port_count("outputs");
 }
 
 Demux::Demux(const Params& p) {

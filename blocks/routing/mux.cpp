@@ -8,7 +8,8 @@
 namespace blocksim::blocks {
 
 void Mux::declare_params(ParamSchema& s) {
-  s.integer("inputs", "2", "number of inputs", checks::port_count());
+  s.integer("inputs", "2", "number of inputs", checks::port_count())
+      .sets_port_count("inputs");
 }
 
 Mux::Mux(const Params& p) {

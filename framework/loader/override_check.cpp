@@ -8,8 +8,27 @@
 namespace blocksim {
 namespace {
 
+// The parameters named exactly as full's last part inside the subsystem full names
+// (anywhere, for a name without a path), so that "s1/b" finds "s1/motor/b" one level
+// down before "s1/J", a typo away.
+std::vector<std::string> same_name_below(const std::vector<std::string>& paths, const std::string& full) {
+  const auto slash = full.rfind('/');
+  const std::string prefix = slash == std::string::npos ? "" : full.substr(0, slash + 1);
+  const std::string name = slash == std::string::npos ? full : full.substr(slash + 1);
+  std::vector<std::string> found;
+  for (const auto& p : paths) {
+    if (p == full || p.compare(0, prefix.size(), prefix) != 0) continue;
+    const auto leaf = p.rfind('/');
+    if ((leaf == std::string::npos ? p : p.substr(leaf + 1)) == name) found.push_back(p);
+  }
+  return found;
+}
+
 std::string did_you_mean(const DiagramRecipe& recipe, const std::string& full) {
-  std::vector<std::string> near = near_names(full, parameter_paths(recipe));
+  const std::vector<std::string> paths = parameter_paths(recipe);
+  std::vector<std::string> near = same_name_below(paths, full);
+  if (near.empty()) near = near_names(full, paths);
+  if (near.size() > 5) near.resize(5);
   return near.empty() ? "" : "; did you mean " + quoted_list(near) + "?";
 }
 

@@ -1,5 +1,7 @@
 #include "framework/loader/parameter_scope.h"
 
+#include "framework/near_names.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -54,6 +56,16 @@ void ParameterScope::override_value(const std::string& name, std::string text, s
   cache_.clear();
 }
 
+std::string ParameterScope::did_you_mean(const ParamError& error) const {
+  if (error.unknown_name().empty()) return "";
+  std::vector<std::string> names;
+  for (const ParameterScope* s = this; s; s = s->parent_)
+    names.insert(names.end(), s->order_.begin(), s->order_.end());
+  for (const auto& [constant, value] : builtin_constants()) names.push_back(constant);
+  const std::vector<std::string> near = near_names(error.unknown_name(), names);
+  return near.empty() ? "" : "; did you mean " + quoted_list(near) + "?";
+}
+
 std::optional<double> ParameterScope::lookup(const std::string& name) const {
   if (entries_.count(name)) return value_of(name);
   if (parent_) return parent_->lookup(name);
@@ -86,7 +98,7 @@ double ParameterScope::value_of(const std::string& name) const {
   } catch (const ParamError& err) {
     evaluating_.clear();
     throw InputError(e.where, "parameter '" + name + "' in " + label_ + (e.set_by.empty() ? "" : " (set by " + e.set_by + ")") +
-                                  ": " + err.what());
+                                  ": " + err.what() + scope->did_you_mean(err));
   }
   evaluating_.pop_back();
   if (!std::isfinite(v)) {

@@ -38,6 +38,9 @@ class ParameterScope {
   NameLookup lookup_function() const {
     return [this](const std::string& n) { return lookup(n); };
   }
+  // "; did you mean 'Kp'?" for an error about a name no scope defines, from the names
+  // of this scope, the enclosing ones and the built-in constants; "" otherwise.
+  std::string did_you_mean(const ParamError& error) const;
 
   struct Entry {
     std::string name;

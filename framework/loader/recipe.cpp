@@ -33,7 +33,7 @@ void apply_simulation_attributes(const DiagramRecipe& recipe, const ParameterSco
     try {
       target = scope.evaluate(*v);
     } catch (const ParamError& e) {
-      throw InputError(where, std::string("<simulation> ") + attr + ": " + e.what());
+      throw InputError(where, std::string("<simulation> ") + attr + ": " + e.what() + scope.did_you_mean(e));
     }
     // Checked here, before a cast or a solver sees it, so the error has its line.
     if (std::string why = setting_problem(attr, target); !why.empty())
@@ -56,7 +56,7 @@ void apply_simulation_attributes(const DiagramRecipe& recipe, const ParameterSco
     try {
       sim.output_times = evaluate_expressions(*v, scope.lookup_function());
     } catch (const ParamError& e) {
-      throw InputError(where, std::string("<simulation> output_times: ") + e.what());
+      throw InputError(where, std::string("<simulation> output_times: ") + e.what() + scope.did_you_mean(e));
     }
   }
   // The relations (t_end after t_start, output times in the span, rk4's step count).

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "framework/loader/load_limits.h"
+#include "framework/near_names.h"
 #include "framework/loader/recipe.h"
 #include "framework/loader/override_check.h"
 #include "framework/model/param_binding.h"
@@ -345,7 +346,7 @@ class Loader {
       diagram_->add_block(path, type, t->create(bind_params(t->schema, given, level.scope->lookup_function())), where);
       recipe_.blocks.push_back({std::move(given), scope_index_.at(level.scope)});
     } catch (const ParamError& e) {
-      throw InputError(where, "block '" + path + "' (" + type + "): " + e.what());
+      throw InputError(where, "block '" + path + "' (" + type + "): " + e.what() + level.scope->did_you_mean(e));
     } catch (const InputError& e) {
       if (!e.where().file.empty()) throw;
       throw InputError(where, "block '" + path + "' (" + type + "): " + e.message());
@@ -459,7 +460,21 @@ class Loader {
         hint = " (this subsystem's " + std::string(is_source ? "inports" : "outports") + ": " + join(own) + ")";
       }
     }
-    throw InputError(where, "no block, subsystem or port named '" + name + "' in " + level.label + hint);
+    throw InputError(where, "no block, subsystem or port named '" + name + "' in " + level.label +
+                                near_names_in(level, name, is_source) + hint);
+  }
+
+  // "; did you mean 'lag'?" from the names a signal end can take in this level: its
+  // blocks, its subsystems and (inside a subsystem) its own ports.
+  static std::string near_names_in(const Level& level, const std::string& name, bool is_source) {
+    std::vector<std::string> names(level.blocks.begin(), level.blocks.end());
+    for (const auto& [child, definition] : level.children) names.push_back(child);
+    if (level.definition) {
+      const auto& own = is_source ? level.definition->inports : level.definition->outports;
+      names.insert(names.end(), own.begin(), own.end());
+    }
+    const std::vector<std::string> near = near_names(name, names);
+    return near.empty() ? "" : "; did you mean " + quoted_list(near) + "?";
   }
 
   void wire(const End& from, const End& to, const SourceLocation& where) {

@@ -6,7 +6,9 @@
 
 #include "framework/model/compiled_model.h"
 #include "framework/model/feedthrough_graph.h"
+#include "framework/model/param_binding.h"
 #include "framework/model/tearing.h"
+#include "framework/text.h"
 
 namespace blocksim {
 namespace {
@@ -34,7 +36,8 @@ void check_connections(const Diagram& d, const FeedthroughGraph& g) {
         throw InputError(blocks[b].where,
                          "input '" + d.input_name({static_cast<int>(b), static_cast<int>(p)}) +
                              "' of block " + describe_block(blocks[b]) +
-                             " is not connected; connect it or feed it a Constant");
+                             " is not connected; connect it or feed it a Constant" +
+                             port_count_note(blocks[b].type, "inputs"));
 }
 
 struct Widths {
@@ -94,14 +97,43 @@ Widths resolve_widths(const Diagram& d, const FeedthroughGraph& g) {
   return w;
 }
 
+std::string at_line(const BlockInstance& b) {
+  return b.where.line > 0 ? " (line " + std::to_string(b.where.line) + ")" : "";
+}
+
+// Where the width of global output `out` comes from, for a width mismatch: the block
+// that sets it, back through the blocks that pass an input's width on (a Gain, an
+// Integrator); "" when the output's own block sets it.
+std::string output_width_origin(const Diagram& d, const FeedthroughGraph& g, int out) {
+  std::vector<std::string> passed_on;
+  for (size_t hops = 0; hops <= d.blocks().size(); ++hops) {
+    const PortRef port = g.output_port(out);
+    const BlockInstance& b = d.blocks()[static_cast<size_t>(port.block)];
+    const Width& spec = b.block->outputs_decl()[static_cast<size_t>(port.port)].width;
+    const int in = spec.same_as_input >= 0 ? g.input_first(port.block) + spec.same_as_input : -1;
+    const int src = in >= 0 ? g.input_sources()[static_cast<size_t>(in)] : -1;
+    const bool inherits = in >= 0 && b.block->inputs()[static_cast<size_t>(spec.same_as_input)].width.inherit;
+    if (!inherits || src < 0) {
+      if (passed_on.empty()) return " (set by block " + describe_block(b) + at_line(b) + ")";
+      return " (set by block " + describe_block(b) + at_line(b) + ", passed on by " + join(passed_on) + ")";
+    }
+    passed_on.push_back("'" + b.path + "'");
+    out = src;
+  }
+  return "";
+}
+
 void check_widths(const Diagram& d, const FeedthroughGraph& g, const Widths& w) {
   for (const auto& c : d.connections()) {
     int src = g.global_output(c.from), dst = g.global_input(c.to);
-    if (w.out[src] != w.in[dst])
+    if (w.out[src] != w.in[dst]) {
+      const BlockInstance& sink = d.blocks()[static_cast<size_t>(c.to.block)];
+      const bool fixed = !sink.block->inputs()[static_cast<size_t>(c.to.port)].width.inherit;
       throw InputError(c.where, "width mismatch: '" + d.output_name(c.from) + "' has width " +
-                                    std::to_string(w.out[src]) + " but input '" +
-                                    d.input_name(c.to) + "' takes width " +
-                                    std::to_string(w.in[dst]));
+                                    std::to_string(w.out[src]) + output_width_origin(d, g, src) + " but input '" +
+                                    d.input_name(c.to) + "' takes width " + std::to_string(w.in[dst]) +
+                                    (fixed ? " (set by block " + describe_block(sink) + at_line(sink) + ")" : ""));
+    }
   }
   const auto& blocks = d.blocks();
   for (size_t b = 0; b < blocks.size(); ++b) {

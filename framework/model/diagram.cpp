@@ -60,8 +60,9 @@ PortRef Diagram::port(const std::string& spec, const SourceLocation& where, bool
   std::string name = spec.substr(dot + 1);
   int p = is_output ? block.find_output(name) : block.find_input(name);
   if (p < 0)
-    throw InputError(where, "block '" + path + "' (" + blocks_[b].type + ") has no " + kind +
-                                " port '" + name + "' (" + kind + "s: " + list() + ")");
+    throw InputError(where, "block '" + path + "' (" + blocks_[b].type + ") has no " + kind + " port '" + name +
+                                "' (" + kind + "s: " + list() + port_count_note(blocks_[b].type, std::string(kind) + "s") +
+                                ")");
   return {b, p};
 }
 

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "framework/error.h"
+#include "framework/near_names.h"
+#include "framework/registry.h"
 #include "framework/text.h"
 
 namespace blocksim {
@@ -122,7 +124,7 @@ ParamValue parse_param_value(const ParamSpec& spec, const std::string& text,
     }
   } catch (const ParamError& e) {
     if (!e.param().empty()) throw;
-    throw ParamError(spec.name, "parameter '" + spec.name + "': " + e.what());
+    throw ParamError(spec.name, "parameter '" + spec.name + "': " + e.what(), e.unknown_name());
   }
   if (spec.check) {
     if (std::string why = spec.check(v); !why.empty())
@@ -135,10 +137,12 @@ Params bind_params(const ParamSchema& schema, const std::map<std::string, std::s
                    const NameLookup& lookup) {
   for (const auto& [name, text] : given) {
     if (schema.find(name)) continue;
-    std::string known = join(schema.specs(), ", ", [](const ParamSpec& s) { return s.name; });
+    std::vector<std::string> known;
+    for (const ParamSpec& s : schema.specs()) known.push_back(s.name);
+    const std::vector<std::string> near = near_names(name, known);
     throw ParamError(name, "unknown parameter '" + name + "'" +
-                               (known.empty() ? " (this block takes none)"
-                                              : " (parameters: " + known + ")"));
+                               (near.empty() ? "" : "; did you mean " + quoted_list(near) + "?") +
+                               (known.empty() ? " (this block takes none)" : " (parameters: " + join(known) + ")"));
   }
   Params params;
   for (const auto& spec : schema.specs()) {
@@ -153,6 +157,14 @@ Params bind_params(const ParamSchema& schema, const std::map<std::string, std::s
     }
   }
   return params;
+}
+
+std::string port_count_note(const std::string& block_type, const std::string& ports) {
+  const BlockType* type = Registry::instance().find(block_type);
+  if (!type) return "";
+  for (const ParamSpec& spec : type->schema.specs())
+    if (spec.sets_port_count == ports) return "; parameter '" + spec.name + "' sets how many " + ports + " there are";
+  return "";
 }
 
 }  // namespace blocksim

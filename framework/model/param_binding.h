@@ -21,6 +21,11 @@ Params bind_params(const ParamSchema& schema, const std::map<std::string, std::s
 // block's own, none for other kinds. Throws ParamError on a syntax error.
 std::vector<std::string> scope_names(const ParamSpec& spec, const std::string& text);
 
+// "; parameter 'signs' sets how many inputs there are" for a block type whose
+// schema has a parameter that sets the count of `ports` ("inputs" or "outputs",
+// ParamSchema::sets_port_count); "" for another type or one not registered.
+std::string port_count_note(const std::string& block_type, const std::string& ports);
+
 // Parses one value of the given kind (used for defaults and overrides too).
 ParamValue parse_param_value(const ParamSpec& spec, const std::string& text,
                              const NameLookup& lookup);

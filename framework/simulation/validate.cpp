@@ -7,31 +7,26 @@
 #include <sstream>
 
 #include "framework/error.h"
+#include "framework/text.h"
 #include "framework/model/compiled_model.h"
 
 namespace blocksim {
 namespace {
 
-std::string text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 // "" when lo <= v <= hi (v finite), else the range in words.
 std::string outside(double v, double lo, double hi, const char* unit = "") {
   if (std::isfinite(v) && v >= lo && v <= hi) return "";
-  return "must be a number in [" + text(lo) + ", " + text(hi) + "]" + unit + ", got " + text(v);
+  return "must be a number in [" + message_number(lo) + ", " + message_number(hi) + "]" + unit + ", got " + message_number(v);
 }
 
 std::string positive_at_most(double v, double hi, const char* unit) {
   if (std::isfinite(v) && v > 0 && v <= hi) return "";
-  return "must be a number > 0 and <= " + text(hi) + unit + ", got " + text(v);
+  return "must be a number > 0 and <= " + message_number(hi) + unit + ", got " + message_number(v);
 }
 
 std::string whole_in(double v, double lo, double hi) {
   if (std::isfinite(v) && v >= lo && v <= hi && v == std::round(v)) return "";
-  return "must be a whole number in [" + text(lo) + ", " + text(hi) + "], got " + text(v);
+  return "must be a whole number in [" + message_number(lo) + ", " + message_number(hi) + "], got " + message_number(v);
 }
 
 [[noreturn]] void fail(const std::string& name, const std::string& why) { throw InputError(name + ": " + why); }
@@ -59,7 +54,7 @@ void validate(const SimulationOptions& o) {
   using namespace limits;
   check("t_start", o.t0);
   check("t_end", o.t_end);
-  if (!(o.t_end > o.t0)) fail("t_end", "t_end must be greater than the start time (" + text(o.t0) + " s)");
+  if (!(o.t_end > o.t0)) fail("t_end", "t_end must be greater than the start time (" + message_number(o.t0) + " s)");
   check("rtol", o.solver.rtol);
   check("atol", o.solver.atol);
   check("max_step", o.solver.max_step);
@@ -69,23 +64,23 @@ void validate(const SimulationOptions& o) {
   check("max_consecutive_crossings", o.max_consecutive_crossings);
   const double span = o.t_end - o.t0;
   if (o.output_times.empty()) {
-    if (!(o.output_interval > 0)) fail("output_interval", "output interval must be > 0, got " + text(o.output_interval));
+    if (!(o.output_interval > 0)) fail("output_interval", "output interval must be > 0, got " + message_number(o.output_interval));
     check("output_interval", o.output_interval);
     if (span / o.output_interval > kMaxOutputRows)
-      fail("output_interval", "output interval " + text(o.output_interval) + " s gives more than " +
-                                  text(kMaxOutputRows) + " rows over " + text(span) + " s; use a larger one");
+      fail("output_interval", "output interval " + message_number(o.output_interval) + " s gives more than " +
+                                  message_number(kMaxOutputRows) + " rows over " + message_number(span) + " s; use a larger one");
   } else {
     if (static_cast<double>(o.output_times.size()) > kMaxOutputRows)
-      fail("output_times", "more than " + text(kMaxOutputRows) + " output times");
+      fail("output_times", "more than " + message_number(kMaxOutputRows) + " output times");
     for (double t : o.output_times) {
       check("output_times", t);
       if (t < o.t0 || t > o.t_end)
-        fail("output_times", "output time " + text(t) + " is outside [" + text(o.t0) + ", " + text(o.t_end) + "]");
+        fail("output_times", "output time " + message_number(t) + " is outside [" + message_number(o.t0) + ", " + message_number(o.t_end) + "]");
     }
   }
   if (o.solver.method == SolverMethod::Rk4 && span / o.solver.fixed_step > kMaxFixedSteps)
-    fail("fixed_step", "rk4 step " + text(o.solver.fixed_step) + " s gives " + text(span / o.solver.fixed_step) +
-                           " steps over " + text(span) + " s, more than " + text(kMaxFixedSteps) + "; use a larger one");
+    fail("fixed_step", "rk4 step " + message_number(o.solver.fixed_step) + " s gives " + message_number(span / o.solver.fixed_step) +
+                           " steps over " + message_number(span) + " s, more than " + message_number(kMaxFixedSteps) + "; use a larger one");
 }
 
 void validate_sample_rates(const CompiledModel& model, const SimulationOptions& o) {
@@ -95,15 +90,15 @@ void validate_sample_rates(const CompiledModel& model, const SimulationOptions& 
   for (const SampleRate& rate : model.sample_rates()) {
     const std::string who = rate.blocks.empty() ? "a discrete rate" : "block '" + model.block_path(rate.blocks.front()) + "'";
     if (!(rate.period > 4 * eps))
-      throw InputError(who + ": sample time " + text(rate.period) + " s is below the time resolution " + text(4 * eps) +
-                       " s of a run to t_end = " + text(o.t_end) + " s");
+      throw InputError(who + ": sample time " + message_number(rate.period) + " s is below the time resolution " + message_number(4 * eps) +
+                       " s of a run to t_end = " + message_number(o.t_end) + " s");
     // The loop counts hits from time 0 in a long: k = ceil((t0 - offset) / period).
     if (std::abs(o.t0) / rate.period > 1e15)
-      throw InputError(who + ": sample time " + text(rate.period) + " s is too short for a start at t = " + text(o.t0) +
+      throw InputError(who + ": sample time " + message_number(rate.period) + " s is too short for a start at t = " + message_number(o.t0) +
                        " s (the hit count would pass 1e15)");
     if (span / rate.period > limits::kMaxSampleHits)
-      throw InputError(who + ": sample time " + text(rate.period) + " s gives " + text(span / rate.period) +
-                       " sample hits over " + text(span) + " s, more than " + text(limits::kMaxSampleHits));
+      throw InputError(who + ": sample time " + message_number(rate.period) + " s gives " + message_number(span / rate.period) +
+                       " sample hits over " + message_number(span) + " s, more than " + message_number(limits::kMaxSampleHits));
   }
 }
 

@@ -270,6 +270,7 @@ RunOutcome DiagramTemplate::run(const Overrides& overrides, const SimulationOver
   out.load_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   out.num_blocks = inst.model->num_blocks();
   out.num_states = inst.model->num_states();
+  for (const AlgebraicLoop& loop : inst.model->algebraic_loops()) out.algebraic_loops.push_back(loop.describe());
   out.units.push_back("s");
   for (const auto& u : inst.model->log_units()) out.units.push_back(u);
   out.result = simulate(*inst.model, out.options);

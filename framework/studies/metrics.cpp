@@ -43,12 +43,27 @@ double crossing(std::span<const double> t, std::span<const double> s, std::size_
   return t[i] + std::clamp(frac, 0.0, 1.0) * (t[i + 1] - t[i]);
 }
 
-// First time (from t.front()) the step-direction progress s reaches level.
-std::optional<double> first_reach(std::span<const double> t, std::span<const double> s,
-                                  double level) {
-  if (s[0] >= level) return 0.0;
-  for (std::size_t i = 1; i < s.size(); ++i) {
-    if (s[i] >= level) return crossing(t, s, i - 1, level) - t.front();
+// s at time `at` (inside [t.front(), t.back()]) on the piecewise-linear interpolant.
+double value_at(std::span<const double> t, std::span<const double> s, double at) {
+  const auto upper = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), at) - t.begin());
+  if (upper == 0) return s.front();
+  if (upper == t.size()) return s.back();
+  const std::size_t i = upper - 1;
+  return s[i] + (s[i + 1] - s[i]) * (at - t[i]) / (t[i + 1] - t[i]);
+}
+
+// Index of the first sample at or after `at`.
+std::size_t first_from(std::span<const double> t, double at) {
+  return static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), at) - t.begin());
+}
+
+// First time (from the step at t_step, its first sample `from`) the step-direction
+// progress s reaches level.
+std::optional<double> first_reach(std::span<const double> t, std::span<const double> s, double level,
+                                  double t_step, std::size_t from) {
+  if (value_at(t, s, t_step) >= level) return 0.0;
+  for (std::size_t i = std::max<std::size_t>(from, 1); i < s.size(); ++i) {
+    if (s[i] >= level) return std::max(crossing(t, s, i - 1, level), t_step) - t_step;
   }
   return std::nullopt;
 }
@@ -70,35 +85,40 @@ double integral_from(std::span<const double> t, std::span<const double> y, doubl
   return sum;
 }
 
-// Integral of w(t) * |e| over piecewise-linear e; w is linear in t (1 or t - t0),
-// so the trapezoid on each same-sign piece is exact when w = 1.
+// Integral of w(t) * |e| over one piece [ta, tb] of the piecewise-linear e, split at
+// the zero of e when it changes sign; w is linear in t on the piece (1 or t - t0), so
+// the trapezoid on each same-sign part is exact when w = 1.
 template <typename Weight>
-double abs_integral(std::span<const double> t, std::span<const double> e, Weight w) {
+double abs_piece(double ta, double a, double tb, double b, Weight w) {
+  if ((a < 0.0 && b > 0.0) || (a > 0.0 && b < 0.0)) {
+    const double tz = ta + (tb - ta) * a / (a - b);  // zero of the interpolant
+    return 0.5 * w(ta) * std::abs(a) * (tz - ta) + 0.5 * w(tb) * std::abs(b) * (tb - tz);
+  }
+  return 0.5 * (w(ta) * std::abs(a) + w(tb) * std::abs(b)) * (tb - ta);
+}
+
+// Integral of w(t) * |e| dt, each interval holding `split` split there (where w
+// changes its formula).
+template <typename Weight>
+double abs_integral(std::span<const double> t, std::span<const double> e, Weight w,
+                    std::optional<double> split = std::nullopt) {
   double sum = 0.0;
   for (std::size_t i = 0; i + 1 < t.size(); ++i) {
-    const double a = e[i];
-    const double b = e[i + 1];
-    if ((a < 0.0 && b > 0.0) || (a > 0.0 && b < 0.0)) {
-      const double tz = t[i] + (t[i + 1] - t[i]) * a / (a - b);  // zero of the interpolant
-      sum += 0.5 * w(t[i]) * std::abs(a) * (tz - t[i]);
-      sum += 0.5 * w(t[i + 1]) * std::abs(b) * (t[i + 1] - tz);
+    if (split && t[i] < *split && *split < t[i + 1]) {
+      const double es = e[i] + (e[i + 1] - e[i]) * (*split - t[i]) / (t[i + 1] - t[i]);
+      sum += abs_piece(t[i], e[i], *split, es, w) + abs_piece(*split, es, t[i + 1], e[i + 1], w);
     } else {
-      sum += 0.5 * (w(t[i]) * std::abs(a) + w(t[i + 1]) * std::abs(b)) * (t[i + 1] - t[i]);
+      sum += abs_piece(t[i], e[i], t[i + 1], e[i + 1], w);
     }
   }
   return sum;
 }
 
-}  // namespace
-
-StepMetrics step_metrics(std::span<const double> t, std::span<const double> x,
-                         double x_ref_final, double x0, double tail_window) {
-  check_samples("step_metrics", t, x);
+void check_step_values(double x_ref_final, double x0, double tail_window) {
   if (!std::isfinite(x_ref_final) || !std::isfinite(x0)) {
     throw std::invalid_argument("metrics::step_metrics: x_ref_final and x0 must be finite");
   }
-  const double h = x_ref_final - x0;
-  if (h == 0.0) {
+  if (x_ref_final - x0 == 0.0) {
     throw std::invalid_argument(
         "metrics::step_metrics: step height x_ref_final - x0 is zero; rise time, settling "
         "band and overshoot are defined relative to it");
@@ -107,30 +127,13 @@ StepMetrics step_metrics(std::span<const double> t, std::span<const double> x,
     throw std::invalid_argument("metrics::step_metrics: tail_window must be > 0, got " +
                                 std::to_string(tail_window));
   }
-  const double sgn = h > 0.0 ? 1.0 : -1.0;
-  const double abs_h = std::abs(h);
+}
+
+// Settling time from t_step, MODEL.md 3: the last time |x - x_ref| leaves the 2 %
+// band; 0 when it is inside from the step on, nullopt when outside at the end.
+std::optional<double> settling_time(std::span<const double> t, std::span<const double> x,
+                                    double x_ref_final, double band, double t_step) {
   const std::size_t n = t.size();
-
-  StepMetrics m;
-  m.step_height = h;
-
-  // Progress along the step direction, so a negative step reads like a positive one.
-  std::vector<double> s(n);
-  for (std::size_t i = 0; i < n; ++i) s[i] = (x[i] - x0) * sgn;
-
-  // Rise time, MODEL.md 3: 10 % -> 90 % of h, first crossings.
-  m.t10 = first_reach(t, s, 0.1 * abs_h);
-  m.t90 = first_reach(t, s, 0.9 * abs_h);
-  if (m.t10 && m.t90) m.rise_time = *m.t90 - *m.t10;
-
-  // Overshoot and peak, MODEL.md 3: max(0, max (x - x_ref) sign h / |h|) * 100 %.
-  const auto peak = static_cast<std::size_t>(std::max_element(s.begin(), s.end()) - s.begin());
-  m.peak_time = t[peak] - t.front();
-  m.peak_value = x[peak];
-  m.overshoot_percent = std::max(0.0, (s[peak] - abs_h) / abs_h) * 100.0;
-
-  // Settling time, MODEL.md 3: last time |x - x_ref| leaves the 2 % band.
-  const double band = 0.02 * abs_h;
   std::optional<std::size_t> last_out;
   for (std::size_t i = n; i-- > 0;) {
     if (std::abs(x[i] - x_ref_final) > band) {
@@ -138,16 +141,47 @@ StepMetrics step_metrics(std::span<const double> t, std::span<const double> x,
       break;
     }
   }
-  if (!last_out) {
-    m.settling_time = 0.0;  // inside the band from the first sample on
-  } else if (*last_out + 1 < n) {
-    const std::size_t i = *last_out;
-    const double err_i = x[i] - x_ref_final;
-    const double err_next = x[i + 1] - x_ref_final;
-    const double level = std::copysign(band, err_i);  // the band edge it crosses
-    const double frac = (err_i - level) / (err_i - err_next);
-    m.settling_time = t[i] + frac * (t[i + 1] - t[i]) - t.front();
-  }  // else outside at the end: not settled (nullopt)
+  if (!last_out) return 0.0;
+  if (*last_out + 1 == n) return std::nullopt;
+  const std::size_t i = *last_out;
+  const double err_i = x[i] - x_ref_final;
+  const double err_next = x[i + 1] - x_ref_final;
+  const double level = std::copysign(band, err_i);  // the band edge it crosses
+  const double frac = (err_i - level) / (err_i - err_next);
+  return std::max(t[i] + frac * (t[i + 1] - t[i]), t_step) - t_step;
+}
+
+// The figures of a step at t_step (a time in [t.front(), t.back())) from x0 to
+// x_ref_final; the arguments are checked by the callers.
+StepMetrics measure_step(std::span<const double> t, std::span<const double> x, double t_step,
+                         double x_ref_final, double x0, double tail_window) {
+  const double h = x_ref_final - x0;
+  const double sgn = h > 0.0 ? 1.0 : -1.0;
+  const double abs_h = std::abs(h);
+  const std::size_t n = t.size();
+  const std::size_t from = first_from(t, t_step);
+
+  StepMetrics m;
+  m.step_time = t_step;
+  m.step_height = h;
+
+  // Progress along the step direction, so a negative step reads like a positive one.
+  std::vector<double> s(n);
+  for (std::size_t i = 0; i < n; ++i) s[i] = (x[i] - x0) * sgn;
+
+  // Rise time, MODEL.md 3: 10 % -> 90 % of h, first crossings after the step.
+  m.t10 = first_reach(t, s, 0.1 * abs_h, t_step, from);
+  m.t90 = first_reach(t, s, 0.9 * abs_h, t_step, from);
+  if (m.t10 && m.t90) m.rise_time = *m.t90 - *m.t10;
+
+  // Overshoot and peak, MODEL.md 3: max(0, max (x - x_ref) sign h / |h|) * 100 %.
+  const auto peak = static_cast<std::size_t>(
+      std::max_element(s.begin() + static_cast<std::ptrdiff_t>(from), s.end()) - s.begin());
+  m.peak_time = t[peak] - t_step;
+  m.peak_value = x[peak];
+  m.overshoot_percent = std::max(0.0, (s[peak] - abs_h) / abs_h) * 100.0;
+
+  m.settling_time = settling_time(t, x, x_ref_final, 0.02 * abs_h, t_step);
 
   // Steady-state error, MODEL.md 3: |mean(x_ref - x)| over the last tail_window,
   // time-weighted (trapezoid) so an uneven sample grid does not bias it.
@@ -156,6 +190,39 @@ StepMetrics step_metrics(std::span<const double> t, std::span<const double> x,
   for (std::size_t i = 0; i < n; ++i) e[i] = x_ref_final - x[i];
   m.steady_state_error = std::abs(integral_from(t, e, t_from) / (t.back() - t_from));
   return m;
+}
+
+}  // namespace
+
+Step find_step(std::span<const double> t, std::span<const double> r) {
+  check_samples("find_step", t, r);
+  double scale = 0.0;
+  for (double v : r) scale = std::max(scale, std::abs(v));
+  const double tolerance = 1e-12 * scale;
+  for (std::size_t i = 1; i < r.size(); ++i) {
+    if (std::abs(r[i] - r[0]) > tolerance) return {t[i], r.back()};
+  }
+  return {t.front(), r.back()};
+}
+
+StepMetrics step_metrics(std::span<const double> t, std::span<const double> x,
+                         double x_ref_final, double x0, double tail_window) {
+  check_samples("step_metrics", t, x);
+  check_step_values(x_ref_final, x0, tail_window);
+  return measure_step(t, x, t.front(), x_ref_final, x0, tail_window);
+}
+
+StepMetrics step_metrics(std::span<const double> t, std::span<const double> x, const Step& step,
+                         double tail_window) {
+  check_samples("step_metrics", t, x);
+  if (!(step.time >= t.front() && step.time < t.back())) {
+    throw std::invalid_argument("metrics::step_metrics: the step time " + std::to_string(step.time) +
+                                " s is outside the record [" + std::to_string(t.front()) + ", " +
+                                std::to_string(t.back()) + ") s");
+  }
+  const double x0 = value_at(t, x, step.time);
+  check_step_values(step.final_value, x0, tail_window);
+  return measure_step(t, x, step.time, step.final_value, x0, tail_window);
 }
 
 double ise(std::span<const double> t, std::span<const double> e) {
@@ -182,6 +249,13 @@ double itae(std::span<const double> t, std::span<const double> e) {
   check_samples("itae", t, e);
   const double t0 = t.front();
   return abs_integral(t, e, [t0](double ti) { return ti - t0; });
+}
+
+double itae(std::span<const double> t, std::span<const double> e, double step_time) {
+  check_samples("itae", t, e);
+  if (!std::isfinite(step_time)) throw std::invalid_argument("metrics::itae: the step time must be finite");
+  if (step_time == t.front()) return itae(t, e);  // the same sums, bit for bit
+  return abs_integral(t, e, [step_time](double ti) { return std::max(0.0, ti - step_time); }, step_time);
 }
 
 }  // namespace blocksim::metrics

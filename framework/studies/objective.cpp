@@ -40,7 +40,8 @@ double objective_value(const ObjectiveSpec& spec, const SimulationResult& r) {
   std::vector<double> t = logged_column(r, "time", why);
   if (spec.kind == ObjectiveKind::StepSpec) {
     std::vector<double> x = logged_column(r, spec.signal, why), xr = logged_column(r, spec.reference, why);
-    metrics::StepMetrics m = metrics::step_metrics(t, x, xr.back(), x.front());
+    // From the reference's step (at t.front() for one stepped from the start, as the paper's).
+    metrics::StepMetrics m = metrics::step_metrics(t, x, metrics::find_step(t, xr));
     const StepSpecLimits& l = spec.limits;
     double length = t.back() - t.front();
     double settling = m.settling_time ? *m.settling_time : 2 * length;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "framework/simulation/result.h"
+#include "framework/studies/metrics.h"
 
 namespace blocksim {
 
@@ -19,10 +20,46 @@ struct MetricName {
 };
 
 // Set "step": rise_time, settling_time, overshoot_percent, steady_state_error,
-// peak_time, of `signal` against the final value of `reference`. Set "tracking":
-// rmse, ise, iae, itae of reference - signal. InputError for another set.
+// peak_time, of `signal` against the final value of `reference`, every time from the
+// step. Set "tracking": rmse, ise, iae, itae of reference - signal, ITAE weighted
+// from the step. InputError for another set.
 const std::vector<MetricName>& metric_set(const std::string& set);
 std::vector<std::string> metric_names(const std::string& set);
+
+// What a metric set compares. A column name left empty is found among the logged
+// columns (resolve_metric_columns); `ref_value` is a constant reference instead of a
+// column; `step_time` the step's instant, else found in the reference column (its
+// first sample that departs from its initial value; metrics::find_step) or, against
+// a constant, the first sample.
+struct MetricRequest {
+  std::string set;  // "step" or "tracking"
+  std::string signal, reference;
+  std::optional<double> ref_value;
+  std::optional<double> step_time;  // [s]
+};
+
+// The request with its empty names filled in from `columns` (the logged names, with
+// or without "time"), by this rule:
+// - reference: the one column that reads as a reference: named ref, reference or
+//   setpoint, or NAME_ref, ref_NAME, NAME_reference, NAME_setpoint (case aside);
+// - signal: NAME for a reference NAME_ref or ref_NAME when NAME is logged (x for
+//   x_ref), else the one column left once time and the references are set aside.
+// InputError listing the candidates when none or several fit, and for both a
+// reference column and a constant reference value.
+MetricRequest resolve_metric_columns(const MetricRequest& request, const std::vector<std::string>& columns);
+
+// The figures of one run and what they were measured against.
+struct MetricReport {
+  MetricRequest request;  // resolved: the names used
+  metrics::Step step;     // the step the figures are measured from (time: as found or given)
+  bool step_found = false;  // true when the step time was found in the reference column
+  std::vector<std::pair<std::string, std::optional<double>>> values;  // keyed by metric_key, metric_set() order
+};
+
+// The request's figures for one run (names resolved by resolve_metric_columns);
+// InputError naming the set when a column is missing or the step time is outside
+// the record; std::invalid_argument for unusable samples.
+MetricReport measure_metrics(const MetricRequest& request, const SimulationResult& result);
 
 // The set's figures for one run, in metric_set() order; nullopt where one does not
 // exist (never settled, never reached 90 %). InputError naming the set when a column

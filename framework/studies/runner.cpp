@@ -36,6 +36,7 @@ RunOutcome run_diagram(const RunRequest& request) {
   out.load_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   out.num_blocks = model->num_blocks();
   out.num_states = model->num_states();
+  for (const AlgebraicLoop& loop : model->algebraic_loops()) out.algebraic_loops.push_back(loop.describe());
   out.units.push_back("s");
   for (const auto& u : model->log_units()) out.units.push_back(u);
   out.result = simulate(*model, out.options);

@@ -47,6 +47,7 @@ struct RunOutcome {
   double write_seconds = 0;  // writing the output files (blocksim run times it; 0 elsewhere)
   int num_blocks = 0;
   int num_states = 0;
+  std::vector<std::string> algebraic_loops;  // AlgebraicLoop::describe() of each, for the summary
 };
 
 RunOutcome run_diagram(const RunRequest& request);

@@ -99,7 +99,12 @@ SweepRow run_sweep_row(const DiagramTemplate& diagram, const SweepSpec& spec, co
       row.message = "solver failed at t = " + format_number(o.result.failure_time) + ": " + *o.result.failure;
     } else {
       row.status = "ok";
-      if (!row.metrics.empty()) row.metrics = metric_values(spec.metrics, o.result, spec.signal, spec.reference);
+      if (!row.metrics.empty()) {
+        const MetricRequest request{spec.metrics, spec.signal, spec.reference, spec.ref_value, spec.step_time};
+        std::vector<std::optional<double>> values;
+        for (const auto& keyed : measure_metrics(request, o.result).values) values.push_back(keyed.second);
+        row.metrics = std::move(values);
+      }
     }
   } catch (const std::exception& e) {
     row.status = "error";

@@ -44,7 +44,8 @@ struct SweepSpec {
   std::uint64_t seed = 1;
   SimulationOverrides simulation;
   std::string metrics;  // "", "step" or "tracking" (see metric_values)
-  std::string signal = "x", reference = "x_ref";
+  std::string signal = "x", reference = "x_ref";  // "" : found (resolve_metric_columns)
+  std::optional<double> ref_value, step_time;      // a constant reference; the step's instant [s]
   int jobs = 0;  // 0: one per core
 };
 

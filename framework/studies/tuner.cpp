@@ -218,4 +218,11 @@ TuneResult minimize(const std::vector<TunedParameter>& params, const TunerObject
   return s.result();
 }
 
+const char* bound_reached(const TunedParameter& p, double value) {
+  const double margin = kBoundTolerance * (p.upper - p.lower);
+  if (value <= p.lower + margin) return "lower";
+  if (value >= p.upper - margin) return "upper";
+  return nullptr;
+}
+
 }  // namespace blocksim

@@ -24,6 +24,12 @@ struct TunedParameter {
   double start = 0;  // within [lower, upper]
 };
 
+// "lower" or "upper" when `value` finished on that bound of p's range, or within
+// kBoundTolerance of the range's width of it: the optimum may lie outside the range,
+// which a user should widen; nullptr when inside.
+constexpr double kBoundTolerance = 1e-3;
+const char* bound_reached(const TunedParameter& p, double value);
+
 struct TunerProgress {
   int evaluation = 0;  // 1-based count of objective evaluations so far
   int max_evals = 0;

@@ -211,5 +211,90 @@ TEST(MetricsErrors, StepMetricsRejectsZeroStepAndEmptyWindow) {
   expect_invalid([&] { (void)step_metrics(t, y, 1.0, 0.0, 0.0); }, "tail_window must be > 0");
 }
 
+// A first-order lag h / (tau s + 1) stepped at t_step: x = 0 before, h (1 - exp(-(t -
+// t_step) / tau)) after. Rise ln(9) tau, t10 ln(10/9) tau, t90 ln(10) tau, 2 %
+// settling ln(50) tau, all from the step (MODEL.md section 3).
+double delayed_lag(double t, double t_step, double tau, double h) {
+  return t < t_step ? 0.0 : h * (1.0 - std::exp(-(t - t_step) / tau));
+}
+
+TEST(DelayedStep, FindStepTakesTheFirstSampleOffTheInitialValue) {
+  const auto r = sample(0.0, 2.0, 0.01, [](double t) { return t >= 0.5 ? 3.0 : 1.0; });
+  const Step step = find_step(r.t, r.y);
+  EXPECT_DOUBLE_EQ(step.time, 0.5);
+  EXPECT_EQ(step.final_value, 3.0);
+  // A constant reference (or one stepped before the first sample): the first sample.
+  const auto flat = sample(1.0, 2.0, 0.1, [](double) { return 0.25; });
+  EXPECT_EQ(find_step(flat.t, flat.y).time, 1.0);
+  EXPECT_EQ(find_step(flat.t, flat.y).final_value, 0.25);
+  // Rounding in a computed reference is not a step.
+  auto noisy = flat;
+  noisy.y[3] += 1e-14;
+  EXPECT_EQ(find_step(noisy.t, noisy.y).time, 1.0);
+}
+
+TEST(DelayedStep, FirstOrderLagSteppedAtHalfASecondHasTheAnalyticTimesFromTheStep) {
+  const double tau = 0.2, h = 2.0, t_step = 0.5;
+  const auto s = sample(0.0, 3.0, 1e-5, [&](double t) { return delayed_lag(t, t_step, tau, h); });
+  const StepMetrics m = step_metrics(s.t, s.y, Step{t_step, h});
+  EXPECT_EQ(m.step_time, t_step);
+  EXPECT_DOUBLE_EQ(m.step_height, h);
+  EXPECT_NEAR(*m.t10, tau * std::log(10.0 / 9.0), 1e-4);
+  EXPECT_NEAR(*m.t90, tau * std::log(10.0), 1e-4);
+  EXPECT_NEAR(*m.rise_time, tau * std::log(9.0), 1e-4);
+  EXPECT_NEAR(*m.settling_time, -std::log(0.02) * tau, 1e-4);
+  EXPECT_EQ(m.overshoot_percent, 0.0);
+  // Monotone: its extreme is the last sample, 2.5 s after the step.
+  EXPECT_NEAR(m.peak_time, 3.0 - t_step, 1e-9);
+  // The same samples judged as if stepped at t = 0 put the 0.5 s delay into every time.
+  const StepMetrics from_zero = step_metrics(s.t, s.y, h, 0.0);
+  EXPECT_NEAR(*from_zero.t90 - *m.t90, t_step, 1e-4);
+  EXPECT_NEAR(*from_zero.settling_time - *m.settling_time, t_step, 1e-4);
+}
+
+TEST(DelayedStep, UnderdampedResponseSteppedLatePeaksAtPiOverWdFromTheStep) {
+  const double zeta = 0.3, wn = 10.0, t_step = 0.7;
+  const auto s = sample(0.0, 5.0, 1e-4, [&](double t) { return t < t_step ? 0.0 : second_order(t - t_step, zeta, wn); });
+  const StepMetrics m = step_metrics(s.t, s.y, Step{t_step, 1.0});
+  EXPECT_NEAR(m.overshoot_percent, expected_overshoot(zeta), 1e-3);
+  EXPECT_NEAR(m.peak_time, std::numbers::pi / (wn * std::sqrt(1.0 - zeta * zeta)), 1e-4);
+  ASSERT_TRUE(m.settling_time);
+  EXPECT_NEAR(std::abs(second_order(*m.settling_time, zeta, wn) - 1.0), 0.02, 1e-6);
+}
+
+TEST(DelayedStep, StepBetweenSamplesStartsFromTheInterpolatedResponse) {
+  // x ramps from 1 to 2 over [0, 1] sampled every 0.5 s; a step at 0.25 starts from
+  // x = 1.25 (interpolated) towards 2, so 10 % of h = 0.075 is reached 0.075 s later.
+  const std::vector<double> t{0.0, 0.5, 1.0, 2.0};
+  const std::vector<double> x{1.0, 1.5, 2.0, 2.0};
+  const StepMetrics m = step_metrics(t, x, Step{0.25, 2.0});
+  EXPECT_DOUBLE_EQ(m.step_height, 0.75);
+  EXPECT_NEAR(*m.t10, 0.075, 1e-12);
+  EXPECT_NEAR(*m.t90, 0.675, 1e-12);
+}
+
+TEST(DelayedStep, ItaeWeightStartsAtTheStep) {
+  // e = 1 on [0, 2], step at 0.5 inside the first interval: integral of (t - 0.5) over
+  // [0.5, 2] = 1.5^2 / 2 = 1.125, nothing before the step.
+  const std::vector<double> t{0.0, 1.0, 2.0};
+  const std::vector<double> e{1.0, 1.0, 1.0};
+  EXPECT_NEAR(itae(t, e, 0.5), 1.125, 1e-15);
+  EXPECT_DOUBLE_EQ(itae(t, e, 0.0), itae(t, e));
+  // The lag's error after a step at 0.5 (and a constant error of 1 before it, which
+  // must not count): integral of s exp(-s/tau) over [0, S] = tau^2 (1 - (1 + S/tau) e^(-S/tau)).
+  const double tau = 0.2, t_step = 0.5, span = 2.5;
+  const auto s = sample(0.0, t_step + span, 1e-4,
+                        [&](double ti) { return ti < t_step ? 1.0 : 1.0 - delayed_lag(ti, t_step, tau, 1.0); });
+  const double exact = tau * tau * (1.0 - (1.0 + span / tau) * std::exp(-span / tau));
+  EXPECT_NEAR(itae(s.t, s.y, t_step), exact, 1e-7);
+}
+
+TEST(DelayedStep, AStepTimeOutsideTheRecordIsRejected) {
+  const std::vector<double> t{0.0, 1.0, 2.0};
+  const std::vector<double> y{0.0, 1.0, 1.0};
+  expect_invalid([&] { (void)step_metrics(t, y, Step{2.0, 1.0}); }, "the step time 2.000000 s is outside the record");
+  expect_invalid([&] { (void)step_metrics(t, y, Step{-1.0, 1.0}); }, "outside the record");
+}
+
 }  // namespace
 }  // namespace blocksim::metrics

@@ -17,73 +17,75 @@ namespace blocksim::cli {
 namespace {
 struct CheckArgs {
   DiagramArgs input;
+  bool quiet = false;
 };
 
 int check(const CheckArgs& a) {
+  std::ostream& out = report_stream(a.quiet);
   LoadedDiagram loaded = load_diagram(a.input.diagram, a.input.load_options());
-  std::cout << loaded.file << ": diagram '" << loaded.diagram.name() << "', " << loaded.diagram.blocks().size()
+  out << loaded.file << ": diagram '" << loaded.diagram.name() << "', " << loaded.diagram.blocks().size()
             << " blocks, " << loaded.diagram.connections().size() << " connections\n";
   auto model = compile(std::move(loaded.diagram));  // throws for bad connections and widths
   // Throws for a solver that cannot run this model (cvode or rk4 with loops).
   const std::string method(name_of(solver_method_for(*model, loaded.simulation.solver)));
-  std::cout << "parameters:\n";
+  out << "parameters:\n";
   for (const auto& p : loaded.parameters) {
     std::ostringstream value;
     value << p.value;
     // The expression only when it says more than the value ("pi*d^2/4", not "2").
-    std::cout << "  " << p.name << " = " << value.str() << (p.unit.empty() ? "" : " [" + p.unit + "]")
+    out << "  " << p.name << " = " << value.str() << (p.unit.empty() ? "" : " [" + p.unit + "]")
               << (p.text != value.str() ? "   (" + p.text + ")" : "") << "\n";
   }
-  std::cout << "execution order:\n";
+  out << "execution order:\n";
   int i = 0;
-  for (const auto& name : model->execution_order()) std::cout << "  " << ++i << ". " << name << "\n";
-  std::cout << "states: " << model->num_states() << "\n";
+  for (const auto& name : model->execution_order()) out << "  " << ++i << ". " << name << "\n";
+  out << "states: " << model->num_states() << "\n";
   // check solves nothing: with algebraic loops, x0 is from their initial guesses.
   const bool unsolved = model->num_algebraic() > 0;
   auto x0 = model->initial_states(loaded.simulation.t0, /*solve_loops=*/false);
   for (int s = 0; s < model->num_states(); ++s)
-    std::cout << "  " << model->state_names()[s] << "  x0 = " << x0[s] << (unsolved ? " (loops unsolved)" : "")
+    out << "  " << model->state_names()[s] << "  x0 = " << x0[s] << (unsolved ? " (loops unsolved)" : "")
               << "  nominal " << model->state_nominals()[s] << "\n";
   const auto& loops = model->algebraic_loops();
-  if (loops.empty()) std::cout << "algebraic loops: none\n";
-  else std::cout << "algebraic loops: " << loops.size() << " (solved with IDA)\n";
+  if (loops.empty()) out << "algebraic loops: none\n";
+  else out << "algebraic loops: " << loops.size() << " (solved with IDA)\n";
   for (size_t k = 0; k < loops.size(); ++k) {
     const AlgebraicLoop& l = loops[k];
-    std::cout << "  loop " << k + 1 << ": ";
-    for (size_t p = 0; p < l.ports.size(); ++p) std::cout << (p ? ", " : "") << l.ports[p];
-    std::cout << "\n    tearing: ";
-    for (size_t p = 0; p < l.tearing.size(); ++p) std::cout << (p ? ", " : "") << l.tearing[p];
-    std::cout << " (" << l.unknowns << (l.unknowns == 1 ? " unknown" : " unknowns") << ")\n    solver: " << method
+    out << "  loop " << k + 1 << ": ";
+    for (size_t p = 0; p < l.ports.size(); ++p) out << (p ? ", " : "") << l.ports[p];
+    out << "\n    tearing: ";
+    for (size_t p = 0; p < l.tearing.size(); ++p) out << (p ? ", " : "") << l.tearing[p];
+    out << " (" << l.unknowns << (l.unknowns == 1 ? " unknown" : " unknowns") << ")\n    solver: " << method
               << "\n";
   }
   // What --jacobian auto will take, and why not analytic.
   const std::string why = AnalyticJacobian::unavailable_reason(*model);
-  std::cout << "analytic Jacobian: " << (why.empty() ? "available" : "none, " + why) << "\n";
+  out << "analytic Jacobian: " << (why.empty() ? "available" : "none, " + why) << "\n";
   const std::string why_linear = analysis::analytic_linearization_unavailable(*model);
-  std::cout << "linearisation (blocksim linearize): "
+  out << "linearisation (blocksim linearize): "
             << (why_linear.empty() ? "analytic at any analysis point" : "central differences, " + why_linear) << "\n";
   // Events and discrete time: the surfaces the solver locates, and the sample rates.
   const int nz = model->num_zero_crossings();
-  std::cout << "zero crossings: " << nz << (nz == 1 ? " surface" : " surfaces") << "\n";
+  out << "zero crossings: " << nz << (nz == 1 ? " surface" : " surfaces") << "\n";
   for (int z = 0; z < nz;) {
     const int b = model->zero_crossing_block(z);
-    std::cout << "  " << model->block_path(b) << ":";
+    out << "  " << model->block_path(b) << ":";
     for (; z < nz && model->zero_crossing_block(z) == b; ++z)
-      std::cout << " " << model->zero_crossing_name(z);
-    std::cout << "\n";
+      out << " " << model->zero_crossing_name(z);
+    out << "\n";
   }
   const auto& rates = model->sample_rates();
-  std::cout << "sample rates: " << (rates.empty() ? "none (continuous)" : std::to_string(rates.size())) << "\n";
+  out << "sample rates: " << (rates.empty() ? "none (continuous)" : std::to_string(rates.size())) << "\n";
   for (const auto& rate : rates) {
-    std::cout << "  Ts " << rate.period << " s";
-    if (rate.offset != 0) std::cout << ", offset " << rate.offset << " s";
-    std::cout << ":";
-    for (int b : rate.blocks) std::cout << " " << model->block_path(b);
-    std::cout << "\n";
+    out << "  Ts " << rate.period << " s";
+    if (rate.offset != 0) out << ", offset " << rate.offset << " s";
+    out << ":";
+    for (int b : rate.blocks) out << " " << model->block_path(b);
+    out << "\n";
   }
-  std::cout << "logged: ";
-  for (size_t c = 0; c < model->log_columns().size(); ++c) std::cout << (c ? ", " : "") << model->log_columns()[c];
-  std::cout << "\nsolver: " << method << ", rtol " << loaded.simulation.solver.rtol
+  out << "logged: ";
+  for (size_t c = 0; c < model->log_columns().size(); ++c) out << (c ? ", " : "") << model->log_columns()[c];
+  out << "\nsolver: " << method << ", rtol " << loaded.simulation.solver.rtol
             << ", t_end " << loaded.simulation.t_end << " s\nok\n";
   return 0;
 }
@@ -93,6 +95,7 @@ Action add_check_command(CLI::App& app) {
   auto args = std::make_shared<CheckArgs>();
   CLI::App* sub = app.add_subcommand("check", "validate a diagram; print execution order, states and loops");
   add_diagram_options(*sub, args->input);
+  sub->add_flag("--quiet,-q", args->quiet, "print nothing on success: the exit code says whether the diagram is valid");
   return [args]() { return check(*args); };
 }
 

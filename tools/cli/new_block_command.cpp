@@ -9,6 +9,7 @@
 #include "framework/registry.h"
 #include "tools/cli/block_skeleton.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/run_support.h"
 
 namespace blocksim::cli {
 
@@ -16,6 +17,7 @@ namespace {
 
 struct NewBlockArgs {
   std::string name, dir;
+  bool quiet = false;
 };
 
 int new_block(const NewBlockArgs& a) {
@@ -29,14 +31,15 @@ int new_block(const NewBlockArgs& a) {
       throw InputError({(fs::path(a.dir) / f.name).string(), 0}, "exists already; new-block overwrites nothing");
   // All written under temporary names first, then renamed: complete or absent.
   std::vector<std::unique_ptr<AtomicFile>> outputs;
+  std::ostream& report = report_stream(a.quiet);
   for (const auto& f : files) {
     outputs.push_back(std::make_unique<AtomicFile>((fs::path(a.dir) / f.name).string()));
     outputs.back()->stream() << f.text;
   }
   for (auto& out : outputs) out->commit();
-  std::cout << "wrote";
-  for (const auto& f : files) std::cout << " " << (fs::path(a.dir) / f.name).string();
-  std::cout << "\nbuild and test: cmake -S " << a.dir << " -B " << a.dir << "/build -DCMAKE_PREFIX_PATH=<blocksim prefix>"
+  report << "wrote";
+  for (const auto& f : files) report << " " << (fs::path(a.dir) / f.name).string();
+  report << "\nbuild and test: cmake -S " << a.dir << " -B " << a.dir << "/build -DCMAKE_PREFIX_PATH=<blocksim prefix>"
             << " && cmake --build " << a.dir << "/build && ctest --test-dir " << a.dir << "/build\n";
   return 0;
 }
@@ -48,6 +51,7 @@ Action add_new_block_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("new-block", "write a block library skeleton: header, source, test, CMakeLists.txt");
   sub->add_option("name", args->name, "block type name, PascalCase (FirstOrderLag)")->required();
   sub->add_option("--dir", args->dir, "directory to write into (created if missing)")->required();
+  sub->add_flag("--quiet,-q", args->quiet, "print nothing on success");
   return [args]() { return new_block(*args); };
 }
 

@@ -7,6 +7,7 @@
 #include "framework/io/output_files.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/installed_paths.h"
+#include "tools/cli/run_support.h"
 #include "tools/paper/paper_experiments.h"
 
 namespace blocksim::cli {
@@ -15,11 +16,13 @@ namespace {
 struct PaperArgs {
   std::string out_dir, json, diagrams = shipped_diagram_dir(), gains = "paper";
   int jobs = 0;
+  bool quiet = false;
 };
 
 // --gains both: the two studies side by side; the CSVs and figures of the tuned
 // gains go to OUT_DIR/tuned/.
 int reproduce(const PaperArgs& a) {
+  std::ostream& out = report_stream(a.quiet);
   paper::Options o;
   o.diagram_dir = a.diagrams;
   o.jobs = a.jobs;
@@ -31,10 +34,10 @@ int reproduce(const PaperArgs& a) {
     studies.emplace_back("tuned", paper::run_study(o));
   }
   if (studies.size() == 2) {
-    paper::print_comparison(std::cout, studies[0].second, studies[1].second);
+    paper::print_comparison(out, studies[0].second, studies[1].second);
   } else {
-    if (a.gains == "tuned") std::cout << "Gains: tuned (" << a.diagrams << "/tuned_gains_{cascade,pid}.xml)\n\n";
-    paper::print_tables(std::cout, studies[0].second);
+    if (a.gains == "tuned") out << "Gains: tuned (" << a.diagrams << "/tuned_gains_{cascade,pid}.xml)\n\n";
+    paper::print_tables(out, studies[0].second);
   }
   size_t runs = 0;
   double wall = 0;
@@ -42,7 +45,7 @@ int reproduce(const PaperArgs& a) {
     runs += s.runs.size();
     wall += s.wall_seconds;
   }
-  std::cout << "\n" << runs << " runs in " << wall << " s wall\n";
+  out << "\n" << runs << " runs in " << wall << " s wall\n";
   if (!a.json.empty()) {
     nlohmann::json j;
     if (studies.size() == 2) {
@@ -59,8 +62,8 @@ int reproduce(const PaperArgs& a) {
     for (const auto& [name, s] : studies) {
       std::string dir = studies.size() == 2 && name == "tuned" ? a.out_dir + "/tuned" : a.out_dir;
       auto figures = paper::write_outputs(s, dir);
-      std::cout << "CSVs in " << dir << "/csv/, " << figures.size() << " figures (" << name << " gains):\n";
-      for (const auto& f : figures) std::cout << "  " << f << "\n";
+      out << "CSVs in " << dir << "/csv/, " << figures.size() << " figures (" << name << " gains):\n";
+      for (const auto& f : figures) out << "  " << f << "\n";
     }
   }
   return 0;
@@ -77,6 +80,7 @@ Action add_reproduce_paper_command(CLI::App& app) {
                   "paper (Table 1, default) | tuned (diagrams/tuned_gains_*.xml) | both, side by side")
       ->check(CLI::IsMember({"paper", "tuned", "both"}));
   sub->add_option("--diagrams", args->diagrams, "directory of the shipped diagrams")->check(CLI::ExistingDirectory);
+  sub->add_flag("--quiet,-q", args->quiet, "print nothing on success");
   return [args]() { return reproduce(*args); };
 }
 

@@ -50,7 +50,7 @@ int run(const RunArgs& a) {
   // and bad input writes no file.
   nlohmann::json metrics;
   if (!a.metrics.set.empty() && !r.failure)
-    metrics = metrics_json(r, a.metrics.set, a.metrics.signal, a.metrics.reference);
+    metrics = metrics_json(r, a.metrics);
   // Every output is written under a temporary name and all are renamed together at
   // the end: a failing JSON or plot leaves no CSV behind (framework/io/output_files.h).
   OutputSet outputs;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 
 #include "framework/error.h"
@@ -11,6 +12,7 @@
 #include "framework/simulation/validate.h"
 #include "framework/studies/run_metrics.h"
 #include "framework/solvers/solver.h"
+#include "framework/text.h"
 
 namespace blocksim::cli {
 
@@ -68,6 +70,11 @@ CLI::Validator setting(const std::string& name) {
 }
 }  // namespace
 
+std::ostream& report_stream(bool quiet) {
+  static std::ostream discard(nullptr);  // no buffer: every write is dropped
+  return quiet ? discard : std::cout;
+}
+
 CLI::Validator finite_positive() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
@@ -104,9 +111,15 @@ void add_simulation_options(CLI::App& app, SimulationOverrides& sim, std::string
 }
 
 void add_metric_options(CLI::App& app, MetricArgs& m, const std::string& where) {
-  app.add_option("--metrics", m.set, "step | tracking: performance metrics of --signal against --ref" + where);
-  app.add_option("--signal", m.signal, "logged column the metrics judge (default x)");
-  app.add_option("--ref", m.reference, "logged reference column (default x_ref)");
+  app.add_option("--metrics", m.set,
+                 "step | tracking: performance metrics of --signal against --ref, every time from the step" + where);
+  app.add_option("--signal", m.signal,
+                 "logged column the metrics judge (default: NAME for a reference NAME_ref, else the one other column)");
+  app.add_option("--ref", m.reference,
+                 "logged reference column (default: the one named ref, setpoint, NAME_ref or ref_NAME)");
+  app.add_option("--ref-value", m.ref_value, "a constant reference instead of a column")->check(CLI::Number);
+  app.add_option("--step-time", m.step_time,
+                 "the step's instant [s] (default: the reference's first sample off its initial value)");
 }
 
 namespace {
@@ -148,6 +161,7 @@ nlohmann::json summary_json(const RunOutcome& o) {
                  {"mode_repairs", r.mode_repairs},
                  {"root_evals", r.stats.root_evals}};
   j["warnings"] = r.warnings;
+  j["algebraic_loops"] = o.algebraic_loops;
   j["wall_s"] = {{"load", o.load_seconds}, {"solve", r.solve_seconds}, {"write", o.write_seconds}};
   j["status"] = r.failure ? "failed" : "ok";
   if (r.failure) j["failure"] = {{"time", r.failure_time}, {"message", *r.failure}};
@@ -155,16 +169,48 @@ nlohmann::json summary_json(const RunOutcome& o) {
   return j;
 }
 
-nlohmann::json metrics_json(const SimulationResult& r, const std::string& set, const std::string& signal,
-                            const std::string& ref) {
-  const auto values = for_option("--metrics " + set, [&] { return keyed_metric_values(set, r, signal, ref); });
+namespace {
+// The keys of metrics_json that say what the figures were measured against.
+bool is_metric_context(const std::string& key) {
+  for (const char* k : {"kind", "signal", "reference", "ref_value", "step_time_s", "step_from"})
+    if (key == k) return true;
+  return false;
+}
+}  // namespace
+
+nlohmann::json metrics_json(const SimulationResult& r, const MetricArgs& request) {
+  const MetricReport report = for_option("--metrics " + request.set, [&] {
+    try {
+      return measure_metrics(request, r);
+    } catch (const InputError& e) {
+      throw InputError(e.where(), e.message() + " (choose with --signal, --ref, --ref-value, --step-time)");
+    }
+  });
   nlohmann::json j = nlohmann::json::object();
-  for (const auto& [key, value] : values) j[key] = optional_number(value);
-  j["kind"] = set;
-  j["signal"] = signal;
-  j["reference"] = ref;
+  for (const auto& [key, value] : report.values) j[key] = optional_number(value);
+  const MetricRequest& q = report.request;
+  j["kind"] = q.set;
+  j["signal"] = q.signal;
+  j["reference"] = q.ref_value ? nlohmann::json(nullptr) : nlohmann::json(q.reference);
+  j["ref_value"] = q.ref_value ? nlohmann::json(*q.ref_value) : nlohmann::json(nullptr);
+  j["step_time_s"] = report.step.time;
+  j["step_from"] = q.step_time ? "given" : report.step_found ? "reference" : "first sample";
   return j;
 }
+
+namespace {
+// The algebraic loops the solver settles at every step (IDA, as algebraic unknowns),
+// named by their signals: a loop a user did not mean to draw is a common surprise.
+void print_algebraic_loops(std::ostream& out, const RunOutcome& o) {
+  constexpr size_t kShown = 5;
+  const auto& loops = o.algebraic_loops;
+  if (loops.empty()) return;
+  out << "  warning: " << loops.size() << " algebraic loop" << (loops.size() == 1 ? "" : "s") << ", solved by "
+      << o.result.solver << " at every step:\n";
+  for (size_t k = 0; k < loops.size() && k < kShown; ++k) out << "    " << loops[k] << "\n";
+  if (loops.size() > kShown) out << "    ... and " << loops.size() - kShown << " more (blocksim check lists them)\n";
+}
+}  // namespace
 
 void print_summary(std::ostream& out, const RunOutcome& o, const std::string& csv, const nlohmann::json& metrics) {
   const SimulationResult& r = o.result;
@@ -173,15 +219,23 @@ void print_summary(std::ostream& out, const RunOutcome& o, const std::string& cs
   out << "  solver " << r.solver << (r.linear_solver.empty() ? "" : " (" + r.linear_solver + ")") << ": " << r.stats.steps << " steps, " << r.stats.rhs_evals << " rhs evals, "
       << r.stats.jac_evals << " Jacobians" << (r.jacobian.empty() ? "" : " (" + r.jacobian + ")") << ", " << r.stats.error_test_failures << " error-test fails, "
       << r.stats.nonlinear_failures << " nonlinear fails, " << r.stats.restarts << " restarts\n";
+  print_algebraic_loops(out, o);
   if (!r.events.empty() || r.sample_hits > 0)
     out << "  events: " << r.events.size() << " zero crossings, " << r.sample_hits << " sample hits\n";
+  if (!o.options.zero_crossing)
+    out << "  events: zero-crossing detection off (--no-zero-crossing): modes follow their signals, no event is "
+           "located\n";
   out << std::fixed << std::setprecision(4) << "  wall: load " << o.load_seconds << " s, solve " << r.solve_seconds
       << " s, write " << o.write_seconds << " s\n" << std::defaultfloat;
   if (!metrics.is_null()) {
+    const std::string reference = metrics["ref_value"].is_null()
+                                      ? metrics["reference"].get<std::string>()
+                                      : message_number(metrics["ref_value"].get<double>()) + " (constant)";
     out << "  metrics (" << metrics["kind"].get<std::string>() << ", " << metrics["signal"].get<std::string>()
-        << " vs " << metrics["reference"].get<std::string>() << "):";
+        << " vs " << reference << ", from the step at " << message_number(metrics["step_time_s"].get<double>())
+        << " s):";
     for (const auto& [k, v] : metrics.items()) {
-      if (k == "kind" || k == "signal" || k == "reference") continue;
+      if (is_metric_context(k)) continue;
       std::string text = "n/a";
       if (v.is_number()) {
         char buffer[32];

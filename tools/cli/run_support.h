@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "framework/error.h"
+#include "framework/studies/run_metrics.h"
 #include "framework/studies/runner.h"
 
 namespace blocksim::cli {
@@ -35,21 +36,23 @@ std::string default_output_path(const std::string& diagram, const std::string& e
 // A finite number > 0 (CLI11's PositiveNumber lets NaN through: NaN <= 0 is false).
 CLI::Validator finite_positive();
 
+// Where a command prints its report: std::cout, or a stream that discards it for
+// --quiet ("print nothing on success"; warnings and errors still go to std::cerr).
+std::ostream& report_stream(bool quiet);
+
 void add_simulation_options(CLI::App& app, SimulationOverrides& sim, std::string& output_times);
 
-// --metrics step|tracking, --signal and --ref (defaults x and x_ref); `where` (", per
-// run") goes into the help.
-struct MetricArgs {
-  std::string set;  // "" for none
-  std::string signal = "x", reference = "x_ref";
-};
+// --metrics step|tracking, --signal, --ref, --ref-value and --step-time (names left
+// out are found: resolve_metric_columns); `where` (", per run") goes into the help.
+using MetricArgs = MetricRequest;  // set "" for none
 void add_metric_options(CLI::App& app, MetricArgs& m, const std::string& where = "");
 
 nlohmann::json summary_json(const RunOutcome& outcome);
-// The metric set's figures (framework/studies/run_metrics.h) as JSON: time figures
-// keyed NAME_s, a figure that does not exist null. InputError naming --metrics.
-nlohmann::json metrics_json(const SimulationResult& r, const std::string& set, const std::string& signal,
-                            const std::string& ref);
+// The requested figures (framework/studies/run_metrics.h) as JSON: time figures
+// keyed NAME_s, a figure that does not exist null, with what they were measured
+// against (signal, reference or ref_value, step_time_s, step_from). InputError
+// naming --metrics and the options that choose.
+nlohmann::json metrics_json(const SimulationResult& r, const MetricArgs& request);
 void print_summary(std::ostream& out, const RunOutcome& outcome, const std::string& csv,
                    const nlohmann::json& metrics);
 

@@ -63,6 +63,8 @@ SweepSpec sweep_spec(const SweepArgs& a, bool seed_given) {
   spec.metrics = a.metrics.set;
   spec.signal = a.metrics.signal;
   spec.reference = a.metrics.reference;
+  spec.ref_value = a.metrics.ref_value;
+  spec.step_time = a.metrics.step_time;
   spec.jobs = a.jobs;
   spec.simulation = a.sim;
   if (!a.output_times.empty()) spec.simulation.output_times = parse_number_list(a.output_times, "--output-times");
@@ -77,8 +79,11 @@ void check_against_diagram(const SweepSpec& spec, const SweepArgs& a, const Diag
     require_parameter(diagram, spec.distributions[i].name, "--dist", a.dists[i]);
   if (spec.metrics.empty()) return;
   const auto& logged = diagram.log_columns();
-  for (const auto& column : {spec.signal, spec.reference})
-    if (std::find(logged.begin(), logged.end(), column) == logged.end())
+  const MetricRequest request = for_option("--metrics " + spec.metrics, [&] {
+    return resolve_metric_columns({spec.metrics, spec.signal, spec.reference, spec.ref_value, spec.step_time}, logged);
+  });
+  for (const auto& column : {request.signal, request.reference})
+    if (!column.empty() && std::find(logged.begin(), logged.end(), column) == logged.end())
       throw InputError("--metrics " + spec.metrics + " needs a logged column '" + column + "' (columns: " +
                        join(logged) + "; choose with --signal and --ref)");
 }

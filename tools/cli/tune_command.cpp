@@ -275,9 +275,12 @@ void print_tune_report(std::ostream& out, const TuneArgs& a, const TuneProblem& 
     out << " (" << std::showpos << std::fixed << std::setprecision(1) << 100 * (r.best_value / r.start_value - 1)
         << " %)" << std::noshowpos << std::defaultfloat;
   out << "\n";
-  for (size_t i = 0; i < p.names.size(); ++i)
+  for (size_t i = 0; i < p.names.size(); ++i) {
+    const char* bound = bound_reached(p.params[i], r.best[i]);
     out << "  " << p.names[i] << " = " << g(r.start[i]) << " -> " << g(r.best[i]) << "   [" << g(p.params[i].lower)
-        << ", " << g(p.params[i].upper) << "]\n";
+        << ", " << g(p.params[i].upper) << "]" << (bound ? std::string("   <- on its ") + bound + " bound" : "")
+        << "\n";
+  }
   out << "  per experiment (objective, weight): start -> best\n";
   for (size_t i = 0; i < p.experiments.size(); ++i) {
     const auto& s0 = scores.start().experiments[i];
@@ -286,6 +289,16 @@ void print_tune_report(std::ostream& out, const TuneArgs& a, const TuneProblem& 
         << g(p.experiments[i].weight) << "): " << (s0.ok ? g(s0.value) : "failed") << " -> "
         << (s1.ok ? g(s1.value) : "failed") << "\n";
   }
+}
+
+// A warning per parameter that finished on a bound (bound_reached): printed even
+// with --quiet, since the range, not the tuner, may have decided the answer.
+void warn_of_bounds(std::ostream& out, const TuneProblem& p, const TuneResult& r) {
+  for (size_t i = 0; i < p.names.size(); ++i)
+    if (const char* bound = bound_reached(p.params[i], r.best[i]))
+      out << "warning: " << p.names[i] << " = " << g(r.best[i]) << " finished on its " << bound << " bound ("
+          << "range [" << g(p.params[i].lower) << ", " << g(p.params[i].upper)
+          << "]): the best value may lie outside it; widen the range with --vary\n";
 }
 
 void write_tuned_parameters(std::ostream& out, const TuneProblem& p, const TunerOptions& o,
@@ -322,9 +335,14 @@ void write_tune_json(std::ostream& out, const TuneProblem& p, const TuneResult& 
   j["wall_s"] = wall;
   j["start_value"] = r.start_feasible ? nlohmann::json(r.start_value) : nlohmann::json(nullptr);
   j["best_value"] = r.best_value;
-  for (size_t i = 0; i < p.names.size(); ++i)
-    j["parameters"][p.names[i]] = {{"start", r.start[i]}, {"best", r.best[i]}, {"lower", p.params[i].lower},
-                                   {"upper", p.params[i].upper}};
+  for (size_t i = 0; i < p.names.size(); ++i) {
+    const char* bound = bound_reached(p.params[i], r.best[i]);
+    j["parameters"][p.names[i]] = {{"start", r.start[i]},
+                                   {"best", r.best[i]},
+                                   {"lower", p.params[i].lower},
+                                   {"upper", p.params[i].upper},
+                                   {"at_bound", bound ? nlohmann::json(bound) : nlohmann::json(nullptr)}};
+  }
   for (size_t i = 0; i < p.experiments.size(); ++i) {
     const ExperimentScore& start = scores.start().experiments[i];
     j["experiments"].push_back({{"label", p.experiments[i].label},
@@ -377,7 +395,7 @@ int tune(const TuneArgs& a) {
   scores.keep_result(r);
   double wall = std::chrono::duration<double>(Clock::now() - started).count();
 
-  print_tune_report(std::cout, a, p, o, r, scores, wall);
+  if (!a.quiet) print_tune_report(std::cout, a, p, o, r, scores, wall);
   if (!r.feasible) {
     std::string first;
     for (const auto& e : scores.start().experiments)
@@ -390,8 +408,9 @@ int tune(const TuneArgs& a) {
   }
   if (!a.out.empty()) {
     write_tuned_parameters(parameters_file->stream(), p, o, a.local, r);
-    std::cout << "  parameters -> " << a.out << "\n";
+    if (!a.quiet) std::cout << "  parameters -> " << a.out << "\n";
   }
+  warn_of_bounds(std::cerr, p, r);
   if (json_file) write_tune_json(json_file->stream(), p, r, scores, wall);
   outputs.commit();
   return 0;
@@ -431,7 +450,7 @@ Action add_tune_command(CLI::App& app) {
   add_simulation_options(*sub, a->sim, a->output_times);
   sub->add_option("--out", a->out, "write the best values as a parameter file (for run/sweep --params)");
   sub->add_option("--json", a->json, "write the result as JSON");
-  sub->add_flag("--quiet,-q", a->quiet, "no progress output");
+  sub->add_flag("--quiet,-q", a->quiet, "print nothing on success (no progress, no report; warnings still on stderr)");
   return [a]() { return tune(*a); };
 }
 
