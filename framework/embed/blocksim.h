@@ -78,8 +78,10 @@ class Result {
 
   // `--metrics step` (rise, settling and peak time, overshoot, steady-state error of
   // `signal` towards the final value of `reference`) or `--metrics tracking` (RMSE,
-  // ISE, IAE, ITAE of reference - signal); nullopt where a metric is undefined (a
-  // step that never reaches 90 %). InputError for another kind or an absent column.
+  // ISE, IAE, ITAE of reference - signal), every time from the reference's step; an
+  // empty name is found as `run --metrics` finds it (resolve_metric_columns); nullopt
+  // where a metric is undefined (a step that never reaches 90 %). InputError for
+  // another kind or an absent column.
   std::map<std::string, std::optional<double>> metrics(const std::string& kind, const std::string& signal,
                                                        const std::string& reference) const;
 

@@ -97,20 +97,11 @@ double abs_piece(double ta, double a, double tb, double b, Weight w) {
   return 0.5 * (w(ta) * std::abs(a) + w(tb) * std::abs(b)) * (tb - ta);
 }
 
-// Integral of w(t) * |e| dt, each interval holding `split` split there (where w
-// changes its formula).
+// Integral of w(t) * |e| dt over the piecewise-linear e.
 template <typename Weight>
-double abs_integral(std::span<const double> t, std::span<const double> e, Weight w,
-                    std::optional<double> split = std::nullopt) {
+double abs_integral(std::span<const double> t, std::span<const double> e, Weight w) {
   double sum = 0.0;
-  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
-    if (split && t[i] < *split && *split < t[i + 1]) {
-      const double es = e[i] + (e[i + 1] - e[i]) * (*split - t[i]) / (t[i + 1] - t[i]);
-      sum += abs_piece(t[i], e[i], *split, es, w) + abs_piece(*split, es, t[i + 1], e[i + 1], w);
-    } else {
-      sum += abs_piece(t[i], e[i], t[i + 1], e[i + 1], w);
-    }
-  }
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) sum += abs_piece(t[i], e[i], t[i + 1], e[i + 1], w);
   return sum;
 }
 
@@ -249,13 +240,6 @@ double itae(std::span<const double> t, std::span<const double> e) {
   check_samples("itae", t, e);
   const double t0 = t.front();
   return abs_integral(t, e, [t0](double ti) { return ti - t0; });
-}
-
-double itae(std::span<const double> t, std::span<const double> e, double step_time) {
-  check_samples("itae", t, e);
-  if (!std::isfinite(step_time)) throw std::invalid_argument("metrics::itae: the step time must be finite");
-  if (step_time == t.front()) return itae(t, e);  // the same sums, bit for bit
-  return abs_integral(t, e, [step_time](double ti) { return std::max(0.0, ti - step_time); }, step_time);
 }
 
 }  // namespace blocksim::metrics

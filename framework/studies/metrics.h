@@ -11,7 +11,8 @@
 //   integrals use the trapezoid rule.
 // - Every time figure (t10, t90, rise, peak, settling, ITAE's weight) is a duration
 //   from the step: its instant is found in the reference (find_step) or given; the
-//   overloads without one take the step at t.front().
+//   overloads without one take the step at t.front(), and the integrals weigh from
+//   t.front() (run_metrics.h hands them the samples from the step on).
 #pragma once
 
 #include <optional>
@@ -76,8 +77,5 @@ double iae(std::span<const double> t, std::span<const double> e);
 // Integral of (t - t.front()) * |e| dt, same splitting as iae.
 double itae(std::span<const double> t, std::span<const double> e);
 
-// ITAE weighted from a step at step_time: integral of max(0, t - step_time) * |e| dt,
-// the interval holding step_time split there, so nothing before the step counts.
-double itae(std::span<const double> t, std::span<const double> e, double step_time);
 
 }  // namespace blocksim::metrics

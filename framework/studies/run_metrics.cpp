@@ -125,6 +125,25 @@ metrics::Step metric_step(const MetricRequest& q, const std::vector<double>& t, 
   return step;
 }
 
+// The samples of (t, y) from `from` on: the first one is the sample at `from` or, for
+// a time between samples, y interpolated there.
+std::pair<std::vector<double>, std::vector<double>> samples_from(const std::vector<double>& t,
+                                                                 const std::vector<double>& y, double from) {
+  const auto first = static_cast<size_t>(std::lower_bound(t.begin(), t.end(), from) - t.begin());
+  std::pair<std::vector<double>, std::vector<double>> tail;
+  if (first > 0 && t[first] > from) {
+    tail.first.push_back(from);
+    tail.second.push_back(y[first - 1] + (y[first] - y[first - 1]) * (from - t[first - 1]) / (t[first] - t[first - 1]));
+  }
+  tail.first.insert(tail.first.end(), t.begin() + static_cast<std::ptrdiff_t>(first), t.end());
+  tail.second.insert(tail.second.end(), y.begin() + static_cast<std::ptrdiff_t>(first), y.end());
+  return tail;
+}
+
+// RMSE over the whole record (the paper's eq. 16 over [0, T]); ISE, IAE and ITAE over
+// the record from the step, ITAE weighted by the time since it: before the step the
+// reference has not asked anything, and a step between two samples would otherwise
+// count as an error ramp over that interval.
 std::vector<std::optional<double>> figures(const std::string& set, const std::vector<double>& t,
                                            const std::vector<double>& x, const std::vector<double>& ref,
                                            const metrics::Step& step) {
@@ -134,7 +153,8 @@ std::vector<std::optional<double>> figures(const std::string& set, const std::ve
   }
   std::vector<double> e(t.size());
   for (size_t i = 0; i < t.size(); ++i) e[i] = ref[i] - x[i];
-  return {metrics::rmse(t, e), metrics::ise(t, e), metrics::iae(t, e), metrics::itae(t, e, step.time)};
+  const auto [ts, es] = samples_from(t, e, step.time);
+  return {metrics::rmse(t, e), metrics::ise(ts, es), metrics::iae(ts, es), metrics::itae(ts, es)};
 }
 
 }  // namespace

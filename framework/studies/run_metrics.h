@@ -21,8 +21,8 @@ struct MetricName {
 
 // Set "step": rise_time, settling_time, overshoot_percent, steady_state_error,
 // peak_time, of `signal` against the final value of `reference`, every time from the
-// step. Set "tracking": rmse, ise, iae, itae of reference - signal, ITAE weighted
-// from the step. InputError for another set.
+// step. Set "tracking": rmse (over the whole run), ise, iae, itae (from the step, ITAE
+// weighted by the time since it) of reference - signal. InputError for another set.
 const std::vector<MetricName>& metric_set(const std::string& set);
 std::vector<std::string> metric_names(const std::string& set);
 

@@ -109,9 +109,10 @@ void bind_result(py::module_& m) {
           [](const embed::Result& r, const std::string& kind, const std::string& signal, const std::string& ref) {
             return r.metrics(kind, signal, ref);
           },
-          py::arg("kind") = "step", py::arg("signal") = "x", py::arg("ref") = "x_ref",
+          py::arg("kind") = "step", py::arg("signal") = "", py::arg("ref") = "",
           "run --metrics: 'step' (rise, settling, peak time, overshoot, steady-state error of signal towards "
-          "ref's final value) or 'tracking' (rmse, ise, iae, itae of ref - signal); None where undefined")
+          "ref's final value, times from ref's step) or 'tracking' (rmse, ise, iae, itae of ref - signal); None "
+          "where undefined; signal and ref found by name when not given (x and x_ref, ref and the one other column)")
       .def(
           "to_csv",
           [](const embed::Result& r, const std::string& path) {

@@ -273,22 +273,6 @@ TEST(DelayedStep, StepBetweenSamplesStartsFromTheInterpolatedResponse) {
   EXPECT_NEAR(*m.t90, 0.675, 1e-12);
 }
 
-TEST(DelayedStep, ItaeWeightStartsAtTheStep) {
-  // e = 1 on [0, 2], step at 0.5 inside the first interval: integral of (t - 0.5) over
-  // [0.5, 2] = 1.5^2 / 2 = 1.125, nothing before the step.
-  const std::vector<double> t{0.0, 1.0, 2.0};
-  const std::vector<double> e{1.0, 1.0, 1.0};
-  EXPECT_NEAR(itae(t, e, 0.5), 1.125, 1e-15);
-  EXPECT_DOUBLE_EQ(itae(t, e, 0.0), itae(t, e));
-  // The lag's error after a step at 0.5 (and a constant error of 1 before it, which
-  // must not count): integral of s exp(-s/tau) over [0, S] = tau^2 (1 - (1 + S/tau) e^(-S/tau)).
-  const double tau = 0.2, t_step = 0.5, span = 2.5;
-  const auto s = sample(0.0, t_step + span, 1e-4,
-                        [&](double ti) { return ti < t_step ? 1.0 : 1.0 - delayed_lag(ti, t_step, tau, 1.0); });
-  const double exact = tau * tau * (1.0 - (1.0 + span / tau) * std::exp(-span / tau));
-  EXPECT_NEAR(itae(s.t, s.y, t_step), exact, 1e-7);
-}
-
 TEST(DelayedStep, AStepTimeOutsideTheRecordIsRejected) {
   const std::vector<double> t{0.0, 1.0, 2.0};
   const std::vector<double> y{0.0, 1.0, 1.0};

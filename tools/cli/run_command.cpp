@@ -40,7 +40,7 @@ int run(const RunArgs& a) {
   request.simulation = a.sim;
   if (!a.initial.empty()) request.simulation.initial_values = read_parameter_file(a.initial).states;
   if (!a.output_times.empty()) request.simulation.output_times = parse_number_list(a.output_times, "--output-times");
-  request.simulation.progress = ::isatty(STDERR_FILENO) != 0;
+  request.simulation.progress = ::isatty(STDERR_FILENO) != 0 && !a.quiet;
   if (!a.metrics.set.empty()) for_option("--metrics", [&] { metric_set(a.metrics.set); });
 
   RunOutcome outcome = run_diagram(request);

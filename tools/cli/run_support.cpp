@@ -223,8 +223,7 @@ void print_summary(std::ostream& out, const RunOutcome& o, const std::string& cs
   if (!r.events.empty() || r.sample_hits > 0)
     out << "  events: " << r.events.size() << " zero crossings, " << r.sample_hits << " sample hits\n";
   if (!o.options.zero_crossing)
-    out << "  events: zero-crossing detection off (--no-zero-crossing): modes follow their signals, no event is "
-           "located\n";
+    out << "  events: zero-crossing detection off: modes follow their signals, no event is located\n";
   out << std::fixed << std::setprecision(4) << "  wall: load " << o.load_seconds << " s, solve " << r.solve_seconds
       << " s, write " << o.write_seconds << " s\n" << std::defaultfloat;
   if (!metrics.is_null()) {
