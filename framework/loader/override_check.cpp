@@ -1,5 +1,8 @@
 #include "framework/loader/override_check.h"
 
+#include <algorithm>
+#include <cctype>
+
 #include "framework/loader/recipe.h"
 #include "framework/error.h"
 #include "framework/near_names.h"
@@ -24,10 +27,22 @@ std::vector<std::string> same_name_below(const std::vector<std::string>& paths, 
   return found;
 }
 
+bool equal_but_for_case(const std::string& a, const std::string& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](unsigned char x, unsigned char y) {
+           return std::tolower(x) == std::tolower(y);
+         });
+}
+
+// The nearest names: the same name but for case first ("k" for "K"), then the same
+// name further down (same_name_below), then near_names' typos.
 std::string did_you_mean(const DiagramRecipe& recipe, const std::string& full) {
   const std::vector<std::string> paths = parameter_paths(recipe);
-  std::vector<std::string> near = same_name_below(paths, full);
-  if (near.empty()) near = near_names(full, paths);
+  std::vector<std::string> near = near_names(full, paths);
+  const bool case_only = !near.empty() && equal_but_for_case(near.front(), full);
+  if (!case_only) {
+    std::vector<std::string> below = same_name_below(paths, full);
+    if (!below.empty()) near = std::move(below);
+  }
   if (near.size() > 5) near.resize(5);
   return near.empty() ? "" : "; did you mean " + quoted_list(near) + "?";
 }

@@ -199,12 +199,13 @@ TEST(XmlErrors, InputConnectedTwice) {
 </diagram>)", 6, "input 't.u' is connected twice: from 'a.y' (line 5) and from 'b.y'");
 }
 
-TEST(XmlErrors, WidthMismatchPointsAtTheConnection) {
+TEST(XmlErrors, WidthMismatchPointsAtTheConnectionAndTheBlocksThatSetTheWidths) {
   expect_error(R"(<diagram>
   <block type="Constant" name="c" value="1, 2, 3"/>
   <block type="TransferFunction" name="tf" num="1" den="1, 1"/>
   <connect from="c" to="tf"/>
-</diagram>)", 4, "width mismatch: 'c.y' has width 3 but input 'tf.u' takes width 1");
+</diagram>)", 4, "width mismatch: 'c.y' has width 3 (set by block 'c' (Constant) (line 2)) but input 'tf.u' takes "
+                 "width 1 (set by block 'tf' (TransferFunction) (line 3))");
 }
 
 TEST(XmlErrors, UnequalSumInputsPointAtTheBlock) {
@@ -259,7 +260,7 @@ TEST(XmlErrors, UnknownAttributeListsTheAllowedOnes) {
 TEST(XmlErrors, UnknownBlockParameterListsTheBlocksParameters) {
   expect_error(R"(<diagram>
   <block type="Gain" name="g" k="2"/>
-</diagram>)", 2, "block 'g' (Gain): unknown parameter 'k' (parameters: K)");
+</diagram>)", 2, "block 'g' (Gain): unknown parameter 'k'; did you mean 'K'? (parameters: K)");
 }
 
 TEST(XmlErrors, UnknownSubsystemParameter) {

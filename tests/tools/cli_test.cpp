@@ -146,22 +146,26 @@ TEST_F(Cli, JsonSummaryHasParametersSolverStatsAndWallTimes) {
 
 TEST_F(Cli, StepMetricsInTheJsonMatchTheLagByHand) {
   // K = 1: y = 1 - e^-(t - 0.5)/tau after the step at 0.5, tau = 0.5. Rise 10 -> 90 %:
-  // tau ln 9; 2 % settling, from t = 0: 0.5 + tau ln 50; no overshoot.
+  // tau ln 9; 2 % settling, from the step (found in u): tau ln 50; no overshoot.
   Result r = run({"run", kLag, "--set", "K=1", "--metrics", "step", "--signal", "y", "--ref", "u", "--out",
                   path("m.csv").string(), "--json", path("m.json").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("metrics (step, y vs u):"));
+  EXPECT_THAT(r.out, HasSubstr("metrics (step, y vs u, from the step at 0.5 s):"));
   nlohmann::json m = nlohmann::json::parse(slurp(path("m.json")))["metrics"];
   EXPECT_EQ(m["kind"], "step");
   EXPECT_NEAR(m["rise_time_s"].get<double>(), 0.5 * std::log(9.0), 2e-3);  // 10 ms grid, linear interpolation
-  EXPECT_NEAR(m["settling_time_s"].get<double>(), 0.5 + 0.5 * std::log(50.0), 2e-3);
+  EXPECT_NEAR(m["settling_time_s"].get<double>(), 0.5 * std::log(50.0), 2e-3);
+  EXPECT_EQ(m["step_time_s"], 0.5);
   EXPECT_NEAR(m["overshoot_percent"].get<double>(), 0.0, 1e-6);
 }
 
 TEST_F(Cli, MetricsOfAnAbsentColumnExit2AndWriteNothing) {
-  Result r = run({"run", kLag, "--metrics", "step", "--out", path("m.csv").string(), "--json", path("m.json").string()});
+  Result r = run({"run", kLag, "--metrics", "step", "--signal", "x", "--ref", "u", "--out", path("m.csv").string(),
+                  "--json", path("m.json").string()});
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, "error: --metrics step: no logged column 'x' for the step metrics (columns: time, u, y)\n");
+  EXPECT_EQ(r.err,
+            "error: --metrics step: no logged column 'x' for the step metrics (columns: time, u, y) (choose with "
+            "--signal, --ref, --ref-value, --step-time)\n");
   EXPECT_TRUE(files().empty());
 }
 
@@ -190,7 +194,7 @@ TEST_F(Cli, PiLoopExampleIsTheFirstOrderLoopItSaysItIs) {
     EXPECT_NEAR(x[i], t[i] < 0.5 ? 0.0 : 1 - std::exp(-4 * (t[i] - 0.5)), 2e-5) << t[i];
   nlohmann::json m = nlohmann::json::parse(slurp(path("pi.json")))["metrics"];
   EXPECT_NEAR(m["rise_time_s"].get<double>(), std::log(9.0) / 4, 2e-3);
-  EXPECT_NEAR(m["settling_time_s"].get<double>(), 0.5 + std::log(50.0) / 4, 2e-3);
+  EXPECT_NEAR(m["settling_time_s"].get<double>(), std::log(50.0) / 4, 2e-3);  // from the step at 0.5 s
   EXPECT_NEAR(m["overshoot_percent"].get<double>(), 0.0, 1e-6);
 }
 
