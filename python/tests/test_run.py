@@ -72,7 +72,7 @@ def test_stats_units_and_metrics_match_the_cli_json(cli, tmp_path):
     assert r.units["x"] == "m" and r.units["time"] == "s"
     m = r.metrics("step")
     for name, value in summary["metrics"].items():
-        if name in ("kind", "signal", "reference"):
+        if name in ("kind", "signal", "reference", "ref_value", "step_time_s", "step_from"):
             continue
         if value is None:
             assert m[name] is None

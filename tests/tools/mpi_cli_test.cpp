@@ -126,7 +126,7 @@ TEST_F(MpiCli, TuneOnThreeRanksFindsWhatOneProcessFinds) {
   for (std::string method : {"direct", "crs2"}) {
     std::vector<std::string> args{"tune", loop_, "--vary", "K=0.2:5", "--vary", "x0=0.5:2", "--objective", "ise",
                                   "--experiment", "x0=1", "--experiment", "K=2; weight:0.5", "--global", method,
-                                  "--max-evals", "40", "-q"};
+                                  "--max-evals", "40"};  // not -q: the report is what is compared
     std::vector<std::string> one = args, three = args;
     for (auto* a : {&one, &three}) a->insert(a->end(), {"--jobs", "1"});
     one.insert(one.end(), {"--out", path("one.xml").string()});

@@ -140,7 +140,7 @@ TEST_F(TuneSweepCli, TuneCombinesExperimentsWithAGlobalStage) {
   // case is minimal at K = 1 too.
   Result r = run({"tune", loop_, "--vary", "K=0.1:10:3", "--objective", "ise", "--experiment", "x0=1",
                   "--experiment", "x0=2; weight:0.25", "--combine", "max", "--max-evals", "60", "--xtol", "1e-6",
-                  "--global", "direct", "--global-evals", "20", "-q"});
+                  "--global", "direct", "--global-evals", "20"});  // not -q: it prints nothing on success
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, ContainsRegex("K = 3 -> (0\\.999|1\\.000?)"));
   EXPECT_THAT(r.out, HasSubstr("direct then bobyqa"));
