@@ -37,6 +37,7 @@ LoadedRun load_run(const RunRequest& request) {
   out.load_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   out.num_blocks = run.model->num_blocks();
   out.num_states = run.model->num_states();
+  for (const AlgebraicLoop& loop : run.model->algebraic_loops()) out.algebraic_loops.push_back(loop.describe());
   out.units.push_back("s");
   for (const auto& u : run.model->log_units()) out.units.push_back(u);
   return run;

@@ -52,6 +52,7 @@ struct RunOutcome {
   std::string interrupted_phase;
   int num_blocks = 0;
   int num_states = 0;
+  std::vector<std::string> algebraic_loops;  // AlgebraicLoop::describe() of each, for the summary
 };
 
 RunOutcome run_diagram(const RunRequest& request);

@@ -12,6 +12,7 @@
 #include "tools/cli/commands.h"
 #include "tools/cli/installed_paths.h"
 #include "tools/cli/paper_report.h"
+#include "tools/cli/run_support.h"
 #include "tools/paper/paper_experiments.h"
 
 namespace blocksim::cli {
@@ -20,6 +21,7 @@ namespace {
 struct PaperArgs {
   std::string out_dir, json, report, diagrams = shipped_diagram_dir(), gains = "paper", model = "canonical";
   int jobs = 0;
+  bool quiet = false;
 };
 
 // The studies asked for, labelled: one, or two side by side (--gains both or
@@ -47,19 +49,20 @@ std::vector<std::pair<std::string, paper::Study>> run_studies(const PaperArgs& a
 // --gains both / --model both: the two studies side by side; the CSVs and figures of
 // the second go to OUT_DIR/tuned/ or OUT_DIR/calibrated/.
 int reproduce(const PaperArgs& a) {
+  std::ostream& out = report_stream(a.quiet);
   paper::Options o;
   o.diagram_dir = a.diagrams;
   o.jobs = a.jobs;
   o.with_figure_runs = !a.out_dir.empty();
   std::vector<std::pair<std::string, paper::Study>> studies = run_studies(a, o);
   if (studies.size() == 2) {
-    paper::print_comparison(std::cout, {{studies[0].first, &studies[0].second}, {studies[1].first, &studies[1].second}},
+    paper::print_comparison(out, {{studies[0].first, &studies[0].second}, {studies[1].first, &studies[1].second}},
                             a.model == "both");
   } else {
-    if (a.gains == "tuned") std::cout << "Gains: tuned (" << a.diagrams << "/tuned_gains_{cascade,pid}.xml)\n";
-    if (a.model == "calibrated") std::cout << "Model: calibrated (" << a.diagrams << "/calibrated_model.xml)\n";
-    if (a.gains == "tuned" || a.model == "calibrated") std::cout << "\n";
-    paper::print_tables(std::cout, studies[0].second);
+    if (a.gains == "tuned") out << "Gains: tuned (" << a.diagrams << "/tuned_gains_{cascade,pid}.xml)\n";
+    if (a.model == "calibrated") out << "Model: calibrated (" << a.diagrams << "/calibrated_model.xml)\n";
+    if (a.gains == "tuned" || a.model == "calibrated") out << "\n";
+    paper::print_tables(out, studies[0].second);
   }
   size_t runs = 0;
   double wall = 0;
@@ -67,7 +70,7 @@ int reproduce(const PaperArgs& a) {
     runs += s.runs.size();
     wall += s.wall_seconds;
   }
-  std::cout << "\n" << runs << " runs in " << wall << " s wall\n";
+  out << "\n" << runs << " runs in " << wall << " s wall\n";
   if (!a.report.empty()) {
     AtomicFile file(a.report);
     write_html_report(file.stream(), paper_report(studies));
@@ -91,8 +94,8 @@ int reproduce(const PaperArgs& a) {
       const auto& [name, s] = studies[i];
       std::string dir = i == 1 ? a.out_dir + "/" + name : a.out_dir;
       auto figures = paper::write_outputs(s, dir);
-      std::cout << "CSVs in " << dir << "/csv/, " << figures.size() << " figures (" << name << "):\n";
-      for (const auto& f : figures) std::cout << "  " << f << "\n";
+      out << "CSVs in " << dir << "/csv/, " << figures.size() << " figures (" << name << "):\n";
+      for (const auto& f : figures) out << "  " << f << "\n";
     }
   }
   return 0;
@@ -113,6 +116,7 @@ Action add_reproduce_paper_command(CLI::App& app) {
                   "canonical (MODEL.md, default) | calibrated (diagrams/calibrated_model.xml) | both, beside the paper's")
       ->check(CLI::IsMember({"canonical", "calibrated", "both"}));
   sub->add_option("--diagrams", args->diagrams, "directory of the shipped diagrams")->check(CLI::ExistingDirectory);
+  sub->add_flag("--quiet,-q", args->quiet, "print nothing on success");
   return [args]() { return reproduce(*args); };
 }
 

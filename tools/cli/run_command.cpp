@@ -71,7 +71,7 @@ class RunCommand {
 
  private:
   RunRequest request() const;
-  void check_metric_columns() const;
+  void resolve_metric_columns_before_the_solve();
   void open_outputs();
   void finish_outputs();
   void draw_plot();
@@ -94,6 +94,7 @@ class RunCommand {
   std::unique_ptr<RowSink> report_sink_;
   std::unique_ptr<EnvelopeSink> report_envelope_;
   std::string plot_target_;
+  MetricRequest metric_request_;  // with the columns found
   SimulationResult metric_rows_;  // the two columns --metrics reads
   std::unique_ptr<ColumnsSink> metric_sink_;
   nlohmann::json metrics_;
@@ -106,19 +107,27 @@ RunRequest RunCommand::request() const {
   request.simulation = a_.sim;
   if (!a_.initial.empty()) request.simulation.initial_values = read_parameter_file(a_.initial).states;
   if (!a_.output_times.empty()) request.simulation.output_times = parse_number_list(a_.output_times, "--output-times");
-  request.simulation.progress = a_.progress || ::isatty(STDERR_FILENO) != 0;
+  request.simulation.progress = a_.progress || (::isatty(STDERR_FILENO) != 0 && !a_.quiet);
   return request;
 }
 
-// A --signal or --ref that names no logged column is bad input, found before the
-// solve, in the words metrics_json would use after it.
-void RunCommand::check_metric_columns() const {
+// The columns --metrics reads, named or found by resolve_metric_columns' rule: a
+// --signal or --ref that names no logged column, or a diagram where the rule finds
+// none, is bad input found before the solve, in the words metrics_json would use.
+void RunCommand::resolve_metric_columns_before_the_solve() {
   SimulationResult shape;  // the run's columns, no rows
   shape.columns.push_back("time");
   for (const auto& c : run_.model->log_columns()) shape.columns.push_back(c);
+  metric_request_ = for_option("--metrics " + a_.metrics.set, [&] {
+    try {
+      return resolve_metric_columns(a_.metrics, shape.columns);
+    } catch (const InputError& e) {
+      throw InputError(e.where(), e.message() + " (choose with --signal, --ref, --ref-value, --step-time)");
+    }
+  });
   for_option("--metrics " + a_.metrics.set, [&] {
-    for (const auto& column : {a_.metrics.signal, a_.metrics.reference})
-      logged_column(shape, column, "the " + a_.metrics.set + " metrics");
+    for (const auto& column : {metric_request_.signal, metric_request_.reference})
+      if (!column.empty()) logged_column(shape, column, "the " + a_.metrics.set + " metrics");
   });
 }
 
@@ -204,20 +213,22 @@ int RunCommand::execute() {
   run_ = load_run(request());
   if (!a_.metrics.set.empty()) {
     for_option("--metrics", [&] { metric_set(a_.metrics.set); });
-    check_metric_columns();
+    resolve_metric_columns_before_the_solve();
   }
   open_outputs();
   std::vector<RowSink*> sinks{writer_.get()};
   if (envelope_) sinks.push_back(envelope_.get());
   if (!a_.metrics.set.empty()) {
-    metric_sink_ = std::make_unique<ColumnsSink>(metric_rows_, std::vector{a_.metrics.signal, a_.metrics.reference});
+    std::vector<std::string> columns{metric_request_.signal};
+    if (!metric_request_.reference.empty()) columns.push_back(metric_request_.reference);
+    metric_sink_ = std::make_unique<ColumnsSink>(metric_rows_, columns);
     sinks.push_back(metric_sink_.get());
   }
   if (report_file_) sinks.push_back(report_sink());
   simulate_run(run_, sinks);
   const SimulationResult& r = run_.outcome.result;
   if (!a_.metrics.set.empty() && !r.failure && !r.interrupted)
-    metrics_ = metrics_json(metric_rows_, a_.metrics.set, a_.metrics.signal, a_.metrics.reference);
+    metrics_ = metrics_json(metric_rows_, metric_request_);
   finish_outputs();
   draw_plot();
   if (json_file_) {

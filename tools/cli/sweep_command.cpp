@@ -67,6 +67,8 @@ SweepSpec sweep_spec(const SweepArgs& a, bool seed_given) {
   spec.metrics = a.metrics.set;
   spec.signal = a.metrics.signal;
   spec.reference = a.metrics.reference;
+  spec.ref_value = a.metrics.ref_value;
+  spec.step_time = a.metrics.step_time;
   spec.jobs = a.jobs;
   spec.simulation = a.sim;
   if (!a.output_times.empty()) spec.simulation.output_times = parse_number_list(a.output_times, "--output-times");
@@ -112,8 +114,11 @@ void check_against_diagram(const SweepSpec& spec, const SweepArgs& a, const Diag
   if (!a.plot_signal.empty() && std::find(logged.begin(), logged.end(), a.plot_signal) == logged.end())
     throw InputError("--plot-signal '" + a.plot_signal + "' is not a logged column (columns: " + join(logged) + ")");
   if (spec.metrics.empty()) return;
-  for (const auto& column : {spec.signal, spec.reference})
-    if (std::find(logged.begin(), logged.end(), column) == logged.end())
+  const MetricRequest request = for_option("--metrics " + spec.metrics, [&] {
+    return resolve_metric_columns({spec.metrics, spec.signal, spec.reference, spec.ref_value, spec.step_time}, logged);
+  });
+  for (const auto& column : {request.signal, request.reference})
+    if (!column.empty() && std::find(logged.begin(), logged.end(), column) == logged.end())
       throw InputError("--metrics " + spec.metrics + " needs a logged column '" + column + "' (columns: " +
                        join(logged) + "; choose with --signal and --ref)");
 }
