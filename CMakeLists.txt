@@ -35,6 +35,9 @@ find_package(benchmark QUIET)
 set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, not the removed C++ bindings
 find_package(MPI COMPONENTS CXX)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+# cpp-httplib (libcpp-httplib-dev): `blocksim serve`. Debian builds it as a shared
+# library with OpenSSL, zlib and brotli; its .pc file carries the matching defines.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_library(blocksim_warnings INTERFACE)
 # -Wno-restrict: g++ 12 misreports std::string concatenation (GCC bug 105329).
@@ -51,6 +54,7 @@ target_link_libraries(blocksim_all INTERFACE blocksim::blocks blocksim::models b
 add_library(blocksim::all ALIAS blocksim_all)
 
 add_subdirectory(tools)
+add_subdirectory(web/editor)  # the browser editor's files, when npm has installed its packages
 
 # The fuzz targets' bodies, for the fuzzers and for the regression test of what they
 # found; the libFuzzer executables only in the fuzz build (tools/fuzz, clang).

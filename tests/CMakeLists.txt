@@ -51,3 +51,15 @@ add_test(NAME LayeringCheck COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR
 add_test(NAME OutOfTreeExample COMMAND ${PROJECT_SOURCE_DIR}/tools/checks/out_of_tree.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(OutOfTreeExample PROPERTIES TIMEOUT 900 RESOURCE_LOCK mpirun LABELS packaging)
+
+# blocksim serve against a real server process (tests/serve, pytest): the token, the
+# folder's bounds, request limits, the API's answers against `blocksim run`.
+find_program(BLOCKSIM_PYTHON3 NAMES python3)
+if(BLOCKSIM_PYTHON3)
+  add_test(NAME ServeApi
+           COMMAND ${CMAKE_COMMAND} -E env BLOCKSIM_COMMAND=$<TARGET_FILE:blocksim>
+                   BLOCKSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   ${BLOCKSIM_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/serve
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(ServeApi PROPERTIES TIMEOUT 300 LABELS serve)
+endif()

@@ -251,7 +251,7 @@ class Loader {
     if (instance) {
       for (const auto* a = instance->FirstAttribute(); a; a = a->Next()) {
         std::string n = a->Name();
-        if (n == "type" || n == "name" || declared.count(n)) continue;
+        if (n == "type" || n == "name" || declared.count(n) || is_position_attribute(n)) continue;
         throw InputError({instance_file, instance->GetLineNum()},
                          "subsystem '" + std::string(instance->Attribute("name") ? instance->Attribute("name") : "?") +
                              "' has no parameter '" + n + "' (parameters: " + join_or(declared, "none") + ")");
@@ -338,7 +338,9 @@ class Loader {
     std::map<std::string, std::string> given;
     for (const auto* a = el->FirstAttribute(); a; a = a->Next()) {
       std::string n = a->Name();
-      if (n != "type" && n != "name") given[n] = a->Value();
+      if (n == "type" || n == "name") continue;
+      if (is_position_attribute(n) && !(t && t->schema.find(n))) continue;
+      given[n] = a->Value();
     }
     if (t) resolve_file_paths(t->schema, file, given);
     try {
@@ -522,6 +524,10 @@ class Loader {
     for (const auto* a = s->FirstAttribute(); a; a = a->Next()) recipe_.simulation.emplace_back(a->Name(), a->Value());
     apply_simulation_attributes(recipe_, scope, sim);
   }
+
+  // x and y on <block> and <subsystem> are layout positions (an editor's), unless the
+  // block type or the subsystem declares a parameter of that name, which keeps it.
+  static bool is_position_attribute(const std::string& name) { return name == "x" || name == "y"; }
 
   static void check_attributes(const XMLElement* el, const std::string& file, const std::vector<std::string>& allowed) {
     for (const auto* a = el->FirstAttribute(); a; a = a->Next())

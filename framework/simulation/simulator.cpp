@@ -138,10 +138,12 @@ SimulationResult Simulator::run() {
     for (double t_out : times_) {
       if (t_out <= o_.t0 + eps_) {
         record(o_.t0);
+        if (!row_accepted()) break;
         continue;
       }
       advance_to(t_out);
       record(t_out);
+      if (!row_accepted()) break;
       repair_modes(t_out);
       progress.update(t_out);
     }
@@ -172,6 +174,14 @@ void Simulator::record(double t) {
   r_.values.resize(at + width_);
   r_.values[at] = t;
   model_.read_logs(r_.values.data() + at + 1);
+}
+
+bool Simulator::row_accepted() {
+  if (!o_.on_row) return true;
+  const std::span<const double> row(r_.values.data() + r_.values.size() - width_, width_);
+  if (o_.on_row(row)) return true;
+  r_.stopped = true;
+  return false;
 }
 
 // A crossing the solver could not see (its surface was exactly zero when it

@@ -104,6 +104,8 @@ class Simulator {
   void repair_modes(double t_out);
   double next_stop() const;
   void record(double t);
+  // Hands the row just recorded to options.on_row; false when it asked to stop.
+  bool row_accepted();
   void fail(const SolverError& e);
   std::unique_ptr<Solver> make_solver_for(const SolverOptions& requested);
   static std::string non_finite_message(const NonFinite& nf);

@@ -19,6 +19,7 @@ void SimulationOverrides::apply(SimulationOptions& o) const {
   if (no_zero_crossing) o.zero_crossing = false;
   if (max_consecutive_crossings) o.max_consecutive_crossings = *max_consecutive_crossings;
   if (!initial_values.empty()) o.initial_values = initial_values;
+  if (on_row) o.on_row = on_row;
 }
 
 RunOutcome run_diagram(const RunRequest& request) {
@@ -38,6 +39,11 @@ RunOutcome run_diagram(const RunRequest& request) {
   out.num_states = model->num_states();
   out.units.push_back("s");
   for (const auto& u : model->log_units()) out.units.push_back(u);
+  if (request.on_start) {
+    std::vector<std::string> columns{"time"};
+    for (const auto& c : model->log_columns()) columns.push_back(c);
+    request.on_start(columns, out.units);
+  }
   out.result = simulate(*model, out.options);
   return out;
 }

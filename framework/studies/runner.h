@@ -3,7 +3,9 @@
 // (the result says so and keeps the rows computed up to it).
 #pragma once
 
+#include <functional>
 #include <memory>
+#include <span>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +27,7 @@ struct SimulationOverrides {
   bool no_zero_crossing = false;  // --no-zero-crossing
   std::optional<int> max_consecutive_crossings;
   std::vector<StateValue> initial_values;  // --initial FILE: states by name
+  std::function<bool(std::span<const double> row)> on_row;  // SimulationOptions::on_row
 
   void apply(SimulationOptions& options) const;
 };
@@ -34,6 +37,10 @@ struct RunRequest {
   std::string text;     // the diagram's XML, when it comes from a string rather than the file
   LoadOptions load;
   SimulationOverrides simulation;
+  // Called once the model is compiled, before the solver starts, with the result's
+  // column names and units ("time" and "s" first): a stream of the rows
+  // (simulation.on_row) announces its columns with them.
+  std::function<void(const std::vector<std::string>& columns, const std::vector<std::string>& units)> on_start;
 };
 
 struct RunOutcome {

@@ -6,23 +6,11 @@
 #include "framework/model/param_binding.h"
 #include "framework/registry.h"
 #include "tools/cli/commands.h"
+#include "tools/serve/block_ports.h"
 
 namespace blocksim::cli {
 
 namespace {
-
-// Ports depend on parameters (Sum's signs); show those of the defaults, with
-// placeholders for required parameters.
-std::unique_ptr<Block> example_instance(const BlockType& t) {
-  std::map<std::string, std::string> given;
-  for (const auto& s : t.schema.specs())
-    if (!s.default_text) given[s.name] = s.kind == ParamKind::Text ? "u" : "1";
-  try {
-    return t.create(bind_params(t.schema, given, NameLookup{}));
-  } catch (const std::exception&) {
-    return nullptr;
-  }
-}
 
 std::string width_text(const Width& w) {
   if (w.inherit) return "*";
@@ -35,7 +23,7 @@ std::string default_text(const ParamSpec& s) { return s.default_text ? *s.defaul
 
 void print_text(const BlockType& t) {
   std::cout << t.name << "  [" << t.library << (t.source.empty() ? "" : ", from " + t.source) << "]  " << t.doc << "\n";
-  if (auto b = example_instance(t)) {
+  if (auto b = serve::example_block(t)) {
     std::cout << "  inputs: ";
     if (b->inputs().empty()) std::cout << "none";
     for (size_t i = 0; i < b->inputs().size(); ++i)
@@ -65,7 +53,7 @@ void print_text(const BlockType& t) {
 void print_markdown(const BlockType& t) {
   std::cout << "### " << t.name << "\n\n" << t.doc << " (library: " << t.library
             << (t.source.empty() ? "" : ", from " + t.source) << ")\n\n";
-  if (auto b = example_instance(t)) {
+  if (auto b = serve::example_block(t)) {
     std::cout << "| port | direction | width | unit |\n|---|---|---|---|\n";
     for (const auto& i : b->inputs()) std::cout << "| " << i.name << " | in | " << width_text(i.width) << " | " << i.unit << " |\n";
     for (const auto& o : b->outputs_decl())

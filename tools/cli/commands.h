@@ -21,6 +21,7 @@ Action add_trim_command(CLI::App& app);
 Action add_linearize_command(CLI::App& app);
 Action add_bode_command(CLI::App& app);
 Action add_new_block_command(CLI::App& app);
+Action add_serve_command(CLI::App& app);
 
 // Every subcommand above registered on `app`, each with its action. The actions own
 // the state their options write into, so they must outlive the parse. main.cpp and

@@ -10,4 +10,8 @@ namespace blocksim::cli {
 // the source tree's diagrams/ for the build tree's.
 std::string shipped_diagram_dir();
 
+// The browser editor's built files: <prefix>/share/blocksim/editor beside an installed
+// `blocksim`; the build tree's web/editor (built from web/editor by npm) otherwise.
+std::string editor_asset_dir();
+
 }  // namespace blocksim::cli

@@ -1,0 +1,240 @@
+#include "tools/serve/editor_server.h"
+
+#include <httplib.h>
+#include <tinyxml2.h>
+
+#include <chrono>
+
+#include "framework/error.h"
+#include "framework/io/output_files.h"
+#include "tools/serve/access_token.h"
+#include "tools/serve/diagram_edits.h"
+#include "tools/serve/diagram_view.h"
+#include "tools/serve/palette.h"
+#include "tools/serve/validation.h"
+
+namespace fs = std::filesystem;
+using httplib::Request;
+using httplib::Response;
+
+namespace blocksim::serve {
+
+namespace {
+
+constexpr const char* kCookie = "blocksim_token";
+
+void send_json(Response& res, int status, const nlohmann::json& body) {
+  res.status = status;
+  res.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "application/json");
+}
+
+void send_error(Response& res, int status, const std::string& message) { send_json(res, status, {{"error", message}}); }
+
+// The token a request carries: ?token=, the header, or the cookie; "" when none.
+std::string token_of(const Request& req) {
+  if (req.has_param("token")) return req.get_param_value("token");
+  if (req.has_header("X-Blocksim-Token")) return req.get_header_value("X-Blocksim-Token");
+  const std::string cookies = req.get_header_value("Cookie");
+  const std::string key = std::string(kCookie) + "=";
+  for (size_t at = cookies.find(key); at != std::string::npos; at = cookies.find(key, at + 1))
+    if (at == 0 || cookies[at - 1] == ' ' || cookies[at - 1] == ';')
+      return cookies.substr(at + key.size(), cookies.find(';', at) - at - key.size());
+  return "";
+}
+
+// The request's JSON object; 400 (and nullopt) when the body is not one.
+std::optional<nlohmann::json> json_body(const Request& req, Response& res) {
+  nlohmann::json body = nlohmann::json::parse(req.body, nullptr, /*allow_exceptions=*/false);
+  if (body.is_discarded() || !body.is_object()) {
+    send_error(res, 400, "the request body must be a JSON object");
+    return std::nullopt;
+  }
+  return body;
+}
+
+struct OpenDiagram {
+  fs::path file;
+  tinyxml2::XMLDocument doc;
+};
+
+// The diagram `path` names, parsed; the error response (and nullptr) otherwise.
+std::unique_ptr<OpenDiagram> open_diagram(const ServedTree& tree, const nlohmann::json& path, Response& res) {
+  if (!path.is_string()) return send_error(res, 400, "'path' must be a string"), nullptr;
+  auto file = tree.existing_file(path.get<std::string>());
+  if (!file) return send_error(res, 403, "not a file under the served folder: " + path.get<std::string>()), nullptr;
+  auto open = std::make_unique<OpenDiagram>();
+  open->file = *file;
+  if (open->doc.LoadFile(file->c_str()) != tinyxml2::XML_SUCCESS || !open->doc.RootElement() ||
+      std::string(open->doc.RootElement()->Name()) != "diagram")
+    return send_error(res, 400, path.get<std::string>() + " is not a diagram: " +
+                                    (open->doc.Error() ? open->doc.ErrorStr() : "its root is not <diagram>")),
+           nullptr;
+  return open;
+}
+
+// The diagram's text with the body's edits applied; nullopt (and 400) for bad edits.
+std::optional<std::string> edited_text(OpenDiagram& open, const nlohmann::json& body, Response& res) {
+  try {
+    if (body.contains("edits")) apply_edits(open.doc, body["edits"]);
+  } catch (const InputError& e) {
+    send_error(res, 400, e.message());
+    return std::nullopt;
+  }
+  return document_text(open.doc);
+}
+
+}  // namespace
+
+EditorServer::EditorServer(const ServeOptions& options)
+    : options_(options), tree_(options.folder), token_(random_token()), http_(std::make_unique<httplib::Server>()),
+      runs_(options.max_runs) {
+  http_->set_payload_max_length(options_.max_body_bytes);
+  http_->set_read_timeout(10);
+  http_->set_pre_routing_handler([this](const Request& req, Response& res) {
+    return authorised(req, res) ? httplib::Server::HandlerResponse::Unhandled : httplib::Server::HandlerResponse::Handled;
+  });
+  http_->set_exception_handler([](const Request&, Response& res, std::exception_ptr ep) {
+    try {
+      std::rethrow_exception(ep);
+    } catch (const std::exception& e) {
+      send_error(res, 500, std::string("internal error: ") + e.what());
+    } catch (...) {
+      send_error(res, 500, "internal error");
+    }
+  });
+  http_->set_error_handler([](const Request&, Response& res) {
+    if (res.body.empty()) send_error(res, res.status, res.status == 413 ? "request body too large" : "HTTP " + std::to_string(res.status));
+  });
+  add_routes();
+  port_ = options_.port == 0 ? http_->bind_to_any_port("127.0.0.1") : options_.port;
+  if (port_ <= 0 || (options_.port != 0 && !http_->bind_to_port("127.0.0.1", options_.port)))
+    throw IoError("serve: cannot listen on 127.0.0.1:" + std::to_string(options_.port));
+}
+
+EditorServer::~EditorServer() { stop(); }
+
+std::string EditorServer::url() const { return "http://127.0.0.1:" + std::to_string(port_) + "/?token=" + token_; }
+
+void EditorServer::listen() { http_->listen_after_bind(); }
+
+void EditorServer::stop() {
+  if (http_) http_->stop();
+}
+
+bool EditorServer::authorised(const Request& req, Response& res) const {
+  const std::string given = token_of(req);
+  if (given.empty()) return send_error(res, 401, "this server needs the token of the URL blocksim serve printed"), false;
+  if (!same_token(token_, given)) return send_error(res, 403, "wrong access token"), false;
+  // The page's own requests (scripts, styles) then carry the token as a cookie.
+  if (req.has_param("token"))
+    res.set_header("Set-Cookie", std::string(kCookie) + "=" + token_ + "; Path=/; HttpOnly; SameSite=Strict");
+  return true;
+}
+
+void EditorServer::add_routes() {
+  http_->Get("/api/diagrams", [this](const Request&, Response& res) { list_diagrams(res); });
+  http_->Get("/api/diagram", [this](const Request& req, Response& res) { show_diagram(req, res); });
+  http_->Get("/api/palette", [](const Request&, Response& res) { send_json(res, 200, palette_json()); });
+  http_->Post("/api/validate", [this](const Request& req, Response& res) { validate(req, res); });
+  http_->Post("/api/save", [this](const Request& req, Response& res) { save(req, res); });
+  http_->Post("/api/runs", [this](const Request& req, Response& res) { start_run(req, res); });
+  http_->Get(R"(/api/runs/(\d{1,9})/events)", [this](const Request& req, Response& res) { stream_run(req, res); });
+  http_->Post(R"(/api/runs/(\d{1,9})/stop)", [this](const Request& req, Response& res) { stop_run(req, res); });
+  if (!options_.assets.empty() && fs::is_directory(options_.assets)) {
+    http_->set_mount_point("/", options_.assets);
+  } else {
+    http_->Get("/", [](const Request&, Response& res) {
+      res.set_content("<!doctype html><p>blocksim serve: the editor's files were not built (run tools/bootstrap, "
+                      "which builds web/editor with npm); the API under /api works.</p>",
+                      "text/html");
+    });
+  }
+}
+
+void EditorServer::list_diagrams(Response& res) const {
+  send_json(res, 200, {{"folder", tree_.root().filename().string()}, {"diagrams", tree_.diagram_files()}});
+}
+
+void EditorServer::show_diagram(const Request& req, Response& res) const {
+  if (!req.has_param("path")) return send_error(res, 400, "missing ?path=");
+  const std::string path = req.get_param_value("path");
+  auto open = open_diagram(tree_, path, res);
+  if (!open) return;
+  nlohmann::json view = diagram_view(open->doc, open->file, tree_);
+  view["path"] = path;
+  view["validation"] = validate_text(document_text(open->doc), open->file);
+  send_json(res, 200, view);
+}
+
+void EditorServer::validate(const Request& req, Response& res) const {
+  auto body = json_body(req, res);
+  if (!body) return;
+  auto open = open_diagram(tree_, body->value("path", nlohmann::json()), res);
+  if (!open) return;
+  auto text = edited_text(*open, *body, res);
+  if (!text) return;
+  nlohmann::json verdict = validate_text(*text, open->file);
+  verdict["view"] = diagram_view(open->doc, open->file, tree_);
+  send_json(res, 200, verdict);
+}
+
+void EditorServer::save(const Request& req, Response& res) const {
+  auto body = json_body(req, res);
+  if (!body) return;
+  auto open = open_diagram(tree_, body->value("path", nlohmann::json()), res);
+  if (!open) return;
+  const nlohmann::json as = body->value("as", body->value("path", nlohmann::json()));
+  if (!as.is_string() || fs::path(as.get<std::string>()).extension() != ".xml")
+    return send_error(res, 400, "'as' must name a .xml file");
+  auto target = tree_.writable_file(as.get<std::string>());
+  if (!target) return send_error(res, 403, "cannot write outside the served folder: " + as.get<std::string>());
+  auto text = edited_text(*open, *body, res);
+  if (!text) return;
+  AtomicFile file(target->string());
+  file.stream() << *text;
+  file.commit();
+  send_json(res, 200, {{"saved", tree_.relative(*target)}, {"validation", validate_text(*text, *target)}});
+}
+
+void EditorServer::start_run(const Request& req, Response& res) {
+  auto body = json_body(req, res);
+  if (!body) return;
+  auto open = open_diagram(tree_, body->value("path", nlohmann::json()), res);
+  if (!open) return;
+  auto text = edited_text(*open, *body, res);
+  if (!text) return;
+  MetricChoice metrics;
+  if (const auto m = body->value("metrics", nlohmann::json()); m.is_object()) {
+    metrics.set = m.value("set", "");
+    metrics.signal = m.value("signal", metrics.signal);
+    metrics.reference = m.value("reference", metrics.reference);
+  }
+  RunRequest request;
+  request.diagram = open->file.string();
+  request.text = *text;
+  const auto id = runs_.start(std::move(request), metrics);
+  if (!id) return send_error(res, 429, "already " + std::to_string(options_.max_runs) + " runs under way; stop one first");
+  send_json(res, 200, {{"id", *id}});
+}
+
+void EditorServer::stream_run(const Request& req, Response& res) {
+  auto channel = runs_.find(std::stoi(req.matches[1].str()));
+  if (!channel) return send_error(res, 404, "no such run");
+  auto cursor = std::make_shared<RunChannel::Cursor>();
+  res.set_header("Cache-Control", "no-cache");
+  res.set_chunked_content_provider("text/event-stream", [channel, cursor](size_t, httplib::DataSink& sink) {
+    const std::string events = channel->next_events(*cursor, std::chrono::milliseconds(250));
+    if (!events.empty() && !sink.write(events.data(), events.size())) return false;
+    if (cursor->end_sent) sink.done();
+    return true;
+  });
+}
+
+void EditorServer::stop_run(const Request& req, Response& res) {
+  auto channel = runs_.find(std::stoi(req.matches[1].str()));
+  if (!channel) return send_error(res, 404, "no such run");
+  channel->request_stop();
+  send_json(res, 200, {{"stopping", true}});
+}
+
+}  // namespace blocksim::serve
