@@ -63,3 +63,14 @@ if(BLOCKSIM_PYTHON3)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(ServeApi PROPERTIES TIMEOUT 300 LABELS serve)
 endif()
+
+# The end-to-end browser test (web/editor/tests/editor.browser.mjs): Debian's chromium driven by
+# playwright-core; skipped (exit 77) when chromium is not installed.
+if(BLOCKSIM_EDITOR_BUILT AND EXISTS ${PROJECT_SOURCE_DIR}/web/editor/node_modules/playwright-core)
+  add_test(NAME EditorBrowser
+           COMMAND ${CMAKE_COMMAND} -E env BLOCKSIM_COMMAND=$<TARGET_FILE:blocksim>
+                   BLOCKSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR} BLOCKSIM_ARTIFACTS=${PROJECT_BINARY_DIR}/test-artifacts/editor
+                   ${BLOCKSIM_NODE} ${PROJECT_SOURCE_DIR}/web/editor/tests/editor.browser.mjs
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web/editor)
+  set_tests_properties(EditorBrowser PROPERTIES TIMEOUT 300 LABELS browser SKIP_RETURN_CODE 77)
+endif()

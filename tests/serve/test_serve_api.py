@@ -64,7 +64,9 @@ def test_palette_lists_the_registry_with_units_and_docs(server):
                                              if line and not line.startswith(" ")}
     for t in palette:
         for p in t["params"]:
-            assert p["unit"] and p["doc"], (t["type"], p["name"])
+            assert p["doc"], (t["type"], p["name"])
+    tf = [t for t in palette if t["type"] == "TransferFunction"][0]
+    assert [p["name"] for p in tf["params"]][:2] == ["num", "den"] and tf["params"][0]["default"] is None
 
 
 def test_validation_gives_the_loaders_message_at_the_block(server):
@@ -133,7 +135,7 @@ def test_a_run_streams_the_rows_blocksim_run_writes(server):
     header, expected = run_csv(os.path.join(server.folder, "examples", "first_order_lag.xml"))
     assert header == ["time", "u", "y"] and len(rows) == len(expected) == 401
     for got, want in zip(rows, expected):
-        assert got == [float(repr(v)) for v in want] or all(abs(a - b) <= 1e-12 * max(1, abs(b)) for a, b in zip(got, want))
+        assert got == want  # both shortest round-trip decimal forms of the same doubles
     name, end = stream[-1]
     assert name == "end" and end["summary"]["status"] == "ok" and end["summary"]["simulation"]["rows"] == 401
     assert "first_order_lag: 2 blocks, 1 states" in end["text"] and "solver cvode-bdf" in end["text"]

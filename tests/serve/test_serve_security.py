@@ -53,7 +53,7 @@ def test_refuses_paths_out_of_its_folder(server, folder):
                  "link_out.xml", "etc_link/passwd", "examples\\..\\..\\secret.xml"):
         status, body = server.request("GET", "/api/diagram?path=" + path)
         assert status == 403, path
-        assert "secret" not in json.dumps(body)
+        assert set(body) == {"error"} and 'name="secret"' not in body["error"]  # the path named, not the file read
     for path in ("../secret.xml", "/tmp/x.xml", "link_out.xml", "etc_link/x.xml"):
         status, _ = server.request("POST", "/api/save", {"path": "closed_loop_cascade.xml", "as": path})
         assert status == 403, path

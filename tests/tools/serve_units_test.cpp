@@ -2,7 +2,6 @@
 // the edits applied to a file's DOM, the loader's verdict mapped to the block, the
 // run channel's events, the palette. The server as a process: tests/serve.
 #include <gtest/gtest.h>
-#include <stdlib.h>
 #include <tinyxml2.h>
 
 #include <filesystem>
@@ -18,6 +17,7 @@
 #include "tools/serve/run_channel.h"
 #include "tools/serve/served_tree.h"
 #include "tools/serve/validation.h"
+#include "tests/scratch_dir.h"
 
 namespace blocksim::serve {
 namespace {
@@ -35,16 +35,12 @@ std::string slurp(const fs::path& p) {
 class ServeUnits : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "blocksim_serve_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-    fs::create_directories(dir_ / "served" / "sub");
-    std::ofstream(dir_ / "outside.xml") << "<diagram/>";
-    std::ofstream(dir_ / "served" / "sub" / "d.xml") << "<diagram name=\"d\"/>";
-    std::ofstream(dir_ / "served" / "lib.xml") << "<library name=\"l\"/>";
+    scratch_.write("outside.xml", "<diagram/>");
+    scratch_.write("served/sub/d.xml", "<diagram name=\"d\"/>");
+    scratch_.write("served/lib.xml", "<library name=\"l\"/>");
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  testing::ScratchDir scratch_{"blocksim_serve"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 TEST_F(ServeUnits, ResolvesOnlyPathsInsideTheFolder) {
@@ -125,13 +121,14 @@ TEST_F(ServeUnits, MalformedEditsAreInputErrors) {
 TEST_F(ServeUnits, TheVerdictNamesTheBlockAndParameter) {
   const fs::path file = kDiagrams / "examples" / "first_order_lag.xml";
   std::string text = slurp(file);
-  text.replace(text.find("den=\"tau, 1\""), 12, "den=\"tau, 0\"");
+  text.replace(text.find("den=\"tau, 1\""), 12, "den=\"0, 1\"  ");
   const nlohmann::json verdict = validate_text(text, file);
   ASSERT_FALSE(verdict["ok"]);
   const nlohmann::json& e = verdict["errors"][0];
   EXPECT_EQ(e["element"], "block");
   EXPECT_EQ(e["name"], "lag");
   EXPECT_EQ(e["line"], 11);
+  EXPECT_EQ(e["param"], "den");
   // The loader's own message, word for word.
   try {
     load_diagram_text(text, file.string());

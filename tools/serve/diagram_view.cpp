@@ -114,7 +114,8 @@ void fill_levels(const XMLElement* level, nlohmann::json& defines) {
     fill_levels(d, defines);
     nlohmann::json& entry = defines[attr(d, "name")];
     if (entry.contains("blocks")) continue;  // a name defined twice: the loader reports it
-    for (auto& [key, value] : level_of(d, defines).items()) entry[key] = value;
+    const nlohmann::json inside = level_of(d, defines);
+    for (const auto& [key, value] : inside.items()) entry[key] = value;
   }
 }
 

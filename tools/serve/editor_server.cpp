@@ -204,10 +204,16 @@ void EditorServer::start_run(const Request& req, Response& res) {
   auto text = edited_text(*open, *body, res);
   if (!text) return;
   MetricChoice metrics;
-  if (const auto m = body->value("metrics", nlohmann::json()); m.is_object()) {
-    metrics.set = m.value("set", "");
-    metrics.signal = m.value("signal", metrics.signal);
-    metrics.reference = m.value("reference", metrics.reference);
+  if (const auto m = body->value("metrics", nlohmann::json()); !m.is_null()) {
+    auto read_text = [&](const char* key, std::string& out) {
+      if (!m.contains(key)) return true;
+      if (!m[key].is_string()) return false;
+      out = m[key].get<std::string>();
+      return true;
+    };
+    if (!m.is_object() || !read_text("set", metrics.set) || !read_text("signal", metrics.signal) ||
+        !read_text("reference", metrics.reference))
+      return send_error(res, 400, "'metrics' must be {\"set\", \"signal\", \"reference\"} as texts");
   }
   RunRequest request;
   request.diagram = open->file.string();

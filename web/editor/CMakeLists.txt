@@ -20,3 +20,4 @@ else()
                  "blocksim serve will run without its editor page")
 endif()
 install(DIRECTORY ${BLOCKSIM_EDITOR_OUT}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/blocksim/editor OPTIONAL)
+

@@ -27,6 +27,7 @@ export default function App() {
   const [positions, setPositions] = useState({});
   const [expanded, setExpanded] = useState({});
   const [selected, setSelected] = useState('');
+  const [selectedEdge, setSelectedEdge] = useState('');
   const [message, setMessage] = useState('');
   const [saveAs, setSaveAs] = useState('');
   const [shown, setShown] = useState([]);
@@ -69,7 +70,7 @@ export default function App() {
   useEffect(() => {
     if (!state || !view) return;
     layoutDiagram(state, view, palette, expanded).then((p) => {
-      setPositions((old) => ({ ...p, ...keepMoved(old, state) }));
+      setPositions(p);
       setTimeout(() => flow.current && flow.current.fitView({ padding: 0.1 }), 0);
     }).catch((e) => setMessage('layout: ' + e.message));
   }, [view, palette.length, expanded, structureKey]);
@@ -95,15 +96,20 @@ export default function App() {
       if (measured[n.id]) n.measured = measured[n.id];
       if (n.data) n.data.onToggle = (id) => setExpanded((e) => ({ ...e, [id]: !e[id] }));
     }
+    for (const e of g.edges) e.selected = e.id === selectedEdge;
     return g;
-  }, [state, view, palette, errors, positions, expanded, selected, measured]);
+  }, [state, view, palette, errors, positions, expanded, selected, selectedEdge, measured]);
+
+  const onEdgesChange = useCallback((changes) => {
+    for (const c of changes) if (c.type === 'select') setSelectedEdge((old) => (c.selected ? c.id : old === c.id ? '' : old));
+  }, []);
 
   const onNodesChange = useCallback((changes) => {
     for (const c of changes) {
       if (c.type === 'position' && c.position) setPositions((p) => ({ ...p, [c.id]: c.position }));
       if (c.type === 'position' && c.dragging === false && isTopLevel(c.id))
         setState((s) => edit.moveBlock(s, c.id, latestPosition(c, flow.current)));
-      if (c.type === 'select' && c.selected) setSelected(c.id);
+      if (c.type === 'select') setSelected((old) => (c.selected ? c.id : old === c.id ? '' : old));
       if (c.type === 'dimensions' && c.dimensions) setMeasured((m) => ({ ...m, [c.id]: c.dimensions }));
     }
   }, []);
@@ -179,7 +185,7 @@ export default function App() {
         </aside>
         <section className="canvas" data-testid="canvas">
           <ReactFlow nodes={graph.nodes} edges={graph.edges} nodeTypes={nodeTypes} onInit={(f) => { flow.current = f; }}
-                     onNodesChange={onNodesChange} onConnect={onConnect} onEdgesDelete={onEdgesDelete}
+                     onNodesChange={onNodesChange} onEdgesChange={onEdgesChange} onConnect={onConnect} onEdgesDelete={onEdgesDelete}
                      onNodesDelete={onNodesDelete} onPaneClick={() => setSelected('')} minZoom={0.1} fitView>
             <Background />
             <Controls />
@@ -198,14 +204,6 @@ export default function App() {
       </footer>
     </div>
   );
-}
-
-// Where the user dragged nodes to stays where it is after a new layout.
-function keepMoved(old, state) {
-  const kept = {};
-  for (const b of state.blocks)
-    if (typeof b.x === 'number' && old[b.name]) kept[b.name] = old[b.name];
-  return kept;
 }
 
 function latestPosition(change, instance) {

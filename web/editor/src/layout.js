@@ -71,7 +71,7 @@ async function layoutLevel({ blocks, wires, prefix, own, view, palette, expanded
       });
     }
   }
-  const result = await elk.layout({ id: prefix || 'root', layoutOptions: options, children, edges });
+  const result = await elk.layout({ id: prefix || '__top__', layoutOptions: options, children, edges });
   const offset = prefix ? { x: FRAME_PADDING.side, y: FRAME_PADDING.top } : { x: 0, y: 0 };
   for (const c of result.children) positions[c.id] = { x: c.x + offset.x, y: c.y + offset.y };
   return { width: result.width || 0, height: result.height || 0 };

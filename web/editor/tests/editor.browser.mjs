@@ -1,0 +1,132 @@
+// The editor end to end in Debian's headless Chromium, driven by playwright-core
+// (no browser download): open the cascade diagram, open a subsystem, run, change ML
+// and see the plot redrawn with other numbers, add a Gain from the palette, see the
+// loader's message at it, wire it to the plant, save, and check that `blocksim run`
+// on the saved file writes the CSV of the original with --set ML=5.
+//
+//   node tests/editor.browser.mjs   (env: BLOCKSIM_COMMAND, BLOCKSIM_SOURCE_DIR,
+//                                    BLOCKSIM_ARTIFACTS: where the screenshots go)
+// Exit 0 passed, 1 failed, 77 skipped (no chromium: ctest's SKIP_RETURN_CODE).
+import { spawn, execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import assert from 'node:assert/strict';
+import { chromium } from 'playwright-core';
+
+const CHROMIUM = process.env.BLOCKSIM_CHROMIUM || '/usr/bin/chromium';
+const source = process.env.BLOCKSIM_SOURCE_DIR || path.resolve(path.dirname(new URL(import.meta.url).pathname), '../../..');
+const blocksim = process.env.BLOCKSIM_COMMAND || path.join(source, 'build/bin/blocksim');
+const artifacts = process.env.BLOCKSIM_ARTIFACTS || fs.mkdtempSync(path.join(os.tmpdir(), 'blocksim-editor-shots-'));
+
+if (!fs.existsSync(CHROMIUM)) {
+  console.log(`SKIP: ${CHROMIUM} is not installed (apt-get install chromium); the browser tests need it`);
+  process.exit(77);
+}
+
+function startServer(folder) {
+  return new Promise((resolve, reject) => {
+    const child = spawn(blocksim, ['serve', folder], { stdio: ['ignore', 'pipe', 'inherit'] });
+    let seen = '';
+    child.stdout.on('data', (chunk) => {
+      seen += chunk;
+      const m = seen.match(/http:\/\/127\.0\.0\.1:\d+\/\?token=[0-9a-f]{64}/);
+      if (m) resolve({ child, url: m[0] });
+    });
+    child.on('exit', (code) => reject(new Error(`blocksim serve exited with ${code}: ${seen}`)));
+  });
+}
+
+function csvOf(args, out) {
+  execFileSync(blocksim, ['run', ...args, '--out', out, '--quiet']);
+  return fs.readFileSync(out, 'utf8');
+}
+
+const scratch = fs.mkdtempSync(path.join(os.tmpdir(), 'blocksim-editor-'));
+const folder = path.join(scratch, 'diagrams');
+fs.cpSync(path.join(source, 'diagrams'), folder, { recursive: true });
+fs.mkdirSync(artifacts, { recursive: true });
+const { child, url } = await startServer(folder);
+const profile = fs.mkdtempSync(path.join(scratch, 'profile-'));
+const context = await chromium.launchPersistentContext(profile, {
+  executablePath: CHROMIUM,
+  headless: true,
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+         '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+  viewport: { width: 1400, height: 900 },
+});
+let failed = false;
+try {
+  const page = context.pages()[0] || (await context.newPage());
+  page.on('pageerror', (e) => console.error('page error:', e.message));
+  await page.goto(url + '&diagram=closed_loop_cascade.xml');
+  const T = (id) => page.getByTestId(id);
+  await T('node-plant').waitFor();
+  await T('node-ctrl').waitFor();
+  assert.equal(await T('verdict').textContent(), 'loads');
+
+  // A subsystem opens in place, its inside drawn in its frame.
+  await T('expand-plant').click();
+  await page.locator('[data-testid^="node-plant/"]').first().waitFor();
+  await page.screenshot({ path: path.join(artifacts, 'editor-expanded.png') });
+  await T('expand-plant').click();
+
+  // Run as the file is, then with ML = 5: the plot is redrawn with other numbers.
+  await T('run').click();
+  await page.waitForFunction(() => document.querySelector('[data-testid="run-status"]').textContent === 'ok', null,
+                             { timeout: 120000 });
+  assert.equal(await T('plot').getAttribute('data-rows'), '10001');
+  const before = await T('summary').textContent();
+  await T('param-ML').fill('5');
+  await T('param-ML').press('Enter');
+  await page.waitForFunction((old) => {
+    const s = document.querySelector('[data-testid="summary"]');
+    return document.querySelector('[data-testid="run-status"]').textContent === 'ok' && s && s.textContent !== old;
+  }, before, { timeout: 120000 });
+  assert.equal(await T('plot').getAttribute('data-rows'), '10001');
+  const after = await T('summary').textContent();
+  assert.match(after, /closed_loop_cascade: \d+ blocks, \d+ states, t = 0 \.\. 10 s, 10001 rows/);
+  assert.notEqual(after.match(/metrics.*$/m)[0], before.match(/metrics.*$/m)[0]);
+
+  // A Gain from the palette, with a bad gain first: the loader's message at the block.
+  await T('palette-filter').fill('Gain');
+  await T('palette-Gain').click();
+  await T('node-gain1').waitFor();
+  await T('block-param-K').fill('2*nosuch');
+  await T('error-gain1').waitFor();
+  assert.match(await T('error-gain1').textContent(), /block 'gain1' \(Gain\): parameter 'K'.*unknown name 'nosuch'/);
+  await T('block-param-K').fill('2');
+  await page.screenshot({ path: path.join(artifacts, 'editor-new-block.png') });
+
+  // Wire plant.x to the Gain's input by dragging from handle to handle.
+  await T('handle-plant-out-x').dragTo(T('handle-gain1-in-u'));
+  await page.waitForFunction(() => document.querySelector('[data-testid="verdict"]').textContent === 'loads', null,
+                             { timeout: 20000 });
+  assert.equal(await page.locator('[data-testid="error-gain1"]').count(), 0);
+
+  await T('save-as').fill('edited.xml');
+  await T('save').click();
+  await page.waitForFunction(() => document.querySelector('[data-testid="message"]').textContent.startsWith('saved'));
+  assert.equal(await T('message').textContent(), 'saved edited.xml');
+  await page.screenshot({ path: path.join(artifacts, 'editor.png') });
+
+  const saved = fs.readFileSync(path.join(folder, 'edited.xml'), 'utf8');
+  assert.match(saved, /<param name="ML" value="5" unit="kg"/);
+  assert.match(saved, /<block type="Gain" name="gain1" K="2" x="-?\d+" y="-?\d+"\/>/);
+  assert.match(saved, /<connect from="plant.x" to="gain1.u"\/>/);
+  assert.match(saved, /<!-- jacobian="fd": the paper tables/);
+  const expected = csvOf([path.join(folder, 'closed_loop_cascade.xml'), '--set', 'ML=5'], path.join(scratch, 'expected.csv'));
+  const got = csvOf([path.join(folder, 'edited.xml')], path.join(scratch, 'edited.csv'));
+  assert.ok(got === expected, 'blocksim run on the saved file differs from the original with --set ML=5');
+  console.log(`editor browser test passed; screenshots in ${artifacts}`);
+} catch (e) {
+  failed = true;
+  console.error(e);
+  const page = context.pages()[0];
+  if (page) await page.screenshot({ path: path.join(artifacts, 'editor-failure.png') }).catch(() => {});
+} finally {
+  await context.close();
+  child.kill('SIGTERM');
+  fs.rmSync(scratch, { recursive: true, force: true });
+}
+process.exit(failed ? 1 : 0);
