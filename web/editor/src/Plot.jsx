@@ -15,7 +15,7 @@ export function Plot({ run, shown, onShownChange }) {
     const series = [{ label: 'time [s]' }, ...shown.map((name, i) => ({
       label: `${name} [${run.units[columns.indexOf(name)] || '-'}]`, stroke: colours[i % colours.length], width: 1.5,
     }))];
-    chart.current = new uPlot({ width: box.current.clientWidth || 600, height: 260, series, scales: { x: { time: false } } },
+    chart.current = new uPlot({ width: box.current.clientWidth || 600, height: 200, series, scales: { x: { time: false } } },
                               data(run, shown), box.current);
     return () => { chart.current.destroy(); chart.current = null; };
   }, [key]);

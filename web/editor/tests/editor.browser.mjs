@@ -53,7 +53,7 @@ const context = await chromium.launchPersistentContext(profile, {
   headless: true,
   args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
          '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-  viewport: { width: 1400, height: 900 },
+  viewport: { width: 1400, height: 1000 },
 });
 let failed = false;
 try {
@@ -88,20 +88,26 @@ try {
   assert.match(after, /closed_loop_cascade: \d+ blocks, \d+ states, t = 0 \.\. 10 s, 10001 rows/);
   assert.notEqual(after.match(/metrics.*$/m)[0], before.match(/metrics.*$/m)[0]);
 
-  // A Gain from the palette, with a bad gain first: the loader's message at the block.
+  // A Gain from the palette, wired from plant.x by dragging from handle to handle.
   await T('palette-filter').fill('Gain');
   await T('palette-Gain').click();
   await T('node-gain1').waitFor();
-  await T('block-param-K').fill('2*nosuch');
-  await T('error-gain1').waitFor();
-  assert.match(await T('error-gain1').textContent(), /block 'gain1' \(Gain\): parameter 'K'.*unknown name 'nosuch'/);
-  await T('block-param-K').fill('2');
-  await page.screenshot({ path: path.join(artifacts, 'editor-new-block.png') });
-
-  // Wire plant.x to the Gain's input by dragging from handle to handle.
   await T('handle-plant-out-x').dragTo(T('handle-gain1-in-u'));
-  await page.waitForFunction(() => document.querySelector('[data-testid="verdict"]').textContent === 'loads', null,
-                             { timeout: 20000 });
+  const verdict = (text) => page.waitForFunction((t) => document.querySelector('[data-testid="verdict"]').textContent === t,
+                                                 text, { timeout: 20000 });
+  await verdict('loads');
+  // A bad gain: the loader's message, at the block.
+  await page.locator('[data-testid="node-gain1"] .block-name').click();
+  await T('block-param-K').fill('2*nosuch');
+  await page.waitForFunction(() => {
+    const e = document.querySelector('[data-testid="error-gain1"]');
+    return e && e.textContent.includes('nosuch');
+  }, null, { timeout: 20000 });
+  assert.match(await T('error-gain1').textContent(),
+               /closed_loop_cascade\.xml:\d+: error: block 'gain1' \(Gain\): parameter 'K'.*unknown name 'nosuch'/);
+  await page.screenshot({ path: path.join(artifacts, 'editor-error.png') });
+  await T('block-param-K').fill('2');
+  await verdict('loads');
   assert.equal(await page.locator('[data-testid="error-gain1"]').count(), 0);
 
   await T('save-as').fill('edited.xml');
