@@ -54,7 +54,12 @@ set_tests_properties(OutOfTreeExample PROPERTIES TIMEOUT 900 RESOURCE_LOCK mpiru
 
 # blocksim serve against a real server process (tests/serve, pytest): the token, the
 # folder's bounds, request limits, the API's answers against `blocksim run`.
-find_program(BLOCKSIM_PYTHON3 NAMES python3)
+# Debian's interpreter (its python3-pytest), as the Python module's tests use.
+if(PYTHON_EXECUTABLE)
+  set(BLOCKSIM_PYTHON3 ${PYTHON_EXECUTABLE})
+else()
+  find_program(BLOCKSIM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+endif()
 if(BLOCKSIM_PYTHON3)
   add_test(NAME ServeApi
            COMMAND ${CMAKE_COMMAND} -E env BLOCKSIM_COMMAND=$<TARGET_FILE:blocksim>

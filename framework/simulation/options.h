@@ -2,8 +2,6 @@
 // filled by the XML loader and the command line; simulate() reads it.
 #pragma once
 
-#include <functional>
-#include <span>
 #include <vector>
 
 #include "framework/simulation/state_values.h"
@@ -29,10 +27,6 @@ struct SimulationOptions {
   double chatter_interval = 1e-9;  // [s]
   // Initial states by name, over the model's own (run --initial): state_values.h.
   std::vector<StateValue> initial_values;
-  // Sees every row as it is recorded (time first, then the logged columns in the
-  // result's order), while the solver runs: `blocksim serve` streams them. Returning
-  // false stops the run after that row; the result keeps the rows and says `stopped`.
-  std::function<bool(std::span<const double> row)> on_row;
 };
 
 // Sample times for the options: the grid t0, t0+dt, ..., t_end, or the listed times.

@@ -31,7 +31,6 @@ struct SimulationResult {
   std::vector<ZeroCrossingEvent> events;  // in time order
   std::vector<std::string> warnings;      // chattering guard, detection not available
   long sample_hits = 0;                   // instants with a discrete sample hit
-  bool stopped = false;   // SimulationOptions::on_row asked to stop; rows end there
   long mode_repairs = 0;  // modes found behind their signals at an output time (see simulate)
 
   size_t rows() const { return columns.empty() ? 0 : values.size() / columns.size(); }

@@ -177,10 +177,10 @@ void Simulator::record(double t) {
 }
 
 bool Simulator::row_accepted() {
-  if (!o_.on_row) return true;
+  if (!observer_) return true;
   const std::span<const double> row(r_.values.data() + r_.values.size() - width_, width_);
-  if (o_.on_row(row)) return true;
-  r_.stopped = true;
+  if (observer_(row)) return true;
+  stopped_ = true;
   return false;
 }
 

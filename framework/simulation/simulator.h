@@ -3,8 +3,10 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <limits>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -89,6 +91,13 @@ class Simulator {
   // initialize(), advance_to() and a row at every output time; the result.
   SimulationResult run();
 
+  // Sees every row run() records, as it records it (time first, then the logged
+  // columns in the result's order); returning false stops the run after that row,
+  // and stopped() then says so. `blocksim serve` streams its runs through it.
+  using RowObserver = std::function<bool(std::span<const double> row)>;
+  void observe_rows(RowObserver observer) { observer_ = std::move(observer); }
+  bool stopped() const { return stopped_; }
+
   double time() const { return t_; }
   const std::vector<double>& state() const { return x_; }
 
@@ -104,7 +113,7 @@ class Simulator {
   void repair_modes(double t_out);
   double next_stop() const;
   void record(double t);
-  // Hands the row just recorded to options.on_row; false when it asked to stop.
+  // Hands the row just recorded to the observer; false when it asked to stop.
   bool row_accepted();
   void fail(const SolverError& e);
   std::unique_ptr<Solver> make_solver_for(const SolverOptions& requested);
@@ -140,6 +149,8 @@ class Simulator {
   bool zero_at_restart_ = false;  // some surface was exactly zero at the last instant
   std::vector<double> x_;
   double t_ = 0, stop_ = 0;
+  RowObserver observer_;
+  bool stopped_ = false;
   std::chrono::steady_clock::time_point start_;
 };
 

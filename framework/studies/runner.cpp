@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "framework/simulation/simulator.h"
+
 namespace blocksim {
 
 void SimulationOverrides::apply(SimulationOptions& o) const {
@@ -19,7 +21,6 @@ void SimulationOverrides::apply(SimulationOptions& o) const {
   if (no_zero_crossing) o.zero_crossing = false;
   if (max_consecutive_crossings) o.max_consecutive_crossings = *max_consecutive_crossings;
   if (!initial_values.empty()) o.initial_values = initial_values;
-  if (on_row) o.on_row = on_row;
 }
 
 RunOutcome run_diagram(const RunRequest& request) {
@@ -44,7 +45,10 @@ RunOutcome run_diagram(const RunRequest& request) {
     for (const auto& c : model->log_columns()) columns.push_back(c);
     request.on_start(columns, out.units);
   }
-  out.result = simulate(*model, out.options);
+  Simulator simulator(*model, out.options);
+  if (request.on_row) simulator.observe_rows(request.on_row);
+  out.result = simulator.run();
+  out.stopped = simulator.stopped();
   return out;
 }
 

@@ -27,7 +27,6 @@ struct SimulationOverrides {
   bool no_zero_crossing = false;  // --no-zero-crossing
   std::optional<int> max_consecutive_crossings;
   std::vector<StateValue> initial_values;  // --initial FILE: states by name
-  std::function<bool(std::span<const double> row)> on_row;  // SimulationOptions::on_row
 
   void apply(SimulationOptions& options) const;
 };
@@ -38,9 +37,11 @@ struct RunRequest {
   LoadOptions load;
   SimulationOverrides simulation;
   // Called once the model is compiled, before the solver starts, with the result's
-  // column names and units ("time" and "s" first): a stream of the rows
-  // (simulation.on_row) announces its columns with them.
+  // column names and units ("time" and "s" first): a stream of the rows (on_row)
+  // announces its columns with them.
   std::function<void(const std::vector<std::string>& columns, const std::vector<std::string>& units)> on_start;
+  // Simulator::observe_rows: each row as it is recorded; false stops the run there.
+  std::function<bool(std::span<const double> row)> on_row;
 };
 
 struct RunOutcome {
@@ -54,6 +55,7 @@ struct RunOutcome {
   double write_seconds = 0;  // writing the output files (blocksim run times it; 0 elsewhere)
   int num_blocks = 0;
   int num_states = 0;
+  bool stopped = false;  // on_row asked to stop; the result's rows end there
 };
 
 RunOutcome run_diagram(const RunRequest& request);

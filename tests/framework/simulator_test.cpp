@@ -109,28 +109,30 @@ TEST(ModelLayout, SameStructureIgnoresValuesButNotSampleTimes) {
 }
 
 
-// options.on_row sees each row as it is recorded, the same values the result keeps;
-// returning false stops the run there (blocksim serve streams and stops runs so).
-TEST(Simulator, HandsEachRowToOnRowAndStopsWhenItSaysSo) {
+// The row observer sees each row as it is recorded, the same values the result
+// keeps; returning false stops the run there (blocksim serve streams and stops so).
+TEST(Simulator, HandsEachRowToItsObserverAndStopsWhenItSaysSo) {
   auto m = compile(ramp("2", "1"));
-  SimulationOptions o = options();
+  const SimulationOptions o = options();
   std::vector<double> seen;
-  o.on_row = [&](std::span<const double> row) {
+  Simulator all(*m, o);
+  all.observe_rows([&](std::span<const double> row) {
     seen.insert(seen.end(), row.begin(), row.end());
     return true;
-  };
-  const SimulationResult full = Simulator(*m, o).run();
-  EXPECT_FALSE(full.stopped);
+  });
+  const SimulationResult full = all.run();
+  EXPECT_FALSE(all.stopped());
   ASSERT_EQ(full.rows(), 41u);  // 0, 0.05, ..., 2
   EXPECT_EQ(seen, full.values);
 
   int rows = 0;
-  o.on_row = [&](std::span<const double> row) {
+  Simulator five(*m, o);
+  five.observe_rows([&](std::span<const double> row) {
     EXPECT_NEAR(row[1], 1 + 2 * row[0], 1e-6);  // x = x0 + c t as it streams
     return ++rows < 5;
-  };
-  const SimulationResult stopped = Simulator(*m, o).run();
-  EXPECT_TRUE(stopped.stopped);
+  });
+  const SimulationResult stopped = five.run();
+  EXPECT_TRUE(five.stopped());
   EXPECT_FALSE(stopped.failure);
   ASSERT_EQ(stopped.rows(), 5u);
   EXPECT_DOUBLE_EQ(stopped.values[4 * stopped.columns.size()], 0.2);

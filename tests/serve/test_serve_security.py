@@ -102,3 +102,17 @@ def test_limits_concurrent_runs(folder):
         assert s.request("POST", "/api/runs/%d/stop" % first[1]["id"])[0] == 200
     finally:
         assert s.stop() == 143
+
+
+def test_sigterm_ends_the_server_with_a_run_streaming(folder):
+    with open(os.path.join(folder, "examples", "first_order_lag.xml")) as f:
+        text = f.read().replace('t_end="4"', 't_end="1e5"')
+    with open(os.path.join(folder, "long.xml"), "w") as f:
+        f.write(text)
+    s = Server(folder)
+    run_id = s.request("POST", "/api/runs", {"path": "long.xml"})[1]["id"]
+    import urllib.request
+    stream = urllib.request.urlopen("%s/api/runs/%d/events?token=%s" % (s.base, run_id, s.token), timeout=30)
+    assert stream.readline().startswith(b"event: ")
+    assert s.stop() == 143  # within stop()'s 20 s: the run is stopped, the stream ends
+    stream.close()

@@ -47,8 +47,9 @@ TEST_F(ServeUnits, ResolvesOnlyPathsInsideTheFolder) {
   const ServedTree tree(dir_ / "served");
   EXPECT_EQ(tree.existing_file("sub/d.xml"), fs::canonical(dir_ / "served" / "sub" / "d.xml"));
   EXPECT_EQ(tree.existing_file("sub/./d.xml"), tree.existing_file("sub/d.xml"));
-  for (const std::string refused : {"../outside.xml", "sub/../../outside.xml", "/etc/passwd", "", "sub",
-                                    "sub\\..\\..\\outside.xml", "missing.xml", std::string("sub/d.xml\0x", 11)})
+  for (const std::string& refused : std::vector<std::string>{"../outside.xml", "sub/../../outside.xml", "/etc/passwd", "",
+                                                              "sub", "sub\\..\\..\\outside.xml", "missing.xml",
+                                                              std::string("sub/d.xml\0x", 11)})
     EXPECT_FALSE(tree.existing_file(refused)) << refused;
   fs::create_symlink(dir_ / "outside.xml", dir_ / "served" / "out.xml");
   fs::create_directory_symlink(dir_, dir_ / "served" / "up");
@@ -84,7 +85,8 @@ TEST_F(ServeUnits, EditsChangeOnlyWhatTheyName) {
   const ServedTree tree(kDiagrams);
   nlohmann::json view = diagram_view(doc, file, tree);
   nlohmann::json blocks = view["top"]["blocks"];
-  blocks.push_back({{"name", "twice"}, {"type", "Gain"}, {"kind", "block"}, {"params", {{"K", "2"}}}});
+  blocks.push_back({{"name", "twice"}, {"type", "Gain"}, {"kind", "block"}, {"params", {{"K", "2"}}},
+                    {"x", 100.4}, {"y", -20}});
   blocks[0]["params"]["final"] = "3";
   nlohmann::json wires = nlohmann::json::array();
   for (const auto& w : view["top"]["wires"]) wires.push_back({{"from", w["from"]}, {"to", w["to"]}});
@@ -93,13 +95,13 @@ TEST_F(ServeUnits, EditsChangeOnlyWhatTheyName) {
   const std::string text = document_text(doc);
   EXPECT_NE(text.find("<block type=\"Step\" name=\"u\" time=\"0.5\" final=\"3\"/>"), std::string::npos) << text;
   EXPECT_NE(text.find("<block type=\"TransferFunction\" name=\"lag\" num=\"K\" den=\"tau, 1\"/>\n"
-                      "  <block type=\"Gain\" name=\"twice\" K=\"2\"/>\n"
+                      "  <block type=\"Gain\" name=\"twice\" K=\"2\" x=\"100\" y=\"-20\"/>\n"
                       "  <connect from=\"u\" to=\"lag\"/>\n"
                       "  <connect from=\"lag.y\" to=\"twice.u\"/>"),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("<!-- A first-order lag"), std::string::npos);
-  EXPECT_TRUE(validate_text(text, file)["ok"]) << validate_text(text, file).dump();
+  EXPECT_TRUE(validate_text(text, file)["ok"]) << validate_text(text, file).dump();  // x, y are no parameters
 
   // Removing the new block takes it out, and the wire the editor dropped with it.
   blocks.erase(blocks.end() - 1);
@@ -185,7 +187,7 @@ TEST_F(ServeUnits, OnStartAnnouncesTheColumnsBeforeTheFirstRow) {
     rows_before_start = rows;
     EXPECT_EQ(units.front(), "s");
   };
-  request.simulation.on_row = [&](std::span<const double>) { return ++rows, true; };
+  request.on_row = [&](std::span<const double>) { return ++rows, true; };
   const RunOutcome outcome = run_diagram(request);
   EXPECT_EQ(announced, outcome.result.columns);
   EXPECT_EQ(rows_before_start, 0);

@@ -149,7 +149,7 @@ nlohmann::json summary_json(const RunOutcome& o) {
                  {"root_evals", r.stats.root_evals}};
   j["warnings"] = r.warnings;
   j["wall_s"] = {{"load", o.load_seconds}, {"solve", r.solve_seconds}, {"write", o.write_seconds}};
-  j["status"] = r.failure ? "failed" : r.stopped ? "stopped" : "ok";
+  j["status"] = r.failure ? "failed" : o.stopped ? "stopped" : "ok";
   if (r.failure) j["failure"] = {{"time", r.failure_time}, {"message", *r.failure}};
   j["columns"] = r.columns;
   return j;

@@ -118,6 +118,7 @@ std::string EditorServer::url() const { return "http://127.0.0.1:" + std::to_str
 void EditorServer::listen() { http_->listen_after_bind(); }
 
 void EditorServer::stop() {
+  runs_.stop_all();
   if (http_) http_->stop();
 }
 

@@ -10,8 +10,8 @@
 namespace blocksim::serve {
 
 RunRegistry::~RunRegistry() {
+  stop_all();
   std::lock_guard lock(mutex_);
-  for (auto& [id, entry] : runs_) entry.channel->request_stop();
   for (auto& [id, entry] : runs_)
     if (entry.thread.joinable()) entry.thread.join();
 }
@@ -28,6 +28,11 @@ std::optional<int> RunRegistry::start(RunRequest request, MetricChoice metrics) 
                  execute(std::move(request), metrics, *channel);
                })};
   return id;
+}
+
+void RunRegistry::stop_all() {
+  std::lock_guard lock(mutex_);
+  for (auto& [id, entry] : runs_) entry.channel->request_stop();
 }
 
 std::shared_ptr<RunChannel> RunRegistry::find(int id) const {
@@ -49,7 +54,7 @@ void RunRegistry::execute(RunRequest request, const MetricChoice& metrics, RunCh
   request.on_start = [&](const std::vector<std::string>& columns, const std::vector<std::string>& units) {
     channel.start(columns, units);
   };
-  request.simulation.on_row = [&](std::span<const double> row) { return channel.add_row(row); };
+  request.on_row = [&](std::span<const double> row) { return channel.add_row(row); };
   try {
     RunOutcome outcome = run_diagram(request);
     nlohmann::json summary = cli::summary_json(outcome), figures;

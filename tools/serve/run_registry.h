@@ -31,6 +31,9 @@ class RunRegistry {
   // The new run's id, or nullopt when `max_active` runs are under way.
   std::optional<int> start(RunRequest request, MetricChoice metrics);
   std::shared_ptr<RunChannel> find(int id) const;
+  // Asks every run under way to stop (the server does before it stops, so that no
+  // event stream keeps one of its threads).
+  void stop_all();
 
  private:
   struct Entry {

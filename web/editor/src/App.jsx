@@ -71,7 +71,7 @@ export default function App() {
     if (!state || !view) return;
     layoutDiagram(state, view, palette, expanded).then((p) => {
       setPositions(p);
-      setTimeout(() => flow.current && flow.current.fitView({ padding: 0.1 }), 0);
+      setTimeout(() => flow.current && flow.current.fitView({ padding: 0.08 }), 60);
     }).catch((e) => setMessage('layout: ' + e.message));
   }, [view, palette.length, expanded, structureKey]);
 
