@@ -77,5 +77,6 @@ if(BLOCKSIM_EDITOR_BUILT AND EXISTS ${PROJECT_SOURCE_DIR}/web/editor/node_module
                    BLOCKSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR} BLOCKSIM_ARTIFACTS=${PROJECT_BINARY_DIR}/test-artifacts/editor
                    ${BLOCKSIM_NODE} ${PROJECT_SOURCE_DIR}/web/editor/tests/editor.browser.mjs
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web/editor)
-  set_tests_properties(EditorBrowser PROPERTIES TIMEOUT 300 LABELS browser SKIP_RETURN_CODE 77)
+  # RUN_SERIAL: chromium and the solver runs it starts are slow beside the rest of the suite.
+  set_tests_properties(EditorBrowser PROPERTIES TIMEOUT 300 LABELS browser SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endif()

@@ -176,9 +176,8 @@ export default function App() {
         </span>
         <span className="message" data-testid="message">{message}</span>
       </header>
-      {globalErrors.length > 0 && (
-        <div className="errors" data-testid="errors">{globalErrors.map((e, i) => <div key={i}>{e.message}</div>)}</div>
-      )}
+      {/* always there: the grid's second row */}
+      <div className="errors" data-testid="errors">{globalErrors.map((e, i) => <div key={i}>{e.message}</div>)}</div>
       <main>
         <aside className="left">
           <Palette palette={palette} defines={view && view.defines} onAdd={addFromPalette} />

@@ -3,13 +3,14 @@
 // this block, and for a subsystem the button that opens its inside.
 import React from 'react';
 import { Handle, Position } from '@xyflow/react';
-import { handleTop } from './graph.js';
+import { handleTop, nodeHeight } from './graph.js';
 
 export function BlockNode({ data, selected }) {
   const { block, ports, error, open } = data;
   const classes = ['block', block.kind, error ? 'has-error' : '', selected ? 'selected' : '', open ? 'open' : ''];
   return (
-    <div className={classes.join(' ')} data-testid={`node-${data.path}`} title={block.type}>
+    <div className={classes.join(' ')} data-testid={`node-${data.path}`} title={block.type}
+         style={open ? undefined : { height: nodeHeight(ports) }}>
       <div className="block-title">
         {block.kind === 'subsystem' && (
           <button className="expand nodrag" data-testid={`expand-${data.path}`}

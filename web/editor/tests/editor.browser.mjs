@@ -59,7 +59,8 @@ let failed = false;
 try {
   const page = context.pages()[0] || (await context.newPage());
   page.on('pageerror', (e) => console.error('page error:', e.message));
-  await page.goto(url + '&diagram=closed_loop_cascade.xml');
+  page.setDefaultTimeout(90000);  // a loaded two-core CI machine starts chromium slowly
+  await page.goto(url + '&diagram=closed_loop_cascade.xml', { waitUntil: 'domcontentloaded', timeout: 120000 });
   const T = (id) => page.getByTestId(id);
   await T('node-plant').waitFor();
   await T('node-ctrl').waitFor();
@@ -94,7 +95,7 @@ try {
   await T('node-gain1').waitFor();
   await T('handle-plant-out-x').dragTo(T('handle-gain1-in-u'));
   const verdict = (text) => page.waitForFunction((t) => document.querySelector('[data-testid="verdict"]').textContent === t,
-                                                 text, { timeout: 20000 });
+                                                 text, { timeout: 60000 });
   await verdict('loads');
   // A bad gain: the loader's message, at the block.
   await page.locator('[data-testid="node-gain1"] .block-name').click();
@@ -102,7 +103,7 @@ try {
   await page.waitForFunction(() => {
     const e = document.querySelector('[data-testid="error-gain1"]');
     return e && e.textContent.includes('nosuch');
-  }, null, { timeout: 20000 });
+  }, null, { timeout: 60000 });
   assert.match(await T('error-gain1').textContent(),
                /closed_loop_cascade\.xml:\d+: error: block 'gain1' \(Gain\): parameter 'K'.*unknown name 'nosuch'/);
   await page.screenshot({ path: path.join(artifacts, 'editor-error.png') });
