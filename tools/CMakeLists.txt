@@ -16,7 +16,7 @@ target_link_libraries(blocksim_cli PUBLIC blocksim::all blocksim::paper blocksim
 # Where `reproduce-paper` finds the shipped diagrams and `serve` the built editor
 # unless installed (cli/installed_paths.h).
 target_compile_definitions(blocksim_cli PRIVATE BLOCKSIM_DIAGRAM_DIR="${PROJECT_SOURCE_DIR}/diagrams"
-                           BLOCKSIM_EDITOR_ASSET_DIR="${PROJECT_BINARY_DIR}/web/editor")
+                           BLOCKSIM_EDITOR_ASSET_DIR="${PROJECT_BINARY_DIR}/web/editor/dist")
 
 add_executable(blocksim cli/main.cpp)
 target_link_libraries(blocksim PRIVATE blocksim::cli blocksim::warnings)

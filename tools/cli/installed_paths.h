@@ -11,7 +11,7 @@ namespace blocksim::cli {
 std::string shipped_diagram_dir();
 
 // The browser editor's built files: <prefix>/share/blocksim/editor beside an installed
-// `blocksim`; the build tree's web/editor (built from web/editor by npm) otherwise.
+// `blocksim`; the build tree's web/editor/dist (built from web/editor by npm) otherwise.
 std::string editor_asset_dir();
 
 }  // namespace blocksim::cli

@@ -83,6 +83,23 @@ std::optional<std::string> edited_text(OpenDiagram& open, const nlohmann::json& 
   return document_text(open.doc);
 }
 
+// A POST of {path, edits, ...}: its body, the diagram it names and the diagram's
+// text with the edits applied; nullopt once the error response is set.
+struct EditedRequest {
+  nlohmann::json body;
+  std::unique_ptr<OpenDiagram> open;
+  std::string text;
+};
+std::optional<EditedRequest> edited_request(const ServedTree& tree, const Request& req, Response& res) {
+  auto body = json_body(req, res);
+  if (!body) return std::nullopt;
+  auto open = open_diagram(tree, body->value("path", nlohmann::json()), res);
+  if (!open) return std::nullopt;
+  auto text = edited_text(*open, *body, res);
+  if (!text) return std::nullopt;
+  return EditedRequest{std::move(*body), std::move(open), std::move(*text)};
+}
+
 }  // namespace
 
 EditorServer::EditorServer(const ServeOptions& options)
@@ -168,44 +185,32 @@ void EditorServer::show_diagram(const Request& req, Response& res) const {
 }
 
 void EditorServer::validate(const Request& req, Response& res) const {
-  auto body = json_body(req, res);
-  if (!body) return;
-  auto open = open_diagram(tree_, body->value("path", nlohmann::json()), res);
-  if (!open) return;
-  auto text = edited_text(*open, *body, res);
-  if (!text) return;
-  nlohmann::json verdict = validate_text(*text, open->file);
-  verdict["view"] = diagram_view(open->doc, open->file, tree_);
+  auto edited = edited_request(tree_, req, res);
+  if (!edited) return;
+  nlohmann::json verdict = validate_text(edited->text, edited->open->file);
+  verdict["view"] = diagram_view(edited->open->doc, edited->open->file, tree_);
   send_json(res, 200, verdict);
 }
 
 void EditorServer::save(const Request& req, Response& res) const {
-  auto body = json_body(req, res);
-  if (!body) return;
-  auto open = open_diagram(tree_, body->value("path", nlohmann::json()), res);
-  if (!open) return;
-  const nlohmann::json as = body->value("as", body->value("path", nlohmann::json()));
+  auto edited = edited_request(tree_, req, res);
+  if (!edited) return;
+  const nlohmann::json as = edited->body.value("as", edited->body.value("path", nlohmann::json()));
   if (!as.is_string() || fs::path(as.get<std::string>()).extension() != ".xml")
     return send_error(res, 400, "'as' must name a .xml file");
   auto target = tree_.writable_file(as.get<std::string>());
   if (!target) return send_error(res, 403, "cannot write outside the served folder: " + as.get<std::string>());
-  auto text = edited_text(*open, *body, res);
-  if (!text) return;
   AtomicFile file(target->string());
-  file.stream() << *text;
+  file.stream() << edited->text;
   file.commit();
-  send_json(res, 200, {{"saved", tree_.relative(*target)}, {"validation", validate_text(*text, *target)}});
+  send_json(res, 200, {{"saved", tree_.relative(*target)}, {"validation", validate_text(edited->text, *target)}});
 }
 
 void EditorServer::start_run(const Request& req, Response& res) {
-  auto body = json_body(req, res);
-  if (!body) return;
-  auto open = open_diagram(tree_, body->value("path", nlohmann::json()), res);
-  if (!open) return;
-  auto text = edited_text(*open, *body, res);
-  if (!text) return;
+  auto edited = edited_request(tree_, req, res);
+  if (!edited) return;
   MetricChoice metrics;
-  if (const auto m = body->value("metrics", nlohmann::json()); !m.is_null()) {
+  if (const auto m = edited->body.value("metrics", nlohmann::json()); !m.is_null()) {
     auto read_text = [&](const char* key, std::string& out) {
       if (!m.contains(key)) return true;
       if (!m[key].is_string()) return false;
@@ -217,8 +222,8 @@ void EditorServer::start_run(const Request& req, Response& res) {
       return send_error(res, 400, "'metrics' must be {\"set\", \"signal\", \"reference\"} as texts");
   }
   RunRequest request;
-  request.diagram = open->file.string();
-  request.text = *text;
+  request.diagram = edited->open->file.string();
+  request.text = std::move(edited->text);
   const auto id = runs_.start(std::move(request), metrics);
   if (!id) return send_error(res, 429, "already " + std::to_string(options_.max_runs) + " runs under way; stop one first");
   send_json(res, 200, {{"id", *id}});

@@ -1,8 +1,9 @@
-# The browser editor of `blocksim serve`, built by Vite into <build>/web/editor. The
+# The browser editor of `blocksim serve`, built by Vite into <build>/web/editor/dist. The
 # packages come from package-lock.json through `npm ci`, which tools/bootstrap runs
 # (no download happens at build time); without them the editor is skipped and
 # `blocksim serve` says so on its page.
-set(BLOCKSIM_EDITOR_OUT ${PROJECT_BINARY_DIR}/web/editor)
+# A folder of its own: Vite empties it (--emptyOutDir), so not this directory's binary dir.
+set(BLOCKSIM_EDITOR_OUT ${CMAKE_CURRENT_BINARY_DIR}/dist)
 find_program(BLOCKSIM_NODE node)
 if(BLOCKSIM_NODE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/vite/bin/vite.js)
   file(GLOB_RECURSE editor_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*)
