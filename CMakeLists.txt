@@ -39,6 +39,9 @@ pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 find_package(HDF5 REQUIRED COMPONENTS C)                   # run --out FILE.h5 (framework/io/hdf5_row_writer.h)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)    # run --out FILE.mat (framework/io/mat_row_writer.h)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)  # libgraphviz-dev: blocksim draw, the report
+# cpp-httplib (libcpp-httplib-dev): `blocksim serve`. Debian builds it as a shared
+# library with OpenSSL, zlib and brotli; its .pc file carries the matching defines.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_library(blocksim_warnings INTERFACE)
 # -Wno-restrict: g++ 12 misreports std::string concatenation (GCC bug 105329).
@@ -55,6 +58,7 @@ target_link_libraries(blocksim_all INTERFACE blocksim::blocks blocksim::models b
 add_library(blocksim::all ALIAS blocksim_all)
 
 add_subdirectory(tools)
+add_subdirectory(web/editor)  # the browser editor's files, when npm has installed its packages
 
 # The fuzz targets' bodies, for the fuzzers and for the regression test of what they
 # found; the libFuzzer executables only in the fuzz build (tools/fuzz, clang).

@@ -70,3 +70,32 @@ if(EXISTS ${long_runs_python})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(LongRunsCli PROPERTIES TIMEOUT 600 LABELS "python;slow")
 endif()
+
+# blocksim serve against a real server process (tests/serve, pytest): the token, the
+# folder's bounds, request limits, the API's answers against `blocksim run`.
+# Debian's interpreter (its python3-pytest), as the Python module's tests use.
+if(PYTHON_EXECUTABLE)
+  set(BLOCKSIM_PYTHON3 ${PYTHON_EXECUTABLE})
+else()
+  find_program(BLOCKSIM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+endif()
+if(BLOCKSIM_PYTHON3)
+  add_test(NAME ServeApi
+           COMMAND ${CMAKE_COMMAND} -E env BLOCKSIM_COMMAND=$<TARGET_FILE:blocksim>
+                   BLOCKSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   ${BLOCKSIM_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/serve
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(ServeApi PROPERTIES TIMEOUT 300 LABELS serve)
+endif()
+
+# The end-to-end browser test (web/editor/tests/editor.browser.mjs): Debian's chromium driven by
+# playwright-core; skipped (exit 77) when chromium is not installed.
+if(BLOCKSIM_EDITOR_BUILT AND EXISTS ${PROJECT_SOURCE_DIR}/web/editor/node_modules/playwright-core)
+  add_test(NAME EditorBrowser
+           COMMAND ${CMAKE_COMMAND} -E env BLOCKSIM_COMMAND=$<TARGET_FILE:blocksim>
+                   BLOCKSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR} BLOCKSIM_ARTIFACTS=${PROJECT_BINARY_DIR}/test-artifacts/editor
+                   ${BLOCKSIM_NODE} ${PROJECT_SOURCE_DIR}/web/editor/tests/editor.browser.mjs
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web/editor)
+  # RUN_SERIAL: chromium and the solver runs it starts are slow beside the rest of the suite.
+  set_tests_properties(EditorBrowser PROPERTIES TIMEOUT 300 LABELS browser SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()

@@ -168,11 +168,13 @@ void Simulator::record_rows() {
     const double t_out = times_[k];
     if (t_out <= o_.t0 + eps_) {
       record(o_.t0);
+      if (!row_accepted()) break;
       continue;
     }
     throw_if_interrupted();
     advance_to(t_out);
     record(t_out);
+    if (!row_accepted()) break;
     repair_modes(t_out);
     if (k % 64 == 0 && progress.due()) progress.update(t_out, solver_->stats().steps);
   }
@@ -195,7 +197,16 @@ void Simulator::record(double t) {
   double* row = rows_.next_row();
   row[0] = t;
   model_.read_logs(row + 1);
+  last_row_ = row;
   r_.end_time = t;
+}
+
+bool Simulator::row_accepted() {
+  if (!observer_) return true;
+  const std::span<const double> row(last_row_, width_);  // in the row buffer until its next flush
+  if (observer_(row)) return true;
+  stopped_ = true;
+  return false;
 }
 
 // A crossing the solver could not see (its surface was exactly zero when it

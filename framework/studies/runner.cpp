@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "framework/simulation/simulator.h"
+
 namespace blocksim {
 
 void SimulationOverrides::apply(SimulationOptions& o) const {
@@ -52,7 +54,21 @@ void simulate_run(LoadedRun& run, const std::vector<RowSink*>& sinks) {
 
 RunOutcome run_diagram(const RunRequest& request) {
   LoadedRun run = load_run(request);
-  simulate_run(run, {});
+  if (request.on_start) {
+    std::vector<std::string> columns{"time"};
+    for (const auto& c : run.model->log_columns()) columns.push_back(c);
+    request.on_start(columns, run.outcome.units);
+  }
+  if (!request.on_row) {
+    simulate_run(run, {});
+    return std::move(run.outcome);
+  }
+  Simulator simulator(*run.model, run.outcome.options);  // the rows kept, and each handed to on_row
+  simulator.observe_rows(request.on_row);
+  run.outcome.result = simulator.run();
+  run.outcome.stopped = simulator.stopped();
+  run.outcome.interrupted = run.outcome.result.interrupted;
+  if (run.outcome.interrupted) run.outcome.interrupted_phase = "solve";
   return std::move(run.outcome);
 }
 

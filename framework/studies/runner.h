@@ -3,7 +3,9 @@
 // (the result says so and keeps the rows computed up to it).
 #pragma once
 
+#include <functional>
 #include <memory>
+#include <span>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +36,12 @@ struct RunRequest {
   std::string text;     // the diagram's XML, when it comes from a string rather than the file
   LoadOptions load;
   SimulationOverrides simulation;
+  // Called once the model is compiled, before the solver starts, with the result's
+  // column names and units ("time" and "s" first): a stream of the rows (on_row)
+  // announces its columns with them.
+  std::function<void(const std::vector<std::string>& columns, const std::vector<std::string>& units)> on_start;
+  // Simulator::observe_rows: each row as it is recorded; false stops the run there.
+  std::function<bool(std::span<const double> row)> on_row;
 };
 
 struct RunOutcome {
@@ -53,6 +61,7 @@ struct RunOutcome {
   int num_blocks = 0;
   int num_states = 0;
   std::vector<std::string> algebraic_loops;  // AlgebraicLoop::describe() of each, for the summary
+  bool stopped = false;  // on_row asked to stop; the result's rows end there
 };
 
 RunOutcome run_diagram(const RunRequest& request);

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <memory>
+#include <span>
 #include <thread>
 #include <vector>
 
@@ -105,6 +106,36 @@ TEST(ModelLayout, SameStructureIgnoresValuesButNotSampleTimes) {
   EXPECT_TRUE(same_structure(*b[0].block, *b[1].block));
   EXPECT_FALSE(same_structure(*b[2].block, *b[3].block));
   EXPECT_FALSE(same_structure(*b[0].block, *b[2].block));
+}
+
+
+// The row observer sees each row as it is recorded, the same values the result
+// keeps; returning false stops the run there (blocksim serve streams and stops so).
+TEST(Simulator, HandsEachRowToItsObserverAndStopsWhenItSaysSo) {
+  auto m = compile(ramp("2", "1"));
+  const SimulationOptions o = options();
+  std::vector<double> seen;
+  Simulator all(*m, o);
+  all.observe_rows([&](std::span<const double> row) {
+    seen.insert(seen.end(), row.begin(), row.end());
+    return true;
+  });
+  const SimulationResult full = all.run();
+  EXPECT_FALSE(all.stopped());
+  ASSERT_EQ(full.rows(), 41u);  // 0, 0.05, ..., 2
+  EXPECT_EQ(seen, full.values);
+
+  int rows = 0;
+  Simulator five(*m, o);
+  five.observe_rows([&](std::span<const double> row) {
+    EXPECT_NEAR(row[1], 1 + 2 * row[0], 1e-6);  // x = x0 + c t as it streams
+    return ++rows < 5;
+  });
+  const SimulationResult stopped = five.run();
+  EXPECT_TRUE(five.stopped());
+  EXPECT_FALSE(stopped.failure);
+  ASSERT_EQ(stopped.rows(), 5u);
+  EXPECT_DOUBLE_EQ(stopped.values[4 * stopped.columns.size()], 0.2);
 }
 
 }  // namespace

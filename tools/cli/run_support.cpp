@@ -186,7 +186,7 @@ nlohmann::json summary_json(const RunOutcome& o) {
   j["algebraic_loops"] = o.algebraic_loops;
   j["wall_s"] = {{"load", o.load_seconds}, {"solve", r.solve_seconds}, {"write", o.write_seconds},
                  {"plot", o.plot_seconds}};
-  j["status"] = r.failure ? "failed" : o.interrupted ? "interrupted" : "ok";
+  j["status"] = r.failure ? "failed" : o.interrupted ? "interrupted" : o.stopped ? "stopped" : "ok";
   if (r.failure) j["failure"] = {{"time", r.failure_time}, {"message", *r.failure}};
   // The time reached: the last row's (the rows are complete up to it).
   if (o.interrupted)
