@@ -120,14 +120,13 @@ void RunCommand::resolve_metric_columns_before_the_solve() {
   for (const auto& c : run_.model->log_columns()) shape.columns.push_back(c);
   metric_request_ = for_option("--metrics " + a_.metrics.set, [&] {
     try {
-      return resolve_metric_columns(a_.metrics, shape.columns);
+      MetricRequest request = resolve_metric_columns(a_.metrics, shape.columns);
+      for (const auto& column : {request.signal, request.reference})
+        if (!column.empty()) logged_column(shape, column, "the " + a_.metrics.set + " metrics");
+      return request;
     } catch (const InputError& e) {
       throw InputError(e.where(), e.message() + " (choose with --signal, --ref, --ref-value, --step-time)");
     }
-  });
-  for_option("--metrics " + a_.metrics.set, [&] {
-    for (const auto& column : {metric_request_.signal, metric_request_.reference})
-      if (!column.empty()) logged_column(shape, column, "the " + a_.metrics.set + " metrics");
   });
 }
 

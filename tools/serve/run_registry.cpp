@@ -60,7 +60,7 @@ void RunRegistry::execute(RunRequest request, const MetricChoice& metrics, RunCh
     nlohmann::json summary = cli::summary_json(outcome), figures;
     if (!metrics.set.empty() && !outcome.result.failure && outcome.result.rows() > 0) {
       try {
-        figures = cli::metrics_json(outcome.result, metrics.set, metrics.signal, metrics.reference);
+        figures = cli::metrics_json(outcome.result, {metrics.set, metrics.signal, metrics.reference, {}, {}});
         summary["metrics"] = figures;
       } catch (const InputError& e) {
         summary["metrics_error"] = e.what();

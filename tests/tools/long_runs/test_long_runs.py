@@ -286,7 +286,8 @@ def test_progress_on_a_terminal_is_one_refreshed_line(tmp_path):
     import pty
     d = diagram(tmp_path, t_end=3000.0, dt=1e-3)  # 3e6 rows: well over the first half second
     master, slave = pty.openpty()
-    proc = subprocess.Popen([BLOCKSIM, "run", d, "--out", "t.csv", "-q"], cwd=tmp_path, env=environment(tmp_path),
+    # Without -q: --quiet prints nothing on success, the progress line included.
+    proc = subprocess.Popen([BLOCKSIM, "run", d, "--out", "t.csv"], cwd=tmp_path, env=environment(tmp_path),
                             stdout=subprocess.DEVNULL, stderr=slave)
     os.close(slave)
     shown = b""
