@@ -28,8 +28,9 @@
 //   `declare_mode`. Its outputs and derivatives use the *mode*, which stays fixed
 //   while the solver integrates, so every step sees a smooth right-hand side; the
 //   solver locates the root of g (CVODE's root-finding), and there the engine
-//   calls `update_modes`, then restarts the solver. A crossing may also reset the
-//   block's continuous states (`on_crossing`: an integrator's reset, a restitution).
+//   calls `update_modes` until no mode changes, then `on_crossing`, which may reset
+//   the block's continuous states (an integrator's reset, a restitution), then
+//   settles the modes again and restarts the solver (order: simulator.h).
 // - Discrete time: a block with `declare_sample_time(SampleTime::discrete(Ts))` is
 //   evaluated only at its sample hits t = offset + k*Ts, where the solver stops;
 //   between hits its outputs hold. Its `outputs` reads its discrete states (declared
@@ -362,8 +363,11 @@ class Block {
   // suspended for the block, before every evaluation of its outputs: the modes then
   // follow the signals directly, as a block without modes would.
   virtual void update_modes(const Context& c) const;
-  // Once per located crossing of one of this block's surfaces, before the modes are
-  // updated: may reset the block's continuous states (c.set_x) or count (c.set_mode).
+  // Once per located crossing of one of this block's surfaces, after the modes have
+  // settled at the instant (update_modes until none changes, with c.crossed() set):
+  // may reset the block's continuous states (c.set_x) or count (c.set_mode). The
+  // engine then settles the modes again on the reset states, so update_modes sees
+  // both the states before and after the reset and must be idempotent.
   virtual void on_crossing(const Context& c) const;
 
   // --- Discrete time (blocks with a discrete sample time) ---
