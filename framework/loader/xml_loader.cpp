@@ -79,7 +79,8 @@ class Loader {
   explicit Loader(const LoadOptions& options)
       : override_list_(options.overrides),
         overrides_origin_(options.overrides_origin),
-        override_locations_(options.override_locations) {
+        override_locations_(options.override_locations),
+        file_texts_(options.file_texts) {
     for (const auto& [name, value] : options.overrides) {
       auto slash = name.rfind('/');
       std::string path = slash == std::string::npos ? "" : name.substr(0, slash);
@@ -174,7 +175,11 @@ class Loader {
                                   include_stack_.front() + " -> ... -> " + include_stack_.back() + " -> " + canonical + ")");
     auto doc = std::make_unique<XMLDocument>();
     std::string file = path.lexically_normal().string();
-    parse_file(*doc, file, where);
+    if (auto text = file_texts_.find(canonical); text != file_texts_.end()) {
+      if (doc->Parse(text->second.c_str(), text->second.size()) != tinyxml2::XML_SUCCESS) throw_parse_error(*doc, file);
+    } else {
+      parse_file(*doc, file, where);
+    }
     const XMLElement* root = doc->RootElement();
     if (!root || std::string(root->Name()) != "library")
       throw InputError({file, root ? root->GetLineNum() : 0},
@@ -645,6 +650,7 @@ class Loader {
   std::vector<std::pair<std::string, std::string>> override_list_;  // as given, for check_overrides
   std::string overrides_origin_;
   std::map<std::string, SourceLocation> override_locations_;
+  std::map<std::string, std::string> file_texts_;
   std::vector<std::unique_ptr<XMLDocument>> docs_;
   std::map<std::string, Definition> definitions_;
   std::vector<std::string> include_stack_;

@@ -31,6 +31,9 @@ struct LoadOptions {
   // file (a parameter file's <param>): its errors are reported at that line and say
   // "set by the parameter file". The others are reported at the diagram's <param>.
   std::map<std::string, SourceLocation> override_locations;
+  // Texts that stand in for included files, by the file's canonical path: the
+  // editor's unsaved edits of a library, loaded as they will be saved.
+  std::map<std::string, std::string> file_texts;
 };
 
 struct ParameterRecord {

@@ -100,8 +100,8 @@ def test_save_without_edits_keeps_the_file_and_its_results(server):
     assert status == 200 and saved["validation"]["ok"]
     with open(os.path.join(server.folder, "copy.xml")) as f:
         after = f.read()
-    # The same lines in the same order, comments included; only blank lines go.
-    assert after.splitlines() == [line for line in before.splitlines() if line.strip()]
+    # The same text, comments and blank lines included.
+    assert after == before
     assert run_csv(original) == run_csv(os.path.join(server.folder, "copy.xml"))
 
 
@@ -112,7 +112,7 @@ def test_a_parameter_edit_changes_one_attribute(server):
                                                      "edits": {"parameters": params}})
     assert status == 200
     with open(os.path.join(server.folder, "closed_loop_cascade.xml")) as f:
-        before = [line for line in f.read().splitlines() if line.strip()]
+        before = f.read().splitlines()
     with open(os.path.join(server.folder, "ml5.xml")) as f:
         after = f.read().splitlines()
     changed = [(a, b) for a, b in zip(before, after) if a != b]

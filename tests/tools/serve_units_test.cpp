@@ -12,6 +12,7 @@
 #include "framework/loader/xml_loader.h"
 #include "framework/studies/runner.h"
 #include "tools/serve/diagram_edits.h"
+#include "tools/serve/source_file.h"
 #include "tools/serve/diagram_view.h"
 #include "tools/serve/palette.h"
 #include "tools/serve/run_channel.h"
@@ -64,16 +65,13 @@ TEST_F(ServeUnits, ResolvesOnlyPathsInsideTheFolder) {
   EXPECT_THROW(ServedTree(dir_ / "outside.xml"), InputError);
 }
 
-TEST_F(ServeUnits, NoEditsGiveTheFileBackWithoutItsBlankLines) {
+TEST_F(ServeUnits, NoEditsGiveTheFileBackAsItWas) {
   const fs::path file = kDiagrams / "closed_loop_cascade.xml";
-  tinyxml2::XMLDocument doc;
-  ASSERT_EQ(doc.LoadFile(file.c_str()), tinyxml2::XML_SUCCESS);
-  apply_edits(doc, nlohmann::json::object());
-  std::string expected;
-  std::istringstream lines(slurp(file));
-  for (std::string line; std::getline(lines, line);)
-    if (line.find_first_not_of(' ') != std::string::npos) expected += line + "\n";
-  EXPECT_EQ(document_text(doc), expected);
+  std::string error;
+  auto source = read_source_file(file, error);
+  ASSERT_TRUE(source) << error;
+  apply_edits(source->doc, nlohmann::json::object());
+  EXPECT_EQ(source->text(), slurp(file));  // blank lines and comments included
 }
 
 // A view of the file, edited as the editor does: add a Gain fed by the plant's x,

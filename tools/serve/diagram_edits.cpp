@@ -1,5 +1,6 @@
 #include "tools/serve/diagram_edits.h"
 
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <set>
@@ -10,19 +11,20 @@
 #include "framework/registry.h"
 #include "framework/text.h"
 #include "tools/serve/diagram_view.h"
+#include "tools/serve/edit_helpers.h"
 
 using tinyxml2::XMLElement;
 using tinyxml2::XMLNode;
 
 namespace blocksim::serve {
 
-namespace {
-
 std::string text_of(const nlohmann::json& j, const char* key, const std::string& where) {
   if (!j.is_object() || !j.contains(key) || !j[key].is_string())
     throw InputError("edits: " + where + ": '" + key + "' must be a string");
   return j[key].get<std::string>();
 }
+
+namespace {
 
 const XMLNode* last_child(const XMLElement* parent, std::initializer_list<const char*> tags) {
   const XMLNode* last = nullptr;
@@ -31,6 +33,8 @@ const XMLNode* last_child(const XMLElement* parent, std::initializer_list<const 
       if (std::string(c->Name()) == tag) last = c;
   return last;
 }
+
+}  // namespace
 
 // Inserts `el` after the last of `tags` (else after the last of `fallback`, else
 // first after the parameters and includes, else at the end).
@@ -42,6 +46,8 @@ void insert_after_last(XMLElement* parent, XMLElement* el, std::initializer_list
   if (after) parent->InsertAfterChild(const_cast<XMLNode*>(after), el);
   else parent->InsertEndChild(el);
 }
+
+namespace {
 
 void edit_parameters(XMLElement* root, const nlohmann::json& wanted) {
   if (!wanted.is_array()) throw InputError("edits: 'parameters' must be a list");
@@ -111,6 +117,7 @@ void set_params(XMLElement* el, const nlohmann::json& block) {
   }
   for (const auto& name : stale) el->DeleteAttribute(name.c_str());
   for (const auto& [name, value] : params.items()) {
+    if (!valid_attribute_name(name)) throw InputError("edits: block " + block["name"].get<std::string>() + ": '" + name + "' is no parameter name");
     if (!value.is_string()) throw InputError("edits: block " + block["name"].get<std::string>() + ": parameter '" + name + "' must be a string");
     const char* now = el->Attribute(name.c_str());
     if (!now || value.get<std::string>() != now) el->SetAttribute(name.c_str(), value.get<std::string>().c_str());
@@ -151,10 +158,12 @@ void edit_blocks(XMLElement* root, const nlohmann::json& wanted) {
       } else {
         const nlohmann::json& b = *it->second;
         XMLElement* target = el;
-        if (b["kind"] != tag || b["type"] != (el->Attribute("type") ? el->Attribute("type") : "")) {
-          target = new_block_element(doc, b);  // another type: a new element in the old one's place
+        if (b["kind"] != tag) {
+          target = new_block_element(doc, b);  // a block became a subsystem: a new element in its place
           root->InsertAfterChild(el, target);
           root->DeleteChild(el);
+        } else if (b["type"] != (el->Attribute("type") ? el->Attribute("type") : "")) {
+          el->SetAttribute("type", b["type"].get<std::string>().c_str());  // another type, or a renamed one
         }
         set_params(target, b);
         set_position(target, b);
@@ -214,29 +223,33 @@ void edit_wires(XMLElement* root, const nlohmann::json& wanted) {
   }
 }
 
-// tinyxml2 indents four spaces a level; the diagrams are written with two.
-class TwoSpacePrinter : public tinyxml2::XMLPrinter {
- protected:
-  void PrintSpace(int depth) override {
-    for (int i = 0; i < depth; ++i) Write("  ");
-  }
-};
-
 }  // namespace
+
+bool valid_attribute_name(const std::string& name) {
+  if (name.empty() || !(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_')) return false;
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+void edit_level(XMLElement* level, const nlohmann::json& edits) {
+  if (!edits.is_object()) throw InputError("edits: a level must be an object");
+  if (edits.contains("parameters")) edit_parameters(level, edits["parameters"]);
+  if (edits.contains("blocks")) edit_blocks(level, edits["blocks"]);
+  if (edits.contains("wires")) edit_wires(level, edits["wires"]);
+  if (edits.contains("inports")) edit_ports(level, "inport", edits["inports"]);
+  if (edits.contains("outports")) edit_ports(level, "outport", edits["outports"]);
+}
 
 void apply_edits(tinyxml2::XMLDocument& doc, const nlohmann::json& edits) {
   XMLElement* root = doc.RootElement();
   if (!root || std::string(root->Name()) != "diagram") throw InputError("edits: the file is not a <diagram>");
   if (!edits.is_object()) throw InputError("edits: must be an object");
-  if (edits.contains("parameters")) edit_parameters(root, edits["parameters"]);
-  if (edits.contains("blocks")) edit_blocks(root, edits["blocks"]);
-  if (edits.contains("wires")) edit_wires(root, edits["wires"]);
-}
-
-std::string document_text(const tinyxml2::XMLDocument& doc) {
-  TwoSpacePrinter printer;
-  doc.Print(&printer);
-  return printer.CStr();
+  for (const char* key : {"inports", "outports"})
+    if (edits.contains(key)) throw InputError(std::string("edits: '") + key + "' belong to a subsystem type, not to the diagram");
+  edit_level(root, edits);
+  if (edits.contains("logs")) edit_logs(root, edits["logs"]);
+  if (edits.contains("simulation")) edit_simulation(root, edits["simulation"]);
 }
 
 }  // namespace blocksim::serve

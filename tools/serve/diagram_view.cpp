@@ -1,6 +1,8 @@
 #include "tools/serve/diagram_view.h"
 
 #include <cstdlib>
+#include <map>
+#include <memory>
 #include <set>
 
 #include "framework/registry.h"
@@ -120,29 +122,42 @@ void fill_levels(const XMLElement* level, nlohmann::json& defines) {
 }
 
 // Follows <include>s depth first; `seen` stops a file included twice (or in a circle).
-void read_includes(const XMLElement* level, const fs::path& file, const ServedTree& tree, std::set<fs::path>& seen,
-                   nlohmann::json& defines) {
+void read_includes(const XMLElement* level, const fs::path& file, const ServedTree& tree, const LibraryLookup& library,
+                   std::set<fs::path>& seen, nlohmann::json& defines) {
   for (const auto* inc = level->FirstChildElement("include"); inc; inc = inc->NextSiblingElement("include")) {
     std::error_code ec;
     const fs::path target = fs::weakly_canonical(file.parent_path() / attr(inc, "file"), ec);
     if (ec || !tree.contains(target) || !seen.insert(target).second || seen.size() > 200) continue;
-    tinyxml2::XMLDocument lib;
-    if (lib.LoadFile(target.c_str()) != tinyxml2::XML_SUCCESS || !lib.RootElement()) continue;
-    read_includes(lib.RootElement(), target, tree, seen, defines);
-    collect_defines(lib.RootElement(), tree.relative(target), defines);
-    fill_levels(lib.RootElement(), defines);
+    const tinyxml2::XMLDocument* lib = library(target);
+    if (!lib || !lib->RootElement()) continue;
+    read_includes(lib->RootElement(), target, tree, library, seen, defines);
+    collect_defines(lib->RootElement(), tree.relative(target), defines);
+    fill_levels(lib->RootElement(), defines);
   }
   for (const auto* d = level->FirstChildElement("define"); d; d = d->NextSiblingElement("define"))
-    read_includes(d, file, tree, seen, defines);
+    read_includes(d, file, tree, library, seen, defines);
 }
 
 }  // namespace
 
 nlohmann::json diagram_view(const tinyxml2::XMLDocument& doc, const fs::path& file, const ServedTree& tree) {
+  std::map<fs::path, std::unique_ptr<tinyxml2::XMLDocument>> read;
+  return diagram_view(doc, file, tree, [&read](const fs::path& path) -> const tinyxml2::XMLDocument* {
+    auto& lib = read[path];
+    if (!lib) {
+      lib = std::make_unique<tinyxml2::XMLDocument>();
+      if (lib->LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) lib->Clear();
+    }
+    return lib.get();
+  });
+}
+
+nlohmann::json diagram_view(const tinyxml2::XMLDocument& doc, const fs::path& file, const ServedTree& tree,
+                            const LibraryLookup& library) {
   const XMLElement* root = doc.RootElement();
   nlohmann::json defines = nlohmann::json::object();
   std::set<fs::path> seen{file};
-  read_includes(root, file, tree, seen, defines);
+  read_includes(root, file, tree, library, seen, defines);
   collect_defines(root, tree.relative(file), defines);
   fill_levels(root, defines);
   nlohmann::json simulation = nlohmann::json::object();

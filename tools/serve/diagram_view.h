@@ -16,6 +16,7 @@
 #include <tinyxml2.h>
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -24,9 +25,16 @@
 
 namespace blocksim::serve {
 
-// `file` is where the document was read from (its includes are relative to it).
+// An included library by its canonical path: parsed (an empty document when it does
+// not parse), or nullptr.
+using LibraryLookup = std::function<const tinyxml2::XMLDocument*(const std::filesystem::path&)>;
+
+// `file` is where the document was read from (its includes are relative to it); the
+// libraries are read from the disk, or come from `library` (the editor's edited ones).
 nlohmann::json diagram_view(const tinyxml2::XMLDocument& doc, const std::filesystem::path& file,
                             const ServedTree& tree);
+nlohmann::json diagram_view(const tinyxml2::XMLDocument& doc, const std::filesystem::path& file,
+                            const ServedTree& tree, const LibraryLookup& library);
 
 // True when attribute `name` of a <block> or <subsystem> is a layout position rather
 // than a parameter: x or y, where the type declares no parameter of that name.

@@ -8,9 +8,10 @@
 #include "framework/error.h"
 #include "framework/io/output_files.h"
 #include "tools/serve/access_token.h"
-#include "tools/serve/diagram_edits.h"
+#include "tools/serve/edit_session.h"
 #include "tools/serve/diagram_view.h"
 #include "tools/serve/palette.h"
+#include "tools/serve/simulation_settings.h"
 #include "tools/serve/validation.h"
 
 namespace fs = std::filesystem;
@@ -52,52 +53,50 @@ std::optional<nlohmann::json> json_body(const Request& req, Response& res) {
   return body;
 }
 
-struct OpenDiagram {
-  fs::path file;
-  tinyxml2::XMLDocument doc;
-};
-
-// The diagram `path` names, parsed; the error response (and nullptr) otherwise.
-std::unique_ptr<OpenDiagram> open_diagram(const ServedTree& tree, const nlohmann::json& path, Response& res) {
+// The diagram `path` names, with the libraries it includes; the error response (and
+// nullptr) otherwise.
+std::unique_ptr<EditSession> open_diagram(const ServedTree& tree, const nlohmann::json& path, Response& res) {
   if (!path.is_string()) return send_error(res, 400, "'path' must be a string"), nullptr;
   auto file = tree.existing_file(path.get<std::string>());
   if (!file) return send_error(res, 403, "not a file under the served folder: " + path.get<std::string>()), nullptr;
-  auto open = std::make_unique<OpenDiagram>();
-  open->file = *file;
-  if (open->doc.LoadFile(file->c_str()) != tinyxml2::XML_SUCCESS || !open->doc.RootElement() ||
-      std::string(open->doc.RootElement()->Name()) != "diagram")
-    return send_error(res, 400, path.get<std::string>() + " is not a diagram: " +
-                                    (open->doc.Error() ? open->doc.ErrorStr() : "its root is not <diagram>")),
-           nullptr;
-  return open;
+  std::string error;
+  auto session = EditSession::open(*file, tree, error);
+  if (!session) return send_error(res, 400, path.get<std::string>() + " is not a diagram: " + error), nullptr;
+  return session;
 }
 
-// The diagram's text with the body's edits applied; nullopt (and 400) for bad edits.
-std::optional<std::string> edited_text(OpenDiagram& open, const nlohmann::json& body, Response& res) {
-  try {
-    if (body.contains("edits")) apply_edits(open.doc, body["edits"]);
-  } catch (const InputError& e) {
-    send_error(res, 400, e.message());
-    return std::nullopt;
-  }
-  return document_text(open.doc);
-}
-
-// A POST of {path, edits, ...}: its body, the diagram it names and the diagram's
-// text with the edits applied; nullopt once the error response is set.
+// A POST of {path, edits, ...}: its body and the diagram it names with the edits
+// applied; nullopt once the error response is set (400 for bad edits).
 struct EditedRequest {
   nlohmann::json body;
-  std::unique_ptr<OpenDiagram> open;
-  std::string text;
+  std::unique_ptr<EditSession> session;
+  std::string text;  // the diagram's, edited
 };
 std::optional<EditedRequest> edited_request(const ServedTree& tree, const Request& req, Response& res) {
   auto body = json_body(req, res);
   if (!body) return std::nullopt;
-  auto open = open_diagram(tree, body->value("path", nlohmann::json()), res);
-  if (!open) return std::nullopt;
-  auto text = edited_text(*open, *body, res);
-  if (!text) return std::nullopt;
-  return EditedRequest{std::move(*body), std::move(open), std::move(*text)};
+  auto session = open_diagram(tree, body->value("path", nlohmann::json()), res);
+  if (!session) return std::nullopt;
+  try {
+    if (body->contains("edits")) session->apply((*body)["edits"]);
+  } catch (const InputError& e) {
+    send_error(res, 400, e.message());
+    return std::nullopt;
+  }
+  std::string text = session->diagram().text();
+  return EditedRequest{std::move(*body), std::move(session), std::move(text)};
+}
+
+// The view of the session's diagram, its libraries as edited.
+nlohmann::json view_of(const EditSession& session, const ServedTree& tree) {
+  return diagram_view(session.diagram().doc, session.diagram().path, tree,
+                      [&session](const fs::path& path) { return session.library(path); });
+}
+
+void write_file(const fs::path& target, const std::string& text) {
+  AtomicFile file(target.string());
+  file.stream() << text;
+  file.commit();
 }
 
 }  // namespace
@@ -153,6 +152,7 @@ void EditorServer::add_routes() {
   http_->Get("/api/diagrams", [this](const Request&, Response& res) { list_diagrams(res); });
   http_->Get("/api/diagram", [this](const Request& req, Response& res) { show_diagram(req, res); });
   http_->Get("/api/palette", [](const Request&, Response& res) { send_json(res, 200, palette_json()); });
+  http_->Get("/api/settings", [](const Request&, Response& res) { send_json(res, 200, simulation_settings_json()); });
   http_->Post("/api/validate", [this](const Request& req, Response& res) { validate(req, res); });
   http_->Post("/api/save", [this](const Request& req, Response& res) { save(req, res); });
   http_->Post("/api/runs", [this](const Request& req, Response& res) { start_run(req, res); });
@@ -176,19 +176,19 @@ void EditorServer::list_diagrams(Response& res) const {
 void EditorServer::show_diagram(const Request& req, Response& res) const {
   if (!req.has_param("path")) return send_error(res, 400, "missing ?path=");
   const std::string path = req.get_param_value("path");
-  auto open = open_diagram(tree_, path, res);
-  if (!open) return;
-  nlohmann::json view = diagram_view(open->doc, open->file, tree_);
+  auto session = open_diagram(tree_, path, res);
+  if (!session) return;
+  nlohmann::json view = view_of(*session, tree_);
   view["path"] = path;
-  view["validation"] = validate_text(document_text(open->doc), open->file);
+  view["validation"] = validate_text(session->diagram().text(), session->diagram().path);
   send_json(res, 200, view);
 }
 
 void EditorServer::validate(const Request& req, Response& res) const {
   auto edited = edited_request(tree_, req, res);
   if (!edited) return;
-  nlohmann::json verdict = validate_text(edited->text, edited->open->file);
-  verdict["view"] = diagram_view(edited->open->doc, edited->open->file, tree_);
+  nlohmann::json verdict = validate_text(edited->text, edited->session->diagram().path, edited->session->changed_texts());
+  verdict["view"] = view_of(*edited->session, tree_);
   send_json(res, 200, verdict);
 }
 
@@ -200,10 +200,21 @@ void EditorServer::save(const Request& req, Response& res) const {
     return send_error(res, 400, "'as' must name a .xml file");
   auto target = tree_.writable_file(as.get<std::string>());
   if (!target) return send_error(res, 403, "cannot write outside the served folder: " + as.get<std::string>());
-  AtomicFile file(target->string());
-  file.stream() << edited->text;
-  file.commit();
-  send_json(res, 200, {{"saved", tree_.relative(*target)}, {"validation", validate_text(edited->text, *target)}});
+  // Every file is checked before any is written: a save is all or nothing.
+  std::vector<std::pair<fs::path, std::string>> writes{{*target, edited->text}};
+  for (const SourceFile* lib : edited->session->changed_libraries()) {
+    auto lib_target = tree_.writable_file(tree_.relative(lib->path));
+    if (!lib_target) return send_error(res, 403, "cannot write the library " + tree_.relative(lib->path));
+    writes.emplace_back(*lib_target, lib->text());
+  }
+  nlohmann::json libraries = nlohmann::json::array();
+  for (const auto& [path, text] : writes) {
+    write_file(path, text);
+    if (path != *target) libraries.push_back(tree_.relative(path));
+  }
+  const auto changed = edited->session->changed_texts();
+  send_json(res, 200, {{"saved", tree_.relative(*target)}, {"libraries", libraries},
+                       {"validation", validate_text(edited->text, *target, changed)}});
 }
 
 void EditorServer::start_run(const Request& req, Response& res) {
@@ -222,8 +233,9 @@ void EditorServer::start_run(const Request& req, Response& res) {
       return send_error(res, 400, "'metrics' must be {\"set\", \"signal\", \"reference\"} as texts");
   }
   RunRequest request;
-  request.diagram = edited->open->file.string();
+  request.diagram = edited->session->diagram().path.string();
   request.text = std::move(edited->text);
+  request.load.file_texts = edited->session->changed_texts();
   const auto id = runs_.start(std::move(request), metrics);
   if (!id) return send_error(res, 429, "already " + std::to_string(options_.max_runs) + " runs under way; stop one first");
   send_json(res, 200, {{"id", *id}});

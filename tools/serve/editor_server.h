@@ -5,8 +5,13 @@
 //   GET  /api/diagrams                 the diagram files under the folder
 //   GET  /api/diagram?path=P           diagram_view() of P, with validate_text()'s verdict
 //   GET  /api/palette                  palette_json()
-//   POST /api/validate {path, edits}   the verdict on P with the edits applied (diagram_edits.h)
-//   POST /api/save {path, edits, as}   writes P (or the new file `as`) with the edits applied
+//   GET  /api/settings                 simulation_settings_json(): the <simulation> panel's fields
+//   POST /api/validate {path, edits}   the verdict on P with the edits applied (diagram_edits.h,
+//                                      edit_session.h: the top level, <log>s, <simulation>, and
+//                                      the insides of subsystem types), with the edited view
+//   POST /api/save {path, edits, as}   writes P (or the new file `as`) with the edits applied, and
+//                                      the included libraries whose subsystem types they change:
+//                                      {"saved", "libraries": [paths], "validation"}
 //   POST /api/runs {path, edits, metrics}  starts a run: {"id"}; 429 when too many are running
 //   GET  /api/runs/ID/events           the run as server-sent events (run_channel.h)
 //   POST /api/runs/ID/stop             asks the run to stop after its current row

@@ -2,7 +2,9 @@
 
 #include <tinyxml2.h>
 
+#include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "framework/error.h"
 #include "framework/loader/xml_loader.h"
@@ -20,29 +22,56 @@ const tinyxml2::XMLElement* element_at(const tinyxml2::XMLElement* level, int li
   return nullptr;
 }
 
-nlohmann::json located_error(const InputError& e, const std::string& xml, const std::string& file) {
+// The text the error's file has as it will be saved: the diagram's, an edited
+// library's, or the file's on the disk.
+std::string text_named(const std::string& named, const std::string& xml, const std::string& file,
+                       const std::map<std::string, std::string>& file_texts) {
+  if (named == file) return xml;
+  std::error_code ec;
+  const std::string canonical = std::filesystem::weakly_canonical(named, ec).string();
+  if (auto it = file_texts.find(canonical); !ec && it != file_texts.end()) return it->second;
+  std::ifstream in(named, std::ios::binary);
+  std::ostringstream text;
+  if (in) text << in.rdbuf();
+  return text.str();
+}
+
+nlohmann::json located_error(const InputError& e, const std::string& xml, const std::string& file,
+                             const std::map<std::string, std::string>& file_texts) {
   nlohmann::json error{{"message", e.what()}, {"line", e.where().line}, {"file", e.where().file}};
   tinyxml2::XMLDocument doc;
-  if (e.where().file == file && e.where().line > 0 && doc.Parse(xml.c_str(), xml.size()) == tinyxml2::XML_SUCCESS)
+  const std::string text = e.where().line > 0 ? text_named(e.where().file, xml, file, file_texts) : "";
+  if (!text.empty() && doc.Parse(text.c_str(), text.size()) == tinyxml2::XML_SUCCESS)
     if (const auto* el = doc.RootElement() ? element_at(doc.RootElement(), e.where().line) : nullptr) {
       error["element"] = el->Name();
       if (el->Attribute("name")) error["name"] = el->Attribute("name");
+      // The subsystem type it lies in, so the editor shows it at the block inside.
+      for (const auto* up = el->Parent() ? el->Parent()->ToElement() : nullptr; up;
+           up = up->Parent() ? up->Parent()->ToElement() : nullptr)
+        if (std::string(up->Name()) == "define" && up->Attribute("name")) {
+          error["define"] = up->Attribute("name");
+          break;
+        }
     }
   static const std::regex parameter(R"(parameter '([A-Za-z_][A-Za-z0-9_]*)')");
+  static const std::regex setting(R"(<simulation> ([a-z_]+))");
   std::smatch m;
-  if (std::regex_search(e.message(), m, parameter)) error["param"] = m[1].str();
+  if (std::regex_search(e.message(), m, parameter) || std::regex_search(e.message(), m, setting)) error["param"] = m[1].str();
   return error;
 }
 
 }  // namespace
 
-nlohmann::json validate_text(const std::string& xml, const std::filesystem::path& file) {
+nlohmann::json validate_text(const std::string& xml, const std::filesystem::path& file,
+                             const std::map<std::string, std::string>& file_texts) {
   try {
-    LoadedDiagram loaded = load_diagram_text(xml, file.string());
+    LoadOptions options;
+    options.file_texts = file_texts;
+    LoadedDiagram loaded = load_diagram_text(xml, file.string(), options);
     compile(std::move(loaded.diagram));
     return {{"ok", true}, {"errors", nlohmann::json::array()}};
   } catch (const InputError& e) {
-    return {{"ok", false}, {"errors", {located_error(e, xml, file.string())}}};
+    return {{"ok", false}, {"errors", {located_error(e, xml, file.string(), file_texts)}}};
   } catch (const std::exception& e) {
     return {{"ok", false}, {"errors", {{{"message", e.what()}, {"line", 0}, {"file", file.string()}}}}};
   }

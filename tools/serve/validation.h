@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -13,7 +14,10 @@ namespace blocksim::serve {
 // {"ok": true} or {"ok": false, "errors": [{"message": "FILE:LINE: error: ...",
 // "line", "file" (as the loader named it), "element" (block, subsystem, param,
 // connect... at that line, when it is in this text), "name" (its name attribute),
-// "param" (the parameter the message names, if any)}]}. `file` anchors includes.
-nlohmann::json validate_text(const std::string& xml, const std::filesystem::path& file);
+// "define" (the subsystem type that element lies in), "param" (the parameter or
+// <simulation> setting the message names, if any)}]}. `file` anchors includes;
+// `file_texts` stand in for included files (LoadOptions::file_texts).
+nlohmann::json validate_text(const std::string& xml, const std::filesystem::path& file,
+                             const std::map<std::string, std::string>& file_texts = {});
 
 }  // namespace blocksim::serve

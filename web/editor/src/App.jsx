@@ -1,6 +1,7 @@
-// The editor: the diagrams under the served folder, the diagram drawn (subsystems
-// open in place), the palette, the selected block's parameters, the diagram's
-// parameters with sliders, run and stop with the live plot, validate and save.
+// The editor: the diagrams under the served folder, the level shown (the top, or a
+// subsystem type's inside, by a breadcrumb of instances), the palette, the selected
+// block's parameters, the <simulation> and <log> panel, the diagram's parameters
+// with sliders, run and stop with the live plot, validate, save, undo and redo.
 import React, { useCallback, useEffect, useMemo, useRef, useState } from 'react';
 import { ReactFlow, Background, Controls } from '@xyflow/react';
 import { api } from './api.js';
@@ -8,37 +9,56 @@ import { BlockNode, PortNode } from './BlockNode.jsx';
 import { Palette } from './Palette.jsx';
 import { Inspector } from './Inspector.jsx';
 import { RunPanel, Sliders } from './RunPanel.jsx';
+import { SimulationPanel } from './SimulationPanel.jsx';
+import { Breadcrumb, TypeEditor } from './SubsystemBar.jsx';
 import { useRun } from './useRun.js';
-import { buildGraph } from './graph.js';
+import { useHistory } from './history.js';
+import { useShortcuts } from './shortcuts.js';
+import { buildGraph, portsOf } from './graph.js';
 import { layoutDiagram } from './layout.js';
+import { groupIntoSubsystem } from './grouping.js';
 import * as edit from './editing.js';
+import * as lv from './levels.js';
 
 const nodeTypes = { block: BlockNode, port: PortNode };
-const isTopLevel = (id) => !id.includes('/') && !id.includes('@');
+// A node of the level shown (not inside an expanded subsystem, not one of its ports).
+const isOwnLevel = (id) => !id.includes('/') && !id.includes('@');
 
 export default function App() {
   const [files, setFiles] = useState([]);
   const [palette, setPalette] = useState([]);
+  const [settings, setSettings] = useState([]);
   const [path, setPath] = useState('');
   const [view, setView] = useState(null);
-  const [state, setState] = useState(null);
+  const history = useHistory();
+  const { state, commit, replace } = history;
+  const [levelPath, setLevelPath] = useState([]);
   const [initial, setInitial] = useState({});
   const [validation, setValidation] = useState(null);
   const [positions, setPositions] = useState({});
   const [expanded, setExpanded] = useState({});
-  const [selected, setSelected] = useState('');
+  const [selection, setSelection] = useState([]);  // node ids, the last one the inspector's
   const [selectedEdge, setSelectedEdge] = useState('');
   const [message, setMessage] = useState('');
   const [saveAs, setSaveAs] = useState('');
   const [shown, setShown] = useState([]);
-  const [measured, setMeasured] = useState({});  // node sizes React Flow measured
+  const [measured, setMeasured] = useState({});
   const flow = useRef(null);
   const latest = useRef(null);
-  latest.current = { path, state, view };
   const { run, start, stop, running } = useRun();
+
+  const where = useMemo(() => (state ? lv.resolvePath(state, levelPath) : { key: '', trail: [] }), [state, levelPath]);
+  const key = where.key;
+  const level = state ? lv.levelOf(state, key) : null;
+  const types = useMemo(() => (state ? lv.typesByName(state) : {}), [state && state.defines]);
+  const typeView = useMemo(() => ({ defines: types }), [types]);
+  const own = level ? lv.ownPortsOf(level) : null;
+  latest.current = { path, state, key };
+  const changeLevel = useCallback((change) => commit((s) => lv.updateLevel(s, latest.current.key, change)), [commit]);
 
   useEffect(() => {
     api.palette().then(setPalette).catch((e) => setMessage(e.message));
+    api.settings().then(setSettings).catch((e) => setMessage(e.message));
     api.diagrams().then((d) => {
       setFiles(d.diagrams);
       const wanted = new URLSearchParams(window.location.search).get('diagram');
@@ -52,11 +72,12 @@ export default function App() {
       setPath(file);
       setSaveAs(file);
       setView(v);
-      setState(edit.stateOf(v));
+      history.reset(edit.stateOf(v));
+      setLevelPath([]);
       setInitial(Object.fromEntries(v.parameters.map((p) => [p.name, p.value])));
       setValidation(v.validation);
       setExpanded({});
-      setSelected('');
+      setSelection([]);
       setMessage('');
       const logged = v.top.logs.map((l) => l.as || l.signal);
       setShown(logged.includes('x') ? logged.filter((c) => c === 'x' || c === 'x_ref') : logged.slice(0, 2));
@@ -65,40 +86,50 @@ export default function App() {
     }
   }, []);
 
-  // Lay out again when the diagram or the open subsystems change (not on every edit).
-  const structureKey = state ? state.blocks.map((b) => b.name + ':' + b.type).join(',') : '';
+  const goTo = useCallback((trail) => {
+    setLevelPath(trail);
+    setExpanded({});
+    setSelection([]);
+  }, []);
+
+  // Lay out again when the level, its blocks or the open subsystems change (not on every edit).
+  const structureKey = level ? key + '|' + level.blocks.map((b) => b.name + ':' + b.type).join(',') + '|' +
+    JSON.stringify(own) + '|' + Object.values(types).map((d) => d.name + d.inports.length + d.outports.length).join() : '';
   useEffect(() => {
-    if (!state || !view) return;
-    layoutDiagram(state, view, palette, expanded).then((p) => {
+    if (!level || !view) return;
+    layoutDiagram(level, typeView, palette, expanded, own).then((p) => {
       setPositions(p);
       setTimeout(() => flow.current && flow.current.fitView({ padding: 0.08 }), 60);
     }).catch((e) => setMessage('layout: ' + e.message));
   }, [view, palette.length, expanded, structureKey]);
 
   // The loader's verdict on every edit, a moment after the last keystroke.
+  const editsText = state ? JSON.stringify(edit.editsOf(state)) : '';
   useEffect(() => {
     if (!state || !path) return undefined;
     const timer = setTimeout(() => {
       api.validate(path, edit.editsOf(state)).then((v) => {
         setValidation(v);
-        setState((s) => withServerPorts(s, v.view));
+        replace((s) => withServerPorts(s, v.view));
       }).catch((e) => setMessage(e.message));
     }, 300);
     return () => clearTimeout(timer);
-  }, [state && JSON.stringify(edit.editsOf(state))]);
+  }, [editsText]);
 
-  const errors = useMemo(() => edit.errorsByNode(validation), [validation]);
+  const typeName = key ? level.name : '';
+  const errors = useMemo(() => edit.errorsByNode(validation, typeName), [validation, typeName]);
+  const selected = selection.length ? selection[selection.length - 1] : '';
   const graph = useMemo(() => {
-    if (!state || !view) return { nodes: [], edges: [] };
-    const g = buildGraph(state, view, palette, errors, positions, expanded);
+    if (!level || !view) return { nodes: [], edges: [] };
+    const g = buildGraph(level, typeView, palette, errors, positions, expanded, own);
     for (const n of g.nodes) {
-      n.selected = n.id === selected;
+      n.selected = selection.includes(n.id);
       if (measured[n.id]) n.measured = measured[n.id];
       if (n.data) n.data.onToggle = (id) => setExpanded((e) => ({ ...e, [id]: !e[id] }));
     }
     for (const e of g.edges) e.selected = e.id === selectedEdge;
     return g;
-  }, [state, view, palette, errors, positions, expanded, selected, selectedEdge, measured]);
+  }, [level, typeView, view, palette, errors, positions, expanded, selection, selectedEdge, measured]);
 
   const onEdgesChange = useCallback((changes) => {
     for (const c of changes) if (c.type === 'select') setSelectedEdge((old) => (c.selected ? c.id : old === c.id ? '' : old));
@@ -107,60 +138,99 @@ export default function App() {
   const onNodesChange = useCallback((changes) => {
     for (const c of changes) {
       if (c.type === 'position' && c.position) setPositions((p) => ({ ...p, [c.id]: c.position }));
-      if (c.type === 'position' && c.dragging === false && isTopLevel(c.id))
-        setState((s) => edit.moveBlock(s, c.id, latestPosition(c, flow.current)));
-      if (c.type === 'select') setSelected((old) => (c.selected ? c.id : old === c.id ? '' : old));
+      if (c.type === 'position' && c.dragging === false && isOwnLevel(c.id))
+        changeLevel((l) => edit.moveBlock(l, c.id, latestPosition(c, flow.current)));
+      if (c.type === 'select')
+        setSelection((old) => (c.selected ? [...old.filter((id) => id !== c.id), c.id] : old.filter((id) => id !== c.id)));
       if (c.type === 'dimensions' && c.dimensions) setMeasured((m) => ({ ...m, [c.id]: c.dimensions }));
     }
-  }, []);
+  }, [changeLevel]);
 
   const onConnect = useCallback(({ source, sourceHandle, target, targetHandle }) => {
-    if (!isTopLevel(source) || !isTopLevel(target)) return setMessage('wires inside a subsystem are edited in its own file');
-    setState((s) => edit.connect(s, `${source}.${sourceHandle.slice(4)}`, `${target}.${targetHandle.slice(3)}`));
-  }, []);
+    const end = (id, handle, prefix) => (id.startsWith(prefix) ? id.slice(prefix.length) : `${id}.${handle}`);
+    if (source.includes('/') || target.includes('/'))
+      return setMessage('to wire inside a subsystem, open it (double-click it, or "edit inside" in its parameters)');
+    changeLevel((l) => edit.connect(l, end(source, sourceHandle.slice(4), '@in:'), end(target, targetHandle.slice(3), '@out:')));
+  }, [changeLevel]);
 
   const onEdgesDelete = useCallback((gone) => {
-    setState((s) => gone.filter((e) => e.data && e.data.editable).reduce((st, e) => edit.disconnect(st, e.data.from, e.data.to), s));
-  }, []);
+    changeLevel((l) => gone.filter((e) => e.data && e.data.editable).reduce((st, e) => edit.disconnect(st, e.data.from, e.data.to), l));
+  }, [changeLevel]);
   const onNodesDelete = useCallback((gone) => {
-    setState((s) => edit.removeBlocks(s, gone.map((n) => n.id).filter(isTopLevel)));
-  }, []);
+    const names = gone.map((n) => n.id).filter(isOwnLevel);
+    if (names.length) changeLevel((l) => edit.removeBlocks(l, names));
+    setSelection([]);
+  }, [changeLevel]);
+
+  const enter = useCallback((id) => {
+    const node = id.split('/');
+    const s = latest.current.state;
+    const target = lv.resolvePath(s, [...levelPath, ...node]);
+    if (target.trail.length === levelPath.length + node.length) goTo([...levelPath, ...node]);
+  }, [levelPath, goTo]);
 
   const addFromPalette = useCallback(({ kind, type }) => {
-    setState((s) => {
-      const name = edit.uniqueName(s, type);
+    changeLevel((l) => {
+      const name = edit.uniqueName(l, type);
       const spot = freeSpot(positions);
-      setSelected(name);
-      return edit.addBlock(s, { name, type, kind, params: {}, x: spot.x, y: spot.y });
+      setSelection([name]);
+      return edit.addBlock(l, { name, type, kind, params: {}, x: spot.x, y: spot.y });
     });
-  }, [positions]);
+  }, [positions, changeLevel]);
+
+  const newType = useCallback(() => {
+    commit((s) => {
+      const name = lv.uniqueTypeName(s, palette);
+      const withType = lv.addType(s, lv.emptyType(name, path));
+      return lv.updateLevel(withType, latest.current.key, (l) => {
+        const spot = freeSpot(positions);
+        const instance = edit.uniqueName(l, name);
+        setSelection([instance]);
+        return edit.addBlock(l, { name: instance, type: name, kind: 'subsystem', params: {}, x: spot.x, y: spot.y });
+      });
+    });
+  }, [commit, palette, path, positions]);
+
+  const group = useCallback(() => {
+    const names = selection.filter(isOwnLevel);
+    const result = groupIntoSubsystem(latest.current.state, latest.current.key, names, palette, path);
+    if (result.error) return setMessage(result.error);
+    commit(() => result.state);
+    setSelection([result.instance]);
+    setMessage(`grouped ${names.length} blocks into ${result.instance} (${result.type})`);
+  }, [selection, palette, path, commit]);
 
   const metricsFor = () => {
-    const logged = view.top.logs.map((l) => l.as || l.signal);
+    const logged = latest.current.state.logs.map((l) => l.as || l.signal);
     return logged.includes('x') && logged.includes('x_ref') ? { set: 'step', signal: 'x', reference: 'x_ref' } : undefined;
   };
   const runNow = () => start(latest.current.path, edit.editsOf(latest.current.state), metricsFor());
 
-  const onParameter = (name, value, commit) => {
-    setState((s) => edit.setParameter(s, name, value));
-    if (commit) setTimeout(() => start(latest.current.path, edit.editsOf(latest.current.state), metricsFor()), 0);
+  const onParameter = (name, value, commitRun) => {
+    commit((s) => edit.setParameter(s, name, value));
+    if (commitRun) setTimeout(runNow, 0);
   };
 
   const save = async () => {
     try {
       const r = await api.save(path, edit.editsOf(state), saveAs || path);
-      setMessage(`saved ${r.saved}` + (r.validation.ok ? '' : ' (it does not load yet: see the messages)'));
-      if (r.saved !== path) {
-        setFiles((await api.diagrams()).diagrams);
-      }
+      const libs = r.libraries && r.libraries.length ? ` and ${r.libraries.join(', ')}` : '';
+      setMessage(`saved ${r.saved}${libs}` + (r.validation.ok ? '' : ' (it does not load yet: see the messages)'));
+      replace(lv.rekeyed);
+      if (r.saved !== path) setFiles((await api.diagrams()).diagrams);
     } catch (e) {
       setMessage('save failed: ' + e.message);
     }
   };
 
-  const block = state && state.blocks.find((b) => b.name === selected);
-  const blockError = validation && (validation.errors || []).find((e) => e.name === selected);
-  const globalErrors = ((validation && validation.errors) || []).filter((e) => !e.name || !errors[e.name]);
+  useShortcuts({ undo: history.undo, redo: history.redo });
+
+  const block = level && level.blocks.find((b) => b.name === selected);
+  const blockError = validation && (validation.errors || []).find((e) => e.name === selected && (e.define || '') === typeName);
+  const globalErrors = ((validation && validation.errors) || []).filter(
+    (e) => !(e.name && errors[e.name]) && e.element !== 'simulation' && !(e.element === 'param' && !e.define));
+  const signals = state ? lv.signalsOf(state, (b) => portsOf(b, typeView, palette)) : [];
+  const canGroup = selection.filter(isOwnLevel).length > 0;
 
   return (
     <div className="app">
@@ -171,6 +241,10 @@ export default function App() {
         </select>
         <input className="save-as" value={saveAs} onChange={(e) => setSaveAs(e.target.value)} data-testid="save-as" />
         <button onClick={save} data-testid="save">save</button>
+        <button onClick={history.undo} disabled={!history.canUndo} data-testid="undo" title="Ctrl+Z">undo</button>
+        <button onClick={history.redo} disabled={!history.canRedo} data-testid="redo" title="Ctrl+Shift+Z, Ctrl+Y">redo</button>
+        <button onClick={group} disabled={!canGroup} data-testid="group"
+                title="the selected blocks become a new subsystem type and one instance of it">group into subsystem</button>
         <span className={validation && validation.ok ? 'verdict ok' : 'verdict bad'} data-testid="verdict">
           {validation ? (validation.ok ? 'loads' : 'does not load') : ''}
         </span>
@@ -180,22 +254,39 @@ export default function App() {
       <div className="errors" data-testid="errors">{globalErrors.map((e, i) => <div key={i}>{e.message}</div>)}</div>
       <main>
         <aside className="left">
-          <Palette palette={palette} defines={view && view.defines} onAdd={addFromPalette} />
+          <Palette palette={palette} defines={types} exclude={typeName} onAdd={addFromPalette} onNewType={newType} />
         </aside>
         <section className="canvas" data-testid="canvas">
-          <ReactFlow nodes={graph.nodes} edges={graph.edges} nodeTypes={nodeTypes} onInit={(f) => { flow.current = f; }}
-                     onNodesChange={onNodesChange} onEdgesChange={onEdgesChange} onConnect={onConnect} onEdgesDelete={onEdgesDelete}
-                     onNodesDelete={onNodesDelete} onPaneClick={() => setSelected('')} minZoom={0.1} fitView>
-            <Background />
-            <Controls />
-          </ReactFlow>
+          {view && <Breadcrumb diagram={view.name} trail={where.trail} onGo={(n) => goTo(levelPath.slice(0, n))} />}
+          {key && (
+            <TypeEditor def={level} instances={lv.countInstances(state, level.name)}
+                        onRename={(name) => commit((s) => lv.renameType(s, key, name))}
+                        onPort={(side, o, n) => commit((s) => lv.changePort(s, key, side, o, n))}
+                        onAddPort={(side) => changeLevel((l) => ({ ...l, [side]: [...l[side], { name: edit.uniqueName(l, side === 'inports' ? 'in' : 'out'), unit: '', doc: '' }] }))}
+                        onParameters={(parameters) => changeLevel((l) => ({ ...l, parameters }))} />
+          )}
+          <div className="flow">
+            <ReactFlow nodes={graph.nodes} edges={graph.edges} nodeTypes={nodeTypes} onInit={(f) => { flow.current = f; }}
+                       onNodesChange={onNodesChange} onEdgesChange={onEdgesChange} onConnect={onConnect}
+                       onEdgesDelete={onEdgesDelete} onNodesDelete={onNodesDelete} deleteKeyCode={['Delete', 'Backspace']}
+                       onNodeDoubleClick={(e, n) => n.data && n.data.block && n.data.block.kind === 'subsystem' && enter(n.id)}
+                       zoomOnDoubleClick={false} onPaneClick={() => setSelection([])} minZoom={0.1} fitView>
+              <Background />
+              <Controls />
+            </ReactFlow>
+          </div>
         </section>
         <aside className="right">
-          <Inspector block={block} palette={palette} defines={(view && view.defines) || {}} error={blockError}
-                     onChange={(b) => setState((s) => edit.replaceBlock(s, b))}
-                     onDelete={() => { setState((s) => edit.removeBlocks(s, [selected])); setSelected(''); }} />
+          <Inspector block={block} palette={palette} defines={types} error={blockError}
+                     onChange={(b) => changeLevel((l) => edit.replaceBlock(l, b))}
+                     onEnter={() => enter(selected)}
+                     onDelete={() => { changeLevel((l) => edit.removeBlocks(l, [selected])); setSelection([]); }} />
           {state && <Sliders parameters={state.parameters} initial={initial} onChange={onParameter}
-                             errors={(validation && validation.errors) || []} />}
+                             errors={((validation && validation.errors) || []).filter((e) => !e.define)} />}
+          {state && <SimulationPanel settings={settings} simulation={state.simulation} logs={state.logs} signals={signals}
+                                     errors={(validation && validation.errors) || []}
+                                     onSimulation={(simulation) => commit((s) => ({ ...s, simulation }))}
+                                     onLogs={(logs) => commit((s) => ({ ...s, logs }))} />}
         </aside>
       </main>
       <footer>
@@ -214,20 +305,32 @@ function latestPosition(change, instance) {
 function freeSpot(positions) {
   let bottom = 0, left = 0;
   for (const [id, p] of Object.entries(positions))
-    if (isTopLevel(id) && !id.includes('#')) { bottom = Math.max(bottom, p.y); left = Math.min(left, p.x); }
+    if (isOwnLevel(id) && !id.includes('#')) { bottom = Math.max(bottom, p.y); left = Math.min(left, p.x); }
   return { x: left, y: bottom + 140 };
 }
 
-// The ports the server computed for each block (they may follow its parameters).
+// The ports the server computed for each block (they may follow its parameters), at
+// the top and inside every type.
 function withServerPorts(state, view) {
   if (!view) return state;
-  const ports = Object.fromEntries(view.top.blocks.map((b) => [b.name, b.ports]));
-  let changed = false;
-  const blocks = state.blocks.map((b) => {
-    const p = ports[b.name];
-    if (!p || JSON.stringify(p) === JSON.stringify(b.ports)) return b;
-    changed = true;
-    return { ...b, ports: p };
-  });
-  return changed ? { ...state, blocks } : state;
+  const update = (blocks, serverBlocks) => {
+    const ports = Object.fromEntries((serverBlocks || []).map((b) => [b.name, b.ports]));
+    let changed = false;
+    const next = blocks.map((b) => {
+      const p = ports[b.name];
+      if (!p || JSON.stringify(p) === JSON.stringify(b.ports)) return b;
+      changed = true;
+      return { ...b, ports: p };
+    });
+    return changed ? next : blocks;
+  };
+  let next = state;
+  const top = update(state.blocks, view.top.blocks);
+  if (top !== state.blocks) next = { ...next, blocks: top };
+  for (const [k, d] of Object.entries(state.defines)) {
+    const server = view.defines[d.name];
+    const blocks = server ? update(d.blocks, server.blocks) : d.blocks;
+    if (blocks !== d.blocks) next = lv.updateLevel(next, k, (l) => ({ ...l, blocks }));
+  }
+  return next;
 }

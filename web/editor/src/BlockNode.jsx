@@ -44,9 +44,9 @@ export function BlockNode({ data, selected }) {
 export function PortNode({ data }) {
   const isIn = data.kind === 'inport';
   return (
-    <div className={'port-node ' + data.kind}>
-      {isIn ? <Handle type="source" position={Position.Right} id={'out:' + data.name} />
-            : <Handle type="target" position={Position.Left} id={'in:' + data.name} />}
+    <div className={'port-node ' + data.kind} data-testid={`node-${data.path}`}>
+      {isIn ? <Handle type="source" position={Position.Right} id={'out:' + data.name} data-testid={`handle-${data.path}`} />
+            : <Handle type="target" position={Position.Left} id={'in:' + data.name} data-testid={`handle-${data.path}`} />}
       {data.name}
     </div>
   );

@@ -1,5 +1,6 @@
 // The selected block's parameters as its type declares them (unit, default, doc), or
-// a subsystem type's, each editable; the loader's message for the block under them.
+// a subsystem type's (what this instance sets overrides the type's default), each
+// editable; the loader's message for the block under them.
 import React from 'react';
 
 function fieldsOf(block, palette, defines) {
@@ -13,7 +14,7 @@ function fieldsOf(block, palette, defines) {
   }));
 }
 
-export function Inspector({ block, palette, defines, error, onChange, onDelete }) {
+export function Inspector({ block, palette, defines, error, onChange, onDelete, onEnter }) {
   if (!block) return <div className="inspector empty">Select a block to edit its parameters.</div>;
   const fields = fieldsOf(block, palette, defines);
   const set = (name, value) => {
@@ -35,6 +36,9 @@ export function Inspector({ block, palette, defines, error, onChange, onDelete }
         </label>
       ))}
       {error && <div className="block-error">{error.message}</div>}
+      {block.kind === 'subsystem' && defines[block.type] && (
+        <button onClick={onEnter} data-testid="enter-subsystem">edit inside {block.type}</button>
+      )}
       <button onClick={onDelete} data-testid="delete-block">delete block</button>
     </div>
   );

@@ -17,6 +17,7 @@ export const api = {
   diagrams: () => call('GET', '/api/diagrams'),
   diagram: (path) => call('GET', `/api/diagram?path=${encodeURIComponent(path)}`),
   palette: () => call('GET', '/api/palette'),
+  settings: () => call('GET', '/api/settings'),
   validate: (path, edits) => call('POST', '/api/validate', { path, edits }),
   save: (path, edits, as) => call('POST', '/api/save', { path, edits, as }),
   startRun: (path, edits, metrics) => call('POST', '/api/runs', { path, edits, metrics }),

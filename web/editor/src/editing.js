@@ -1,12 +1,15 @@
 // The editor's state changes, as pure functions of the state {parameters, blocks,
-// wires} (the top level of the diagram as it will be saved).
+// wires} of one level (the top, or a subsystem type's inside: levels.js).
+import { defineEdits, definesOf } from './levels.js';
 
 // The block a wire end names: "a.p" and "a" both name a.
 export const blockOf = (spec) => spec.split('.')[0];
 
 export function uniqueName(state, type) {
+  // (state: any level; its own ports' names are taken too)
   const stem = type.replace(/[^A-Za-z0-9_]/g, '').replace(/^[0-9]+/, '').toLowerCase() || 'block';
-  const taken = new Set(state.blocks.map((b) => b.name));
+  const taken = new Set([...state.blocks.map((b) => b.name), ...(state.inports || []).map((p) => p.name),
+                         ...(state.outports || []).map((p) => p.name)]);
   for (let n = 1; ; ++n) if (!taken.has(stem + n)) return stem + n;
 }
 
@@ -53,12 +56,17 @@ export function moveBlock(state, name, position) {
   });
 }
 
-// What the server's edits take (tools/serve/diagram_edits.h): no ports, no lines.
+// What the server's edits take (tools/serve/diagram_edits.h, edit_session.h): no
+// ports, no lines; every subsystem type the editor holds, as it stands (the server
+// changes only what differs from the files).
 export function editsOf(state) {
   return {
     parameters: state.parameters.map(({ name, value, unit, doc }) => ({ name, value, unit, doc })),
     blocks: state.blocks.map(({ name, type, kind, params, x, y }) => ({ name, type, kind, params, x, y })),
     wires: state.wires.map(({ from, to }) => ({ from, to })),
+    logs: state.logs.map(({ signal, as, unit }) => ({ signal, as: as || '', unit: unit || '' })),
+    simulation: state.simulation,
+    defines: Object.values(state.defines).map(defineEdits),
   };
 }
 
@@ -68,13 +76,18 @@ export function stateOf(view) {
     parameters: view.parameters.map(({ name, value, unit, doc }) => ({ name, value, unit, doc })),
     blocks: view.top.blocks,
     wires: view.top.wires.map(({ from, to }) => ({ from, to })),
+    logs: view.top.logs.map(({ signal, as, unit }) => ({ signal, as, unit })),
+    simulation: { ...view.simulation },
+    defines: definesOf(view),
   };
 }
 
-// The loader's messages by node id (top-level blocks and subsystems by name).
-export function errorsByNode(validation) {
+// The loader's messages by node id at the level shown: the top's blocks, or those
+// inside the type named `typeName`.
+export function errorsByNode(validation, typeName) {
   const out = {};
   for (const e of (validation && validation.errors) || [])
-    if ((e.element === 'block' || e.element === 'subsystem') && e.name) out[e.name] = e.message;
+    if ((e.element === 'block' || e.element === 'subsystem') && e.name && (e.define || '') === (typeName || ''))
+      out[e.name] = e.message;
   return out;
 }

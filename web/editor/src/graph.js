@@ -107,10 +107,10 @@ function portNode(id, name, kind, positions, parentId) {
     type: 'port',
     position: positions[id] || { x: 0, y: 0 },
     parentId,
-    extent: 'parent',
+    extent: parentId ? 'parent' : undefined,
     draggable: false,
     deletable: false,
-    data: { name, kind },
+    data: { name, kind, path: id },
   };
 }
 
@@ -124,10 +124,12 @@ export function ownPorts(def) {
   return { inputs: def.inports.map((p) => p.name), outputs: def.outports.map((p) => p.name) };
 }
 
-// The whole picture: the top level and the inside of every expanded subsystem
-// (to any depth), children after their parents as React Flow wants them.
-export function buildGraph(state, view, palette, errors, positions, expanded) {
-  const top = levelGraph({ blocks: state.blocks, wires: state.wires, prefix: '', view, palette, errors, positions, expanded });
+// The whole picture: the level shown (the top, or a type's inside with its own
+// ports, `own`) and the inside of every expanded subsystem (to any depth), children
+// after their parents as React Flow wants them.
+export function buildGraph(state, view, palette, errors, positions, expanded, own) {
+  const top = levelGraph({ blocks: state.blocks, wires: state.wires, prefix: '', own: own || undefined, view, palette,
+                           errors, positions, expanded });
   const nodes = [...top.nodes], edges = [...top.edges];
   const open = (node) => {
     if (!node.data.open) return;

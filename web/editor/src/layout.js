@@ -78,9 +78,10 @@ async function layoutLevel({ blocks, wires, prefix, own, view, palette, expanded
 }
 
 // Positions by node id, from ELK, then the file's own x/y where it has them.
-export async function layoutDiagram(state, view, palette, expanded) {
+export async function layoutDiagram(state, view, palette, expanded, own) {
   const positions = {};
-  await layoutLevel({ blocks: state.blocks, wires: state.wires, prefix: '', view, palette, expanded, positions });
+  await layoutLevel({ blocks: state.blocks, wires: state.wires, prefix: '', own: own || undefined, view, palette, expanded,
+                      positions });
   for (const b of state.blocks)
     if (typeof b.x === 'number' && typeof b.y === 'number') positions[b.name] = { x: b.x, y: b.y };
   return positions;

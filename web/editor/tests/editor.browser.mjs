@@ -2,7 +2,9 @@
 // (no browser download): open the cascade diagram, open a subsystem, run, change ML
 // and see the plot redrawn with other numbers, add a Gain from the palette, see the
 // loader's message at it, wire it to the plant, save, and check that `blocksim run`
-// on the saved file writes the CSV of the original with --set ML=5.
+// on the saved file writes the CSV of the original with --set ML=5. Then edit inside
+// the cascade controller, group two blocks into a new subsystem, undo and redo, and
+// change t_end and the logged signals, each saved and run against the command line.
 //
 //   node tests/editor.browser.mjs   (env: BLOCKSIM_COMMAND, BLOCKSIM_SOURCE_DIR,
 //                                    BLOCKSIM_ARTIFACTS: where the screenshots go)
@@ -42,6 +44,88 @@ function csvOf(args, out) {
   return fs.readFileSync(out, 'utf8');
 }
 
+// The message line once it says `text` (a save's answer).
+const savedMessage = (page, text) => page.waitForFunction((t) => document.querySelector('[data-testid="message"]').textContent === t,
+                                                          text, { timeout: 60000 });
+const csvIn = (dir, name, args = []) => csvOf([path.join(dir, name), ...args], path.join(dir, name + '.csv'));
+
+// Into the cascade controller (a double-click), its velocity gain doubled: saved into
+// lib/controllers.xml, the run equals that of the original with the library edited by
+// hand (and ML = 5, set above).
+async function insideASubsystem(page, T, verdict) {
+  await page.locator('[data-testid="node-ctrl"] .block-name').dblclick();
+  await T('node-velocity').waitFor();
+  assert.match(await T('crumb-1').textContent(), /ctrl.*CascadeController/);
+  assert.match(await T('type-warning').textContent(), /CascadeController.*lib\/controllers\.xml.*every instance.*1 instance in this diagram/s);
+  await T('node-@in:ref').waitFor();
+  await page.locator('[data-testid="node-velocity"] .block-name').click();
+  await T('block-param-Kp').fill('2*Kv');
+  await verdict('loads');
+  await page.screenshot({ path: path.join(artifacts, 'editor-subsystem.png') });
+  await T('save-as').fill('inside.xml');
+  await T('save').click();
+  await savedMessage(page, 'saved inside.xml and lib/controllers.xml');
+  assert.match(fs.readFileSync(path.join(folder, 'lib/controllers.xml'), 'utf8'), /<block type="P" name="velocity" Kp="2\*Kv"\/>/);
+  const hand = path.join(scratch, 'hand');
+  fs.cpSync(path.join(source, 'diagrams'), hand, { recursive: true });
+  const lib = path.join(hand, 'lib/controllers.xml');
+  fs.writeFileSync(lib, fs.readFileSync(lib, 'utf8').replace('name="velocity" Kp="Kv"', 'name="velocity" Kp="2*Kv"'));
+  assert.ok(csvIn(folder, 'inside.xml') === csvIn(hand, 'closed_loop_cascade.xml', ['--set', 'ML=5']),
+            'the edit inside the subsystem differs from the same edit by hand');
+  await T('crumb-0').click();
+  await T('node-plant').waitFor();
+}
+
+// ref and dref grouped into a new subsystem: the same run, byte for byte; undo and
+// redo the grouping; a block deleted with the Delete key comes back with Ctrl+Z.
+async function groupAndUndo(page, T, verdict) {
+  await page.locator('[data-testid="node-ref"] .block-name').click();
+  await page.locator('[data-testid="node-dref"] .block-name').click({ modifiers: ['Control'] });
+  await T('group').click();
+  await T('node-subsystem1').waitFor();
+  assert.equal(await page.locator('[data-testid="node-ref"]').count(), 0);
+  await verdict('loads');
+  await T('undo').click();
+  await T('node-ref').waitFor();
+  await page.keyboard.press('Control+Shift+Z');
+  await T('node-subsystem1').waitFor();
+  await verdict('loads');
+  await page.screenshot({ path: path.join(artifacts, 'editor-grouped.png') });
+  await T('save-as').fill('grouped.xml');
+  await T('save').click();
+  await savedMessage(page, 'saved grouped.xml');
+  assert.match(fs.readFileSync(path.join(folder, 'grouped.xml'), 'utf8'), /<define name="Subsystem1">/);
+  assert.ok(csvIn(folder, 'grouped.xml') === csvIn(folder, 'inside.xml'), 'grouping changed the run');
+
+  await page.locator('[data-testid="node-gain1"] .block-name').click();
+  await page.keyboard.press('Delete');
+  await page.waitForFunction(() => !document.querySelector('[data-testid="node-gain1"]'));
+  await page.locator('[data-testid="canvas"] .react-flow__pane').click({ position: { x: 5, y: 5 } });
+  await page.keyboard.press('Control+z');
+  await T('node-gain1').waitFor();
+}
+
+// t_end 2 s and the PA column replaced by a new one: the CSV has 2001 rows and the
+// new columns.
+async function simulationPanel(page, T, verdict) {
+  await T('sim-t_end').fill('2');
+  const columns = await page.locator('[data-testid^="log-as-"]').evaluateAll((els) => els.map((e) => e.value));
+  await T(`log-remove-${columns.indexOf('PA')}`).click();
+  await T('log-add').click();
+  const last = columns.length - 1;
+  await T(`log-signal-${last}`).selectOption('plant.v');
+  await T(`log-as-${last}`).fill('v_again');
+  await verdict('loads');
+  await page.screenshot({ path: path.join(artifacts, 'editor-simulation.png') });
+  await T('save-as').fill('short.xml');
+  await T('save').click();
+  await savedMessage(page, 'saved short.xml');
+  const lines = csvIn(folder, 'short.xml').trimEnd().split('\n');
+  const want = ['time', ...columns.filter((c) => c !== 'PA'), 'v_again'];
+  assert.deepEqual(lines[0].split(','), want);
+  assert.equal(lines.length, 1 + 2001);
+}
+
 const scratch = fs.mkdtempSync(path.join(os.tmpdir(), 'blocksim-editor-'));
 const folder = path.join(scratch, 'diagrams');
 fs.cpSync(path.join(source, 'diagrams'), folder, { recursive: true });
@@ -56,6 +140,7 @@ const context = await chromium.launchPersistentContext(profile, {
   viewport: { width: 1400, height: 1000 },
 });
 let failed = false;
+let verdict;
 try {
   const page = context.pages()[0] || (await context.newPage());
   page.on('pageerror', (e) => console.error('page error:', e.message));
@@ -94,7 +179,7 @@ try {
   await T('palette-Gain').click();
   await T('node-gain1').waitFor();
   await T('handle-plant-out-x').dragTo(T('handle-gain1-in-u'));
-  const verdict = (text) => page.waitForFunction((t) => document.querySelector('[data-testid="verdict"]').textContent === t,
+  verdict = (text) => page.waitForFunction((t) => document.querySelector('[data-testid="verdict"]').textContent === t,
                                                  text, { timeout: 60000 });
   await verdict('loads');
   // A bad gain: the loader's message, at the block.
@@ -125,6 +210,10 @@ try {
   const expected = csvOf([path.join(folder, 'closed_loop_cascade.xml'), '--set', 'ML=5'], path.join(scratch, 'expected.csv'));
   const got = csvOf([path.join(folder, 'edited.xml')], path.join(scratch, 'edited.csv'));
   assert.ok(got === expected, 'blocksim run on the saved file differs from the original with --set ML=5');
+
+  await insideASubsystem(page, T, verdict);
+  await groupAndUndo(page, T, verdict);
+  await simulationPanel(page, T, verdict);
   console.log(`editor browser test passed; screenshots in ${artifacts}`);
 } catch (e) {
   failed = true;
