@@ -79,8 +79,8 @@ def test_validation_gives_the_loaders_message_at_the_block(server):
     assert status == 200 and not verdict["ok"]
     error = verdict["errors"][0]
     assert error["element"] == "block" and error["name"] == "lag" and error["param"] == "den"
-    # Lines are those of the text as saved (the DOM printed: blank lines go).
-    assert ":10: error: block 'lag' (TransferFunction): parameter 'den'" in error["message"]
+    # Lines are those of the text as saved, which keeps the blank lines: the file's own.
+    assert ":11: error: block 'lag' (TransferFunction): parameter 'den'" in error["message"]
     assert "unknown name 'nosuch'" in error["message"]
     # The same words as blocksim check on that text.
     broken = os.path.join(server.folder, "broken.xml")

@@ -2,6 +2,7 @@
 of a subsystem type (saved into the library that defines it), a new type defined in
 the diagram, the <log>s and the <simulation> settings, and their malformed forms."""
 import os
+import re
 import shutil
 import subprocess
 import tempfile
@@ -68,12 +69,14 @@ def test_an_edit_inside_a_library_type_saves_the_library_as_a_hand_edit_would(se
     status, saved = server.request("POST", "/api/save", {"path": CASCADE, "as": "edited.xml", "edits": edits})
     assert status == 200 and saved["validation"]["ok"], saved
     assert saved["libraries"] == ["lib/controllers.xml"]
-    changed = [(a, b) for a, b in zip(before.splitlines(), read(library).splitlines()) if a != b]
-    assert len(before.splitlines()) == len(read(library).splitlines())
-    assert changed == [('    <block type="P" name="velocity" Kp="Kv"/>', '    <block type="P" name="velocity" Kp="2*Kv"/>')]
+    # The one attribute changed; the rest as it was (the element the file wrote over
+    # two lines is printed on one, as docs/editor.md says).
+    expected = before.replace('name="velocity" Kp="Kv"', 'name="velocity" Kp="2*Kv"')
+    assert read(library) == re.sub(r'"\n\s+anti_windup=', '" anti_windup=', expected)
     hand = os.path.join(hand_edited, "lib", "controllers.xml")
+    by_hand = read(hand).replace('name="velocity" Kp="Kv"', 'name="velocity" Kp="2*Kv"')
     with open(hand, "w") as f:
-        f.write(read(hand).replace('name="velocity" Kp="Kv"', 'name="velocity" Kp="2*Kv"'))
+        f.write(by_hand)
     got = csv_text(os.path.join(server.folder, "edited.xml"), os.path.join(server.folder, "got.csv"))
     want = csv_text(os.path.join(hand_edited, CASCADE), os.path.join(hand_edited, "want.csv"))
     original = csv_text(os.path.join(SOURCE, "diagrams", CASCADE), os.path.join(hand_edited, "original.csv"))

@@ -153,13 +153,13 @@ export default function App() {
     changeLevel((l) => edit.connect(l, end(source, sourceHandle.slice(4), '@in:'), end(target, targetHandle.slice(3), '@out:')));
   }, [changeLevel]);
 
-  const onEdgesDelete = useCallback((gone) => {
-    changeLevel((l) => gone.filter((e) => e.data && e.data.editable).reduce((st, e) => edit.disconnect(st, e.data.from, e.data.to), l));
-  }, [changeLevel]);
-  const onNodesDelete = useCallback((gone) => {
-    const names = gone.map((n) => n.id).filter(isOwnLevel);
-    if (names.length) changeLevel((l) => edit.removeBlocks(l, names));
-    setSelection([]);
+  // One undoable change for a deletion: the blocks and the wires React Flow removes with them.
+  const onDelete = useCallback(({ nodes, edges }) => {
+    const names = nodes.map((n) => n.id).filter(isOwnLevel);
+    const wires = edges.filter((e) => e.data && e.data.editable);
+    if (names.length || wires.length)
+      changeLevel((l) => edit.removeBlocks(wires.reduce((st, e) => edit.disconnect(st, e.data.from, e.data.to), l), names));
+    if (names.length) setSelection([]);
   }, [changeLevel]);
 
   const enter = useCallback((id) => {
@@ -259,7 +259,7 @@ export default function App() {
         <section className="canvas" data-testid="canvas">
           {view && <Breadcrumb diagram={view.name} trail={where.trail} onGo={(n) => goTo(levelPath.slice(0, n))} />}
           {key && (
-            <TypeEditor def={level} instances={lv.countInstances(state, level.name)}
+            <TypeEditor def={level} diagram={path} instances={lv.countInstances(state, level.name)}
                         onRename={(name) => commit((s) => lv.renameType(s, key, name))}
                         onPort={(side, o, n) => commit((s) => lv.changePort(s, key, side, o, n))}
                         onAddPort={(side) => changeLevel((l) => ({ ...l, [side]: [...l[side], { name: edit.uniqueName(l, side === 'inports' ? 'in' : 'out'), unit: '', doc: '' }] }))}
@@ -268,7 +268,7 @@ export default function App() {
           <div className="flow">
             <ReactFlow nodes={graph.nodes} edges={graph.edges} nodeTypes={nodeTypes} onInit={(f) => { flow.current = f; }}
                        onNodesChange={onNodesChange} onEdgesChange={onEdgesChange} onConnect={onConnect}
-                       onEdgesDelete={onEdgesDelete} onNodesDelete={onNodesDelete} deleteKeyCode={['Delete', 'Backspace']}
+                       onDelete={onDelete} deleteKeyCode={['Delete', 'Backspace']}
                        onNodeDoubleClick={(e, n) => n.data && n.data.block && n.data.block.kind === 'subsystem' && enter(n.id)}
                        zoomOnDoubleClick={false} onPaneClick={() => setSelection([])} minZoom={0.1} fitView>
               <Background />

@@ -37,9 +37,9 @@ function PortList({ title, side, ports, onChange, onAdd }) {
   );
 }
 
-export function TypeEditor({ def, instances, onRename, onPort, onAddPort, onParameters }) {
+export function TypeEditor({ def, diagram, instances, onRename, onPort, onAddPort, onParameters }) {
   const where = def.isNew ? 'a new type, saved into this diagram' : `defined in ${def.file}`;
-  const shared = !def.isNew && def.file && def.file.includes('lib') ? `, and in every diagram that includes ${def.file}` : '';
+  const shared = !def.isNew && def.file && def.file !== diagram ? `, and in every diagram that includes ${def.file}` : '';
   const setParam = (i, field, value) =>
     onParameters(def.parameters.map((p, j) => (j === i ? { ...p, [field]: value } : p)));
   return (

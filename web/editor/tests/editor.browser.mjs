@@ -70,15 +70,17 @@ async function insideASubsystem(page, T, verdict) {
   fs.cpSync(path.join(source, 'diagrams'), hand, { recursive: true });
   const lib = path.join(hand, 'lib/controllers.xml');
   fs.writeFileSync(lib, fs.readFileSync(lib, 'utf8').replace('name="velocity" Kp="Kv"', 'name="velocity" Kp="2*Kv"'));
-  assert.ok(csvIn(folder, 'inside.xml') === csvIn(hand, 'closed_loop_cascade.xml', ['--set', 'ML=5']),
+  const inside = csvIn(folder, 'inside.xml');
+  assert.ok(inside === csvIn(hand, 'closed_loop_cascade.xml', ['--set', 'ML=5']),
             'the edit inside the subsystem differs from the same edit by hand');
   await T('crumb-0').click();
   await T('node-plant').waitFor();
+  return inside;
 }
 
 // ref and dref grouped into a new subsystem: the same run, byte for byte; undo and
 // redo the grouping; a block deleted with the Delete key comes back with Ctrl+Z.
-async function groupAndUndo(page, T, verdict) {
+async function groupAndUndo(page, T, verdict, before) {
   await page.locator('[data-testid="node-ref"] .block-name').click();
   await page.locator('[data-testid="node-dref"] .block-name').click({ modifiers: ['Control'] });
   await T('group').click();
@@ -95,7 +97,7 @@ async function groupAndUndo(page, T, verdict) {
   await T('save').click();
   await savedMessage(page, 'saved grouped.xml');
   assert.match(fs.readFileSync(path.join(folder, 'grouped.xml'), 'utf8'), /<define name="Subsystem1">/);
-  assert.ok(csvIn(folder, 'grouped.xml') === csvIn(folder, 'inside.xml'), 'grouping changed the run');
+  assert.ok(csvIn(folder, 'grouped.xml') === before, 'grouping changed the run');
 
   await page.locator('[data-testid="node-gain1"] .block-name').click();
   await page.keyboard.press('Delete');
@@ -141,6 +143,7 @@ const context = await chromium.launchPersistentContext(profile, {
 });
 let failed = false;
 let verdict;
+const t0 = Date.now();
 try {
   const page = context.pages()[0] || (await context.newPage());
   page.on('pageerror', (e) => console.error('page error:', e.message));
@@ -211,9 +214,14 @@ try {
   const got = csvOf([path.join(folder, 'edited.xml')], path.join(scratch, 'edited.csv'));
   assert.ok(got === expected, 'blocksim run on the saved file differs from the original with --set ML=5');
 
-  await insideASubsystem(page, T, verdict);
-  await groupAndUndo(page, T, verdict);
+  const lap = (what) => console.log(`${what}: ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+  lap('top level');
+  const inside = await insideASubsystem(page, T, verdict);
+  lap('inside a subsystem');
+  await groupAndUndo(page, T, verdict, inside);
+  lap('grouped');
   await simulationPanel(page, T, verdict);
+  lap('simulation panel');
   console.log(`editor browser test passed; screenshots in ${artifacts}`);
 } catch (e) {
   failed = true;
