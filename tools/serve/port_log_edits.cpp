@@ -29,6 +29,12 @@ void set_optional(XMLElement* el, const nlohmann::json& item, std::initializer_l
   }
 }
 
+XMLElement* last_of(XMLElement* level, const char* tag) {
+  XMLElement* last = nullptr;
+  for (auto* el = level->FirstChildElement(tag); el; el = el->NextSiblingElement(tag)) last = el;
+  return last;
+}
+
 // Puts `elements` (children of `level`) in that order: the first stays where it is,
 // each other one goes right after the one before it unless it already follows it.
 void order_after_first(XMLElement* level, const std::vector<XMLElement*>& elements) {
@@ -38,9 +44,10 @@ void order_after_first(XMLElement* level, const std::vector<XMLElement*>& elemen
 
 // The kept or new elements of `tag` under `level` for each entry of `wanted`, in its
 // order; `key` names an entry (two entries with one key are an error), `make` fills a new one.
-template <class Key, class Make>
+// A new first element of `tag` goes after the last of them, else where `place_first` puts it.
+template <class Key, class Make, class Place>
 std::vector<XMLElement*> match_children(XMLElement* level, const char* tag, const nlohmann::json& wanted, Key key,
-                                        Make make, std::initializer_list<const char*> fallback) {
+                                        Make make, Place place_first) {
   std::map<std::string, XMLElement*> existing;
   for (auto* el = level->FirstChildElement(tag); el;) {
     auto* next = el->NextSiblingElement(tag);
@@ -60,8 +67,9 @@ std::vector<XMLElement*> match_children(XMLElement* level, const char* tag, cons
     XMLElement* el = existing.count(k) ? existing[k] : nullptr;
     if (!el) {
       el = level->GetDocument()->NewElement(tag);
-      if (out.empty()) insert_after_last(level, el, {tag}, fallback);
-      else level->InsertAfterChild(out.back(), el);
+      if (!out.empty()) level->InsertAfterChild(out.back(), el);
+      else if (XMLElement* last = last_of(level, tag)) level->InsertAfterChild(last, el);
+      else place_first(el);
     }
     make(el, w);
     out.push_back(el);
@@ -85,8 +93,13 @@ void edit_ports(XMLElement* level, const char* tag, const nlohmann::json& wanted
     if (out) set_optional(el, p, {"from"}, "outport " + name);
     set_optional(el, p, {"unit", "doc"}, std::string(tag) + " " + name);
   };
-  const auto elements = out ? match_children(level, tag, wanted, key, make, {"connect", "block", "subsystem"})
-                            : match_children(level, tag, wanted, key, make, {"parameters"});
+  // Inports open a define (after its parameters), outports close it.
+  auto place = [&](XMLElement* el) {
+    if (out) insert_after_last(level, el, {"connect"}, {"block", "subsystem"});
+    else if (XMLElement* params = last_of(level, "parameters")) level->InsertAfterChild(params, el);
+    else level->InsertFirstChild(el);
+  };
+  const auto elements = match_children(level, tag, wanted, key, make, place);
   order_after_first(level, elements);
 }
 
@@ -108,7 +121,8 @@ void edit_logs(XMLElement* root, const nlohmann::json& wanted) {
     if (attr(el, "signal") != signal) el->SetAttribute("signal", signal.c_str());
     set_optional(el, l, {"as", "unit"}, "log " + signal);
   };
-  order_after_first(root, match_children(root, "log", wanted, key, make, {"connect", "block", "subsystem"}));
+  auto place = [&](XMLElement* el) { insert_after_last(root, el, {"connect"}, {"block", "subsystem"}); };
+  order_after_first(root, match_children(root, "log", wanted, key, make, place));
 }
 
 void edit_simulation(XMLElement* root, const nlohmann::json& wanted) {
