@@ -7,6 +7,7 @@
 
 #include "framework/error.h"
 #include "framework/near_names.h"
+#include "framework/studies/metric_accumulators.h"
 #include "framework/studies/metrics.h"
 #include "framework/text.h"
 
@@ -131,21 +132,6 @@ metrics::Step metric_step(const MetricRequest& q, const std::vector<double>& t, 
   return step;
 }
 
-// The samples of (t, y) from `from` on: the first one is the sample at `from` or, for
-// a time between samples, y interpolated there.
-std::pair<std::vector<double>, std::vector<double>> samples_from(const std::vector<double>& t,
-                                                                 const std::vector<double>& y, double from) {
-  const auto first = static_cast<size_t>(std::lower_bound(t.begin(), t.end(), from) - t.begin());
-  std::pair<std::vector<double>, std::vector<double>> tail;
-  if (first > 0 && t[first] > from) {
-    tail.first.push_back(from);
-    tail.second.push_back(y[first - 1] + (y[first] - y[first - 1]) * (from - t[first - 1]) / (t[first] - t[first - 1]));
-  }
-  tail.first.insert(tail.first.end(), t.begin() + static_cast<std::ptrdiff_t>(first), t.end());
-  tail.second.insert(tail.second.end(), y.begin() + static_cast<std::ptrdiff_t>(first), y.end());
-  return tail;
-}
-
 // RMSE over the whole record (the paper's eq. 16 over [0, T]); ISE, IAE and ITAE over
 // the record from the step, ITAE weighted by the time since it: before the step the
 // reference has not asked anything, and a step between two samples would otherwise
@@ -154,13 +140,12 @@ std::vector<std::optional<double>> figures(const std::string& set, const std::ve
                                            const std::vector<double>& x, const std::vector<double>& ref,
                                            const metrics::Step& step) {
   if (set == "step") {
-    const metrics::StepMetrics m = metrics::step_metrics(t, x, step);
-    return {m.rise_time, m.settling_time, m.overshoot_percent, m.steady_state_error, m.peak_time};
+    return step_set_values(metrics::step_metrics(t, x, step));
   }
-  std::vector<double> e(t.size());
-  for (size_t i = 0; i < t.size(); ++i) e[i] = ref[i] - x[i];
-  const auto [ts, es] = samples_from(t, e, step.time);
-  return {metrics::rmse(t, e), metrics::ise(ts, es), metrics::iae(ts, es), metrics::itae(ts, es)};
+  metrics::TrackingAccumulator tracking;
+  tracking.set_step_time(step.time);
+  for (size_t i = 0; i < t.size(); ++i) tracking.add(t[i], ref[i] - x[i]);
+  return tracking_set_values(tracking.finish());
 }
 
 }  // namespace
@@ -174,9 +159,7 @@ MetricReport measure_metrics(const MetricRequest& request, const SimulationResul
   const std::vector<double> x = logged_column(result, q.signal, needed_by);
   if (q.set == "travel") {
     const metrics::TravelMetrics m = metrics::travel_metrics(t, x);
-    const std::optional<double> values[] = {m.extend_time, m.retract_time};
-    const auto& names = metric_set(q.set);
-    for (size_t i = 0; i < names.size(); ++i) report.values.emplace_back(metric_key(names[i]), values[i]);
+    set_values(report, {m.extend_time, m.retract_time});
     return report;
   }
   const std::vector<double> ref = q.ref_value ? std::vector<double>(t.size(), *q.ref_value)
@@ -184,10 +167,21 @@ MetricReport measure_metrics(const MetricRequest& request, const SimulationResul
   if (t.size() < 2)
     throw std::invalid_argument("metrics need at least 2 rows, got " + std::to_string(t.size()));
   report.step = metric_step(q, t, ref, report.step_found);
-  const auto values = figures(q.set, t, x, ref, report.step);
-  const auto& names = metric_set(q.set);
-  for (size_t i = 0; i < names.size(); ++i) report.values.emplace_back(metric_key(names[i]), values[i]);
+  set_values(report, figures(q.set, t, x, ref, report.step));
   return report;
+}
+
+std::vector<std::optional<double>> step_set_values(const metrics::StepMetrics& m) {
+  return {m.rise_time, m.settling_time, m.overshoot_percent, m.steady_state_error, m.peak_time};
+}
+
+std::vector<std::optional<double>> tracking_set_values(const metrics::TrackingAccumulator::Figures& f) {
+  return {f.rmse, f.ise, f.iae, f.itae};
+}
+
+void set_values(MetricReport& report, const std::vector<std::optional<double>>& values) {
+  const auto& names = metric_set(report.request.set);
+  for (size_t i = 0; i < names.size(); ++i) report.values.emplace_back(metric_key(names[i]), values[i]);
 }
 
 std::vector<std::optional<double>> metric_values(const std::string& set, const SimulationResult& result,

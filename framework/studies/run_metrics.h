@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "framework/simulation/result.h"
+#include "framework/studies/metric_accumulators.h"
 #include "framework/studies/metrics.h"
 
 namespace blocksim {
@@ -62,6 +63,13 @@ struct MetricReport {
 // InputError naming the set when a column is missing or the step time is outside
 // the record; std::invalid_argument for unusable samples.
 MetricReport measure_metrics(const MetricRequest& request, const SimulationResult& result);
+
+// The figures of the step and tracking sets in metric_set() order, from what the
+// accumulators give (measure_metrics and MetricSink assemble them here).
+std::vector<std::optional<double>> step_set_values(const metrics::StepMetrics& m);
+std::vector<std::optional<double>> tracking_set_values(const metrics::TrackingAccumulator::Figures& f);
+// `values` (metric_set(report.request.set) order) into report.values, keyed by metric_key.
+void set_values(MetricReport& report, const std::vector<std::optional<double>>& values);
 
 // The set's figures for one run, in metric_set() order; nullopt where one does not
 // exist (never settled, never reached 90 %). InputError naming the set when a column

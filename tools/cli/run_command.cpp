@@ -18,6 +18,7 @@
 #include "framework/io/plot.h"
 #include "framework/io/run_file_writer.h"
 #include "framework/studies/diagram_template.h"
+#include "framework/studies/metric_sink.h"
 #include "framework/studies/run_metrics.h"
 #include "framework/studies/runner.h"
 #include "tools/cli/commands.h"
@@ -48,6 +49,9 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 // to its own envelope); longer ones from a min/max envelope gathered while they run,
 // so --report keeps memory bounded as the streamed output does.
 constexpr std::size_t kReportKeepsEveryRowUpTo = 100000;
+// --metrics keeps the columns it reads (24 bytes a row) up to this many rows, for
+// the figures that cannot be streamed (framework/studies/metric_sink.h).
+constexpr std::size_t kMetricsKeepRowsUpTo = 100000;
 
 // The parameters of every scope with where each was set (DiagramTemplate), the
 // drawing, the summary's figures and the plots of `rows`.
@@ -95,8 +99,7 @@ class RunCommand {
   std::unique_ptr<EnvelopeSink> report_envelope_;
   std::string plot_target_;
   MetricRequest metric_request_;  // with the columns found
-  SimulationResult metric_rows_;  // the two columns --metrics reads
-  std::unique_ptr<ColumnsSink> metric_sink_;
+  std::unique_ptr<MetricSink> metric_sink_;  // the figures, as the rows stream
   nlohmann::json metrics_;
 };
 
@@ -218,16 +221,15 @@ int RunCommand::execute() {
   std::vector<RowSink*> sinks{writer_.get()};
   if (envelope_) sinks.push_back(envelope_.get());
   if (!a_.metrics.set.empty()) {
-    std::vector<std::string> columns{metric_request_.signal};
-    if (!metric_request_.reference.empty()) columns.push_back(metric_request_.reference);
-    metric_sink_ = std::make_unique<ColumnsSink>(metric_rows_, columns);
+    const OutputGrid grid(run_.outcome.options);
+    metric_sink_ = std::make_unique<MetricSink>(metric_request_, grid[grid.size() - 1], kMetricsKeepRowsUpTo);
     sinks.push_back(metric_sink_.get());
   }
   if (report_file_) sinks.push_back(report_sink());
   simulate_run(run_, sinks);
   const SimulationResult& r = run_.outcome.result;
   if (!a_.metrics.set.empty() && !r.failure && !r.interrupted)
-    metrics_ = metrics_json(metric_rows_, metric_request_);
+    metrics_ = metrics_json(a_.metrics.set, [&] { return metric_sink_->report(); });
   finish_outputs();
   draw_plot();
   if (json_file_) {

@@ -208,9 +208,13 @@ bool is_metric_context(const std::string& key) {
 }  // namespace
 
 nlohmann::json metrics_json(const SimulationResult& r, const MetricArgs& request) {
-  const MetricReport report = for_option("--metrics " + request.set, [&] {
+  return metrics_json(request.set, [&] { return measure_metrics(request, r); });
+}
+
+nlohmann::json metrics_json(const std::string& set, const std::function<MetricReport()>& measure) {
+  const MetricReport report = for_option("--metrics " + set, [&] {
     try {
-      return measure_metrics(request, r);
+      return measure();
     } catch (const InputError& e) {
       throw InputError(e.where(), e.message() + " (choose with --signal, --ref, --ref-value, --step-time)");
     }

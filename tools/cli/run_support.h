@@ -2,6 +2,8 @@
 // the printed summary, the metrics of a result as JSON.
 #pragma once
 
+#include <functional>
+
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -55,6 +57,8 @@ nlohmann::json summary_json(const RunOutcome& outcome);
 // against (signal, reference or ref_value, step_time_s, step_from). InputError
 // naming --metrics and the options that choose.
 nlohmann::json metrics_json(const SimulationResult& r, const MetricArgs& request);
+// The same from `measure` (measure_metrics, or a MetricSink's report of a streamed run).
+nlohmann::json metrics_json(const std::string& set, const std::function<MetricReport()>& measure);
 void print_summary(std::ostream& out, const RunOutcome& outcome, const std::string& csv,
                    const nlohmann::json& metrics);
 
