@@ -37,7 +37,6 @@ OutputGrid::OutputGrid(const SimulationOptions& o) : t0_(o.t0), dt_(o.output_int
   }
   if (!(o.output_interval > 0)) throw InputError("output interval must be > 0");
   double n_real = (o.t_end - o.t0) / o.output_interval;
-  if (n_real > 5e7) throw InputError("output interval gives more than 5e7 rows; use a larger one");
   auto n = static_cast<std::size_t>(std::floor(n_real + 1e-9));
   // The last grid point is t_end itself when it lies within 1e-9 intervals of it;
   // otherwise t_end is one more row.

@@ -34,7 +34,7 @@ std::string Simulator::non_finite_message(const NonFinite& nf) {
 OutputGrid Simulator::checked_output_times(const CompiledModel& model, const SimulationOptions& o, bool keep_rows) {
   OutputGrid times(o);  // validates every setting first
   validate_sample_rates(model, o);
-  if (keep_rows) validate_result_size(times.size(), model.log_columns().size() + 1);
+  if (keep_rows) validate_kept_rows(times.size(), model.log_columns().size() + 1);
   return times;
 }
 

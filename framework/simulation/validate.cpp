@@ -66,9 +66,9 @@ void validate(const SimulationOptions& o) {
   if (o.output_times.empty()) {
     if (!(o.output_interval > 0)) fail("output_interval", "output interval must be > 0, got " + message_number(o.output_interval));
     check("output_interval", o.output_interval);
-    if (span / o.output_interval > kMaxOutputRows)
+    if (span / o.output_interval > kMaxStreamedRows)
       fail("output_interval", "output interval " + message_number(o.output_interval) + " s gives more than " +
-                                  message_number(kMaxOutputRows) + " rows over " + message_number(span) + " s; use a larger one");
+                                  message_number(kMaxStreamedRows) + " rows over " + message_number(span) + " s; use a larger one");
   } else {
     if (static_cast<double>(o.output_times.size()) > kMaxOutputRows)
       fail("output_times", "more than " + message_number(kMaxOutputRows) + " output times");
@@ -106,6 +106,15 @@ double result_memory_limit() {
   const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
   if (pages <= 0 || page <= 0) return 4e9;
   return 0.5 * static_cast<double>(pages) * static_cast<double>(page);
+}
+
+void validate_kept_rows(size_t rows, size_t columns) {
+  if (static_cast<double>(rows) > limits::kMaxOutputRows)
+    throw InputError("output_interval: the output grid has " + message_number(static_cast<double>(rows)) +
+                     " rows, more than the " + message_number(limits::kMaxOutputRows) +
+                     " a result held in memory may have; use a larger output interval, or stream the rows to a "
+                     "file (blocksim run)");
+  validate_result_size(rows, columns);
 }
 
 void validate_result_size(size_t rows, size_t columns) {

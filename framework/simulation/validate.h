@@ -19,7 +19,8 @@ inline constexpr double kMaxAbsTime = 1e15;        // [s]: t + eps stays distinc
 inline constexpr double kMinRtol = 1e-15;          // below double precision CVODE cannot meet it
 inline constexpr double kMaxRtol = 1.0;
 inline constexpr double kMaxMaxSteps = 1e9;        // per output interval (a long)
-inline constexpr double kMaxOutputRows = 5e7;      // 5e7 rows x 8 bytes x columns
+inline constexpr double kMaxOutputRows = 5e7;      // rows kept in memory: 5e7 rows x 8 bytes x columns
+inline constexpr double kMaxStreamedRows = 1e12;   // rows streamed to a file: the row count stays exact in a double
 inline constexpr double kMaxFixedSteps = 1e9;      // rk4 steps over the span (~minutes per state)
 inline constexpr double kMaxSampleHits = 1e8;      // hits of one discrete rate over the span
 inline constexpr int kMaxConsecutiveCrossings = 1000000;
@@ -32,7 +33,8 @@ inline constexpr int kMaxConsecutiveCrossings = 1000000;
 std::string setting_problem(const std::string& name, double value);
 
 // Every number of `options` in range, and their relations (t_end > t0, output times
-// within the span, the number of rows and of rk4 steps bounded). Throws InputError
+// within the span, the number of rows (kMaxStreamedRows: a run that streams its rows
+// keeps none; validate_kept_rows where they are kept) and of rk4 steps bounded). Throws InputError
 // "NAME: why" naming the setting (the caller adds where it came from).
 void validate(const SimulationOptions& options);
 
@@ -44,6 +46,10 @@ void validate_sample_rates(const CompiledModel& model, const SimulationOptions& 
 // The result's memory (rows x columns x 8 bytes) against the limit of
 // result_memory_limit(); InputError saying both when it does not fit.
 void validate_result_size(size_t rows, size_t columns);
+// Rows gathered in memory (simulate() without sinks: Python, sweeps, the tuner): at
+// most kMaxOutputRows, "output_interval: ..." InputError otherwise, and
+// validate_result_size.
+void validate_kept_rows(size_t rows, size_t columns);
 // Half of the machine's physical memory: a result kept in memory (simulate()
 // without sinks: Python, sweeps, the tuner) is held whole, and the model needs room
 // beside it. `blocksim run` streams its rows instead (row_sink.h) and is not held to it.

@@ -16,6 +16,7 @@
 #include "framework/model/diagram.h"
 #include "framework/simulation/progress.h"
 #include "framework/simulation/simulation.h"
+#include "framework/simulation/validate.h"
 
 namespace blocksim {
 namespace {
@@ -152,6 +153,24 @@ TEST(Interrupt, ARequestStopsTheRunKeepingTheRowsSoFar) {
   SimulationResult again = simulate(*model, span(10.0, 1e-3));
   EXPECT_EQ(again.interrupted, 0);
   EXPECT_EQ(again.rows(), 10001u);
+}
+
+// More rows than a result may keep in memory (5e7): refused when simulate() gathers
+// them, accepted when they stream to sinks (stopped here at once by a pending
+// interrupt, so the test does not write 6e7 rows).
+TEST(RowLimits, TheRowCapAppliesToKeptRowsNotToStreamedOnes) {
+  auto model = sine_into_integrator();
+  const SimulationOptions o = span(6000.0, 1e-4);  // 6e7 + 1 rows
+  EXPECT_NO_THROW(validate(o));
+  EXPECT_THAT([&] { simulate(*model, o); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(
+                  "output_interval: the output grid has 6e+07 rows, more than the 5e+07 a result held in memory")));
+  CountingSink streamed;
+  request_interrupt(SIGINT);
+  SimulationResult r = simulate(*model, o, {&streamed});
+  clear_interrupt();
+  EXPECT_EQ(r.interrupted, SIGINT);
+  EXPECT_EQ(streamed.rows.size(), 3u);  // the row at t0
 }
 
 }  // namespace

@@ -62,8 +62,10 @@ TEST(Validate, RelationsBetweenSettings) {
   o.output_times = {0, 11};
   expect_invalid(o, "output_times: output time 11 is outside [0, 10]");
   o = {};
-  o.output_interval = 1e-7;  // 1e8 rows over 10 s
-  expect_invalid(o, "output_interval: output interval 1e-07 s gives more than 5e+07 rows over 10 s");
+  o.output_interval = 1e-7;  // 1e8 rows over 10 s: streamed, they are not kept (validate_kept_rows)
+  EXPECT_NO_THROW(validate(o));
+  o.output_interval = 1e-12;  // 1e13 rows, past the count a double keeps exact
+  expect_invalid(o, "output_interval: output interval 1e-12 s gives more than 1e+12 rows over 10 s");
   o = {};
   o.solver.method = SolverMethod::Rk4;
   o.solver.fixed_step = 1e-9;  // 1e10 steps; the cast to a step count was undefined far below
@@ -76,6 +78,16 @@ TEST(Validate, OutputTimesCallsItFirst) {
   SimulationOptions o;
   o.solver.rtol = -1;
   EXPECT_THAT([&] { output_times(o); }, ::testing::ThrowsMessage<InputError>(HasSubstr("rtol: must be")));
+}
+
+TEST(ValidateKeptRows, RefusesMoreThan5e7RowsAndWhatCannotFit) {
+  EXPECT_NO_THROW(validate_kept_rows(50000000, 2));
+  EXPECT_THAT([&] { validate_kept_rows(50000001, 2); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("output_interval: the output grid has 5e+07 rows")));
+  const size_t rows = static_cast<size_t>(result_memory_limit() / 8.0 / 1000.0) + 1000;  // 1000 columns: just over
+  if (static_cast<double>(rows) <= limits::kMaxOutputRows)
+    EXPECT_THAT([&] { validate_kept_rows(rows, 1000); },
+                ::testing::ThrowsMessage<InputError>(HasSubstr("columns x 8 bytes")));
 }
 
 TEST(ValidateResultSize, RefusesWhatCannotFitWithBothFigures) {
