@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <limits>
 
 #include "framework/error.h"
+#include "framework/interrupt.h"
 #include "framework/studies/fit_evaluator.h"
 
 namespace blocksim {
@@ -62,21 +65,39 @@ class SimulationResiduals : public ceres::CostFunction {
 
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
     std::vector<double> x(parameters[0], parameters[0] + params_.size());
-    const PointResiduals& r = evaluator_.at(x, "levenberg-marquardt");
-    std::copy(r.residuals.begin(), r.residuals.end(), residuals);
-    // No Jacobian where the runs fail: Ceres then takes the point as a failed step.
-    if (jacobians && jacobians[0] && !r.ok) return false;
-    if (jacobians && jacobians[0]) {
-      std::vector<double> J = difference_jacobian(evaluator_, params_, x, step_fraction_);
-      std::copy(J.begin(), J.end(), jacobians[0]);
+    try {
+      const PointResiduals& r = evaluator_.at(x, "levenberg-marquardt");
+      std::copy(r.residuals.begin(), r.residuals.end(), residuals);
+      // No Jacobian where the runs fail: Ceres then takes the point as a failed step.
+      if (jacobians && jacobians[0] && !r.ok) return false;
+      if (jacobians && jacobians[0]) {
+        try {
+          std::vector<double> J = difference_jacobian(evaluator_, params_, x, step_fraction_);
+          std::copy(J.begin(), J.end(), jacobians[0]);
+        } catch (const Interrupted&) {
+          // A zero gradient ends the solve quietly (a failed evaluation here makes
+          // Ceres log an error); fit() then reports the interrupt.
+          std::fill(jacobians[0], jacobians[0] + r.residuals.size() * params_.size(), 0.0);
+        }
+      }
+      return true;
+    } catch (const Interrupted&) {
+      return false;  // no exception through Ceres: a failed evaluation, and StopOnInterrupt ends the solve
     }
-    return true;
   }
 
  private:
   FitEvaluator& evaluator_;
   const std::vector<TunedParameter>& params_;
   double step_fraction_;
+};
+
+// Ends Ceres' iterations once an interrupt is requested.
+class StopOnInterrupt : public ceres::IterationCallback {
+ public:
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    return interrupt_requested() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+  }
 };
 
 // Stage 1: the tuner's global method on S from the start, then its BOBYQA for
@@ -125,10 +146,41 @@ void least_squares_stage(FitEvaluator& evaluator, const std::vector<TunedParamet
   // Jacobian (2n runs) per trial point: the trust region alone is enough.
   options.max_num_line_search_step_size_iterations = 0;
   options.logging_type = ceres::SILENT;
+  StopOnInterrupt stop;
+  options.callbacks.push_back(&stop);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   result.iterations = static_cast<int>(summary.iterations.size()) - 1;
   result.stop_reason = ceres::TerminationTypeToString(summary.termination_type) + std::string(": ") + summary.message;
+}
+
+// The estimate x and what it gives: its residuals (recorded), the bounds it sits on,
+// and its uncertainty from the difference Jacobian there.
+void settle_estimate(FitEvaluator& evaluator, const std::vector<TunedParameter>& params, const FitOptions& o,
+                     const std::vector<double>& x, FitResult& result) {
+  // Ceres returns its best point; the record's best can only differ if every point failed.
+  const PointResiduals& final_point = evaluator.at(x, "levenberg-marquardt");
+  result.estimate = x;
+  result.cost = final_point.cost;
+  result.ok = final_point.ok;
+  result.experiments = final_point.experiments;
+  for (size_t j = 0; j < params.size(); ++j)
+    result.at_bound.push_back(x[j] <= params[j].lower || x[j] >= params[j].upper);
+  std::vector<double> J = difference_jacobian(evaluator, params, x, o.step_fraction);
+  result.uncertainty = fit_uncertainty(J, final_point.residuals, static_cast<int>(params.size()), o.identifiability);
+}
+
+// The uncertainty of an estimate whose Jacobian was not run (an interrupted fit):
+// every standard error infinite, no correlation, nothing flagged.
+FitUncertainty not_computed(size_t residuals, size_t n) {
+  FitUncertainty u;
+  u.residuals = static_cast<int>(residuals);
+  u.parameters = static_cast<int>(n);
+  u.residual_variance = std::numeric_limits<double>::quiet_NaN();
+  u.standard_errors.assign(n, std::numeric_limits<double>::infinity());
+  u.correlation.assign(n, std::vector<double>(n, std::numeric_limits<double>::quiet_NaN()));
+  u.unidentifiable.assign(n, false);
+  return u;
 }
 
 }  // namespace
@@ -144,22 +196,31 @@ FitResult fit(const std::vector<FitExperiment>& experiments, const std::vector<T
 
   FitResult result;
   for (const auto& p : params) result.start.push_back(p.start);
-  const PointResiduals& start = evaluator.at(result.start, "start");
+  const PointResiduals& start = evaluator.at(result.start, "start");  // Interrupted: nothing to keep
   result.start_cost = start.cost;
   result.start_ok = start.ok;
-  const bool derivative_free = !o.global.empty() || o.local_evals > 0;
-  std::vector<double> x = derivative_free ? derivative_free_stage(evaluator, params, o, result) : result.start;
-  least_squares_stage(evaluator, params, o, x, result);
-  // Ceres returns its best point; the record's best can only differ if every point failed.
-  const PointResiduals& final_point = evaluator.at(x, "levenberg-marquardt");
-  result.estimate = x;
-  result.cost = final_point.cost;
-  result.ok = final_point.ok;
-  result.experiments = final_point.experiments;
-  for (size_t j = 0; j < params.size(); ++j)
-    result.at_bound.push_back(x[j] <= params[j].lower || x[j] >= params[j].upper);
-  std::vector<double> J = difference_jacobian(evaluator, params, x, o.step_fraction);
-  result.uncertainty = fit_uncertainty(J, final_point.residuals, n, o.identifiability);
+  std::vector<double> x = result.start;
+  try {
+    const bool derivative_free = !o.global.empty() || o.local_evals > 0;
+    if (derivative_free) x = derivative_free_stage(evaluator, params, o, result);
+    throw_if_interrupted("fit interrupted");  // the tuner ends its search on one
+    least_squares_stage(evaluator, params, o, x, result);
+    throw_if_interrupted("fit interrupted");
+    settle_estimate(evaluator, params, o, x, result);
+  } catch (const Interrupted& e) {
+    result.interrupted = e.signal();
+    result.stop_reason = "interrupted (" + std::string(e.signal() == SIGTERM ? "SIGTERM" : "SIGINT") + ")";
+    x = evaluator.best();
+    const PointResiduals& best = evaluator.at(x, "interrupted");  // recorded: no run
+    result.cost = best.cost;
+    result.ok = best.ok;
+    result.experiments = best.experiments;
+    result.estimate = x;
+    result.at_bound.clear();
+    for (size_t j = 0; j < params.size(); ++j)
+      result.at_bound.push_back(x[j] <= params[j].lower || x[j] >= params[j].upper);
+    result.uncertainty = not_computed(evaluator.residual_count(), params.size());
+  }
   result.evaluations = evaluator.evaluations();
   result.failed_evaluations = evaluator.failed();
   return result;

@@ -70,12 +70,15 @@ struct FitResult {
   std::string global_stop;          // the global stage's stop reason ("" when none ran)
   std::string stop_reason;          // Levenberg-Marquardt's, in Ceres' words
   std::vector<ExperimentResiduals> experiments;  // at the estimate
-  FitUncertainty uncertainty;       // at the estimate
+  FitUncertainty uncertainty;       // at the estimate (not computed, every error infinite, when interrupted)
+  // The signal of an interrupt request (framework/interrupt.h) that ended the fit at
+  // the next evaluation: the estimate is then the best point evaluated so far.
+  int interrupted = 0;
 };
 
 // Throws InputError for no parameters, empty or inverted bounds, a start outside
 // them, no experiments, or an experiment check_fit_experiment rejects; never for a
-// failing run.
+// failing run. Interrupted when a stop is requested before the start is evaluated.
 FitResult fit(const std::vector<FitExperiment>& experiments, const std::vector<TunedParameter>& parameters,
               const FitOptions& options);
 

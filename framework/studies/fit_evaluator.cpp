@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "framework/interrupt.h"
 #include "framework/studies/batch.h"
 
 namespace blocksim {
@@ -17,12 +18,16 @@ std::vector<const PointResiduals*> FitEvaluator::evaluate(const std::vector<std:
   std::vector<std::vector<double>> fresh;
   for (const auto& p : points)
     if (!record_.count(p) && std::find(fresh.begin(), fresh.end(), p) == fresh.end()) fresh.push_back(p);
+  // An interrupt request stops the fit at the next evaluation; a batch it cut short
+  // (its runs stop at their next step) is not recorded.
+  if (!fresh.empty()) throw_if_interrupted("fit interrupted");
   const size_t per_point = experiments_.size();
   std::vector<ExperimentResiduals> runs(fresh.size() * per_point);
   parallel_for(runs.size(), options_.jobs, [&](size_t k) {
     runs[k] = evaluate_fit_experiment(experiments_[k % per_point], names_, fresh[k / per_point],
                                       options_.failure_residual);
   });
+  if (!fresh.empty()) throw_if_interrupted("fit interrupted");
   for (size_t i = 0; i < fresh.size(); ++i) {
     PointResiduals p;
     p.ok = true;

@@ -26,7 +26,8 @@ class FitEvaluator {
   FitEvaluator(const std::vector<FitExperiment>& experiments, std::vector<std::string> names,
                const FitOptions& options, int budget);
 
-  // The residuals at each point, evaluated in parallel where not recorded yet.
+  // The residuals at each point, evaluated in parallel where not recorded yet;
+  // Interrupted, recording nothing, when a stop is requested before or during the runs.
   std::vector<const PointResiduals*> evaluate(const std::vector<std::vector<double>>& points,
                                               const std::string& stage);
   const PointResiduals& at(const std::vector<double>& point, const std::string& stage) {

@@ -9,12 +9,14 @@
 #include <iostream>
 
 #include "framework/error.h"
+#include "framework/interrupt.h"
 #include "framework/io/output_files.h"
 #include "framework/studies/fit.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/exit_codes.h"
 #include "tools/cli/fit_options.h"
 #include "tools/cli/fit_report.h"
+#include "tools/cli/interrupts.h"
 #include "tools/cli/progress_line.h"
 #include "tools/cli/run_support.h"
 #include "tools/cli/tuning_options.h"
@@ -146,6 +148,7 @@ FitOptions fit_options(const FitArgs& a, const FitProblem& p) {
 }
 
 int fit_command(const FitArgs& a) {
+  InterruptHandlers handlers;  // SIGINT/SIGTERM end the fit at the next evaluation with the best point so far
   auto started = std::chrono::steady_clock::now();
   const FitProblem p = fit_problem(a);
   FitOptions o = fit_options(a, p);
@@ -159,11 +162,19 @@ int fit_command(const FitArgs& a) {
   o.progress = [&](const FitProgress& s) {
     progress.update({s.evaluation, s.budget, s.stage, s.x, s.ok, s.cost, s.error, true, s.best_cost, s.best_x});
   };
-  FitResult r = fit(p.experiments, p.params, o);
+  FitResult r;
+  try {
+    r = fit(p.experiments, p.params, o);
+  } catch (const Interrupted& e) {
+    progress.finish();
+    std::cerr << "blocksim: fit interrupted (" << signal_name(e.signal())
+              << ") before the start was evaluated: nothing written\n";
+    return interrupted_exit_code(e.signal());
+  }
   progress.finish();
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   print_fit_report(std::cout, p, o, r, wall);
-  if (!r.ok) {
+  if (!r.ok && !r.interrupted) {
     std::string first;
     for (const auto& e : r.experiments)
       if (!e.ok) first = first.empty() ? e.error : first;
@@ -175,10 +186,16 @@ int fit_command(const FitArgs& a) {
     std::cout << "  parameters -> " << a.out << "\n";
   }
   if (json_file) write_fit_json(json_file->stream(), p, o, r, wall);
-  if (!a.plot.empty()) {
+  if (!a.plot.empty() && !r.interrupted) {  // the plots' runs would be interrupted too
     for (const auto& png : write_fit_plots(a.plot, p, r, outputs)) std::cout << "  plot -> " << png << "\n";
   }
   outputs.commit();
+  if (r.interrupted) {
+    std::cerr << "blocksim: fit interrupted (" << signal_name(r.interrupted) << ") after " << r.evaluations
+              << " runs: the best point so far is the estimate" << (a.out.empty() ? "" : " in " + a.out)
+              << " (no standard errors" << (a.plot.empty() ? "" : ", no plots") << ")\n";
+    return interrupted_exit_code(r.interrupted);
+  }
   return 0;
 }
 

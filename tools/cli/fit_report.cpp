@@ -159,6 +159,7 @@ void write_fit_json(std::ostream& out, const FitProblem& p, const FitOptions& o,
   j["iterations"] = r.iterations;
   j["global_stop"] = r.global_stop;
   j["stop"] = r.stop_reason;
+  j["status"] = r.interrupted ? "interrupted" : "ok";  // interrupted: the best point so far, no standard errors
   j["wall_s"] = wall;
   j["residuals"] = u.residuals;
   j["start_cost"] = r.start_ok ? nlohmann::json(r.start_cost) : nlohmann::json(nullptr);

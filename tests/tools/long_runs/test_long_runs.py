@@ -266,6 +266,31 @@ def test_signal_during_tune_keeps_the_best_so_far(tmp_path):
     assert leftovers(tmp_path) == []
 
 
+def test_signal_during_fit_keeps_the_best_so_far(tmp_path):
+    d = diagram(tmp_path, t_end=100.0, dt=1e-3)
+    r = run(["run", d, "--set", "K=1.5", "--out", "data.csv", "-q"], tmp_path)  # the data: K = 1.5
+    assert r.returncode == 0, r.stderr
+    proc = start(["fit", d, "--vary", "K=0.1:2:1", "--data", "data.csv", "--match", "x=x", "--global", "direct",
+                  "--global-evals", "100", "--jobs", "1", "--out", "best.xml", "--json", "f.json", "--plot", "plots"],
+                 tmp_path)
+    seen = wait_for_line(proc, "fit: eval 3/")
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=60)
+    err = "".join(seen) + err
+    assert proc.returncode == 130, err
+    assert "fit interrupted (SIGINT) after" in err
+    result = json.loads((tmp_path / "f.json").read_text())
+    assert result["status"] == "interrupted" and 3 <= result["runs"] < 100
+    [k] = result["parameters"]
+    assert 0.1 <= k["estimate"] <= 2 and k["standard_error"] is None
+    # The estimate is the best point run: its cost is the least the progress lines show.
+    costs = [float(line.split(" = ")[1].split(",")[0]) for line in err.splitlines() if "fit: eval" in line]
+    assert result["cost"] <= min(costs) * (1 + 1e-5)
+    assert 'name="K"' in (tmp_path / "best.xml").read_text()
+    assert not (tmp_path / "plots").exists()
+    assert leftovers(tmp_path) == []
+
+
 def test_sweep_keeps_runs_in_hdf5_and_plots_the_family(tmp_path):
     d = diagram(tmp_path)
     r = run(["sweep", d, "--grid", "K=1,2", "--out", "s.csv", "--keep-runs", "runs", "--runs-format", "h5", "-q"],
