@@ -66,9 +66,8 @@ TEST_F(EventsCli, NoZeroCrossingDetectsNothing) {
   EXPECT_EQ(j["events"]["crossings"], 0);
 }
 
-TEST_F(EventsCli, ChatteringWarningGoesToStderrAndTheRunSucceeds) {
-  // x' = -sign(x) from 1: at t = 1 every crossing sends x straight back (chattering).
-  const std::string diagram = path("sliding.xml");
+// x' = -sign(x) from 1: at t = 1 every crossing sends x straight back (chattering).
+void write_sliding_mode(const std::string& diagram) {
   std::ofstream(diagram) << R"xml(<?xml version="1.0"?>
 <diagram name="sliding" version="1">
   <block type="Integrator" name="x" x0="1"/>
@@ -81,6 +80,11 @@ TEST_F(EventsCli, ChatteringWarningGoesToStderrAndTheRunSucceeds) {
   <simulation t_end="1.0001" output_interval="1e-4"/>
 </diagram>
 )xml";
+}
+
+TEST_F(EventsCli, ChatteringWarningGoesToStderrAndTheRunSucceeds) {
+  const std::string diagram = path("sliding.xml");
+  write_sliding_mode(diagram);
   Result r = run({"run", diagram, "--max-consecutive-crossings", "5", "--out", path("sliding.csv"), "--json",
                   path("sliding.json"), "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
@@ -90,6 +94,26 @@ TEST_F(EventsCli, ChatteringWarningGoesToStderrAndTheRunSucceeds) {
   auto j = nlohmann::json::parse(slurp(path("sliding.json")));
   ASSERT_EQ(j["warnings"].size(), 1u);
   EXPECT_EQ(j["events"]["crossings"], 5);
+}
+
+TEST_F(EventsCli, TheSummaryOfARunWithSuspendedDetectionEndsWithItsWarning) {
+  // The sliding mode above, without -q: the summary on stdout, then the warning on
+  // stderr, once, naming the block, the time and the count; the JSON holds the same.
+  const std::string diagram = path("sliding.xml");
+  write_sliding_mode(diagram);
+  Result r = run({"run", diagram, "--max-consecutive-crossings", "7", "--out", path("sliding.csv"), "--json",
+                  path("sliding.json")});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("sliding: 3 blocks, 1 states, t = 0 .. 1.0001 s, 10002 rows -> "));
+  EXPECT_THAT(r.out, HasSubstr("  events: 7 zero crossings, 0 sample hits\n"));
+  const std::string warning = diagram + ": warning: zero-crossing detection of 's' suspended at t = 1 after 7 "
+                              "consecutive crossings, each within 1e-09 s of the previous one (chattering); its "
+                              "modes now follow its signals\n";
+  EXPECT_EQ(r.err, warning);
+  auto j = nlohmann::json::parse(slurp(path("sliding.json")));
+  ASSERT_EQ(j["warnings"].size(), 1u);
+  EXPECT_EQ(j["warnings"][0].get<std::string>() + "\n", warning.substr(diagram.size() + 11));
+  EXPECT_EQ(j["status"], "ok");
 }
 
 TEST_F(EventsCli, CheckListsSurfacesAndRates) {
