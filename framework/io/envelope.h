@@ -1,6 +1,6 @@
 // The plot's reduction of a long run: the span [t_from, t_to] is cut into one bucket
 // per pixel column, and each bucket keeps, per column, its smallest and largest
-// value and which came first. Drawn as lines, the two rows a bucket gives trace the
+// value and which came first (pixel_columns.h, as envelope_rows). Drawn as lines, the two rows a bucket gives trace the
 // min/max envelope of every signal, so a peak one sample wide is not lost, and
 // gnuplot gets at most two rows per pixel column whatever the length of the run.
 // A bucket of one or two rows gives exactly those rows, so a short run is drawn
@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/io/pixel_columns.h"
 #include "framework/simulation/row_sink.h"
 
 namespace blocksim {
@@ -32,12 +33,12 @@ class EnvelopeSink : public RowSink {
  private:
   void add(const double* row);
   double t_from_, t_to_;
-  std::size_t buckets_, width_ = 0;
+  PixelColumns pixels_;
+  std::size_t width_ = 0, rows_ = 0;
   std::vector<std::string> columns_;
   std::vector<std::size_t> count_;                // per bucket
   std::vector<double> first_time_, last_time_;    // per bucket
-  std::vector<double> low_, high_;                // per bucket and column
-  std::vector<char> low_first_;                   // per bucket and column: the minimum came first
+  std::vector<ColumnExtremes> extremes_;          // per bucket and column
 };
 
 }  // namespace blocksim
