@@ -54,15 +54,14 @@ constexpr std::size_t kReportKeepsEveryRowUpTo = 100000;
 constexpr std::size_t kMetricsKeepRowsUpTo = 100000;
 
 // The parameters of every scope with where each was set (DiagramTemplate), the
-// drawing, the summary's figures and the plots of `rows`.
-void write_report(std::ostream& out, RunOutcome outcome, SimulationResult&& rows, const LoadOptions& load,
+// drawing, the summary's figures and the plots of `rows` (the streamed run kept none).
+void write_report(std::ostream& out, const RunOutcome& outcome, const SimulationResult& rows, const LoadOptions& load,
                   const nlohmann::json& metrics) {
-  outcome.result.columns = std::move(rows.columns);  // the streamed run kept no rows itself
-  outcome.result.values = std::move(rows.values);
   const auto parameters = DiagramTemplate::load(outcome.file, load)->parameter_table();
   DrawingCache drawings;
   HtmlReport report{outcome.diagram_name + ": blocksim run", {}, {}};
   report.runs.push_back(report_run(outcome, parameters, metrics, drawings.svg_of(outcome.file, load)));
+  report.runs.back().result = &rows;
   write_html_report(out, report);
 }
 
@@ -96,7 +95,7 @@ class RunCommand {
   AtomicFile* report_file_ = nullptr;
   SimulationResult report_rows_;  // every row (short runs) or the envelope's rows
   std::unique_ptr<RowSink> report_sink_;
-  std::unique_ptr<EnvelopeSink> report_envelope_;
+  const EnvelopeSink* report_envelope_ = nullptr;  // report_sink_'s, or envelope_ when it serves both
   std::string plot_target_;
   MetricRequest metric_request_;  // with the columns found
   std::unique_ptr<MetricSink> metric_sink_;  // the figures, as the rows stream
@@ -148,7 +147,10 @@ void RunCommand::open_outputs() {
     plot_target_ = outputs_.claim(a_.plot);
     const SimulationOptions& o = run_.outcome.options;
     auto [from, to] = a_.plot_range.empty() ? std::pair{o.t0, o.t_end} : parse_plot_range(a_.plot_range);
-    envelope_ = std::make_unique<EnvelopeSink>(from, to, PlotSpec{}.width);
+    // Over the whole run the report's envelope of a long run (finer) is the plot's too.
+    const bool shared = report_file_ && a_.plot_range.empty() && OutputGrid(o).size() > kReportKeepsEveryRowUpTo;
+    envelope_ = std::make_unique<EnvelopeSink>(from, to, shared ? std::max<std::size_t>(PlotSpec{}.width, kPlotColumns)
+                                                                : static_cast<std::size_t>(PlotSpec{}.width));
   }
   RunFileOptions options;
   options.units_row = a_.units_row;
@@ -157,7 +159,9 @@ void RunCommand::open_outputs() {
 }
 
 void RunCommand::phase(const std::string& what) const {
-  if (a_.progress) std::fprintf(stderr, "blocksim: progress: %s\n", what.c_str()), std::fflush(stderr);
+  if (!a_.progress) return;
+  std::fprintf(stderr, "blocksim: progress: %s\n", what.c_str());
+  std::fflush(stderr);
 }
 
 void RunCommand::note_interrupt(const std::string& phase) {
@@ -199,15 +203,21 @@ void RunCommand::draw_plot() {
   run_.outcome.plot_seconds = seconds_since(start);
 }
 
-// What --report plots: every row of a short run, the min/max envelope of a long one.
+// What --report plots: every row of a short run, the min/max envelope of a long one
+// (the plot's, when it has one over the whole run); null when the plot's sink serves.
 RowSink* RunCommand::report_sink() {
   const SimulationOptions& o = run_.outcome.options;
   if (OutputGrid(o).size() <= kReportKeepsEveryRowUpTo) {
     report_sink_ = std::make_unique<ColumnsSink>(report_rows_, run_.model->log_columns());
     return report_sink_.get();
   }
-  report_envelope_ = std::make_unique<EnvelopeSink>(o.t0, o.t_end, kPlotColumns);
-  return report_envelope_.get();
+  if (envelope_ && a_.plot_range.empty()) {
+    report_envelope_ = envelope_.get();
+    return nullptr;
+  }
+  report_sink_ = std::make_unique<EnvelopeSink>(o.t0, o.t_end, kPlotColumns);
+  report_envelope_ = static_cast<EnvelopeSink*>(report_sink_.get());
+  return report_sink_.get();
 }
 
 int RunCommand::execute() {
@@ -225,7 +235,8 @@ int RunCommand::execute() {
     metric_sink_ = std::make_unique<MetricSink>(metric_request_, grid[grid.size() - 1], kMetricsKeepRowsUpTo);
     sinks.push_back(metric_sink_.get());
   }
-  if (report_file_) sinks.push_back(report_sink());
+  if (report_file_)
+    if (RowSink* sink = report_sink()) sinks.push_back(sink);
   simulate_run(run_, sinks);
   const SimulationResult& r = run_.outcome.result;
   if (!a_.metrics.set.empty() && !r.failure && !r.interrupted)
@@ -238,8 +249,11 @@ int RunCommand::execute() {
     json_file_->stream() << summary.dump(2) << "\n";
   }
   if (report_file_) {
-    if (report_envelope_) report_rows_.values = report_envelope_->reduced_rows(), report_rows_.columns = report_envelope_->columns();
-    write_report(report_file_->stream(), run_.outcome, std::move(report_rows_), a_.input.load_options(), metrics_);
+    if (report_envelope_) {
+      report_rows_.values = report_envelope_->reduced_rows();
+      report_rows_.columns = report_envelope_->columns();
+    }
+    write_report(report_file_->stream(), run_.outcome, report_rows_, a_.input.load_options(), metrics_);
   }
   outputs_.commit();
   return report();
