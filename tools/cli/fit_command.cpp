@@ -19,24 +19,20 @@
 #include "tools/cli/interrupts.h"
 #include "tools/cli/progress_line.h"
 #include "tools/cli/run_support.h"
+#include "tools/cli/study_options.h"
 #include "tools/cli/tuning_options.h"
 
 namespace blocksim::cli {
 
 namespace {
 
-struct FitArgs {
-  DiagramArgs input;
-  std::vector<std::string> vary, experiments, matches, targets;
+struct FitArgs : StudyArgs {
+  std::vector<std::string> matches, targets;
   std::string data, time_column = "time", signal = "x", ref = "x_ref";
   std::string global = "auto";
-  int global_evals = 0, local_evals = 0, max_iterations = 30, jobs = 0;
+  int local_evals = 0, max_iterations = 30;
   double step = 1e-3, failure_residual = 1e3;
-  unsigned long seed = 1;
-  SimulationOverrides sim;
-  std::string output_times;
-  std::string out, json, plot;
-  bool quiet = false;
+  std::string plot;
 };
 
 // The data files of the experiments, each read once.
@@ -113,9 +109,7 @@ FitProblem fit_problem(const FitArgs& a) {
   TemplateCache diagrams(a.input.load_options());
   DataCache data;
   p.main_diagram = diagrams.get(a.input.diagram);
-  SimulationOverrides sim = a.sim;
-  if (!a.output_times.empty()) sim.output_times = parse_number_list(a.output_times, "--output-times");
-  sim.progress = false;
+  const SimulationOverrides sim = a.run_overrides();
   std::vector<std::string> texts = a.experiments;
   if (texts.empty()) texts.push_back("");
   for (const auto& text : texts) p.experiments.push_back(make_fit_experiment(text, a, sim, diagrams, data));
@@ -153,9 +147,7 @@ int fit_command(const FitArgs& a) {
   const FitProblem p = fit_problem(a);
   FitOptions o = fit_options(a, p);
   // Outputs are checked before the fit and committed together after it.
-  OutputSet outputs;
-  AtomicFile* parameters_file = a.out.empty() ? nullptr : &outputs.add(a.out);
-  AtomicFile* json_file = a.json.empty() ? nullptr : &outputs.add(a.json);
+  StudyOutputs outputs(a);
   std::vector<std::string> names;
   for (const auto& q : p.params) names.push_back(q.name);
   ProgressLine progress("fit", "S", names, a.quiet);
@@ -181,15 +173,15 @@ int fit_command(const FitArgs& a) {
     std::cerr << "error: the fit ends at a point where a simulation fails (" << first << ")\n";
     return kExitSolverFailure;
   }
-  if (parameters_file) {
-    write_fit_parameters(parameters_file->stream(), p, o, r);
+  if (outputs.parameters) {
+    write_fit_parameters(outputs.parameters->stream(), p, o, r);
     std::cout << "  parameters -> " << a.out << "\n";
   }
-  if (json_file) write_fit_json(json_file->stream(), p, o, r, wall);
+  if (outputs.json) write_fit_json(outputs.json->stream(), p, o, r, wall);
   if (!a.plot.empty() && !r.interrupted) {  // the plots' runs would be interrupted too
-    for (const auto& png : write_fit_plots(a.plot, p, r, outputs)) std::cout << "  plot -> " << png << "\n";
+    for (const auto& png : write_fit_plots(a.plot, p, r, outputs.files)) std::cout << "  plot -> " << png << "\n";
   }
-  outputs.commit();
+  outputs.files.commit();
   if (r.interrupted) {
     std::cerr << "blocksim: fit interrupted (" << signal_name(r.interrupted) << ") after " << r.evaluations
               << " runs: the best point so far is the estimate" << (a.out.empty() ? "" : " in " + a.out)
@@ -204,9 +196,15 @@ int fit_command(const FitArgs& a) {
 Action add_fit_command(CLI::App& app) {
   auto a = std::make_shared<FitArgs>();
   CLI::App* sub = app.add_subcommand("fit", "estimate diagram parameters from measured data or metric targets");
-  add_diagram_options(*sub, a->input, " in every experiment");
-  sub->add_option("--vary", a->vary,
-                  "a parameter to estimate: NAME=LO:HI[:START] or initial:BLOCK.STATE=LO:HI[:START] (repeatable)");
+  const StudyHelp help{
+      "a parameter to estimate: NAME=LO:HI[:START] or initial:BLOCK.STATE=LO:HI[:START] (repeatable)",
+      "one experiment: \"NAME=VALUE; ...\" overrides with diagram:FILE data:FILE match:SIGNAL=COLUMN "
+      "target:KEY=VALUE[:SCALE] signal:COL ref:COL weight:W t-end:T (repeatable; default: the diagram)",
+      "runs of the global stage (default 30 per parameter)",
+      "runs in parallel (default: one per core)",
+      "write the estimates as a parameter file (for run/sweep --params)",
+      "no progress output"};
+  add_study_inputs(*sub, *a, help);
   sub->add_option("--data", a->data, "measured data: CSV with a time column (docs/fitting.md)")
       ->check(CLI::ExistingFile);
   sub->add_option("--time-column", a->time_column, "the data's time column (default time)");
@@ -216,14 +214,9 @@ Action add_fit_command(CLI::App& app) {
                   "metric targets: \"KEY=VALUE[:SCALE], ...\" (rise_time_s, overshoot_percent, ...; repeatable)");
   sub->add_option("--signal", a->signal, "the logged response the metrics are of (default x)");
   sub->add_option("--ref", a->ref, "the logged set point of the step and tracking metrics (default x_ref)");
-  sub->add_option("--experiment", a->experiments,
-                  "one experiment: \"NAME=VALUE; ...\" overrides with diagram:FILE data:FILE match:SIGNAL=COLUMN "
-                  "target:KEY=VALUE[:SCALE] signal:COL ref:COL weight:W t-end:T (repeatable; default: the diagram)");
   sub->add_option("--global", a->global,
                   "global first stage: auto (direct with metric targets, default) | none | direct | crs2")
       ->check(CLI::IsMember({"auto", "none", "direct", "crs2"}));
-  sub->add_option("--global-evals", a->global_evals, "runs of the global stage (default 30 per parameter)")
-      ->check(CLI::NonNegativeNumber);
   sub->add_option("--local-evals", a->local_evals,
                   "BOBYQA runs after the global stage, before Levenberg-Marquardt (default 0)")
       ->check(CLI::NonNegativeNumber);
@@ -233,13 +226,9 @@ Action add_fit_command(CLI::App& app) {
       ->check(finite_positive());
   sub->add_option("--failure-residual", a->failure_residual,
                   "every residual of a failed run (default 1e3)")->check(finite_positive());
-  sub->add_option("--seed", a->seed, "seed of the randomised global method (crs2)");
-  sub->add_option("--jobs,-j", a->jobs, "runs in parallel (default: one per core)")->check(CLI::Range(0, 1024));
-  add_simulation_options(*sub, a->sim, a->output_times);
-  sub->add_option("--out", a->out, "write the estimates as a parameter file (for run/sweep --params)");
-  sub->add_option("--json", a->json, "write the result as JSON");
+  add_study_search(*sub, *a, help);
+  add_study_outputs(*sub, *a, help);
   sub->add_option("--plot", a->plot, "write data against the fitted model, per experiment and signal, to this folder");
-  sub->add_flag("--quiet,-q", a->quiet, "no progress output");
   return [a]() { return fit_command(*a); };
 }
 

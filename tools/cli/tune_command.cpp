@@ -26,6 +26,7 @@
 #include "tools/cli/interrupts.h"
 #include "tools/cli/progress_line.h"
 #include "tools/cli/run_support.h"
+#include "tools/cli/study_options.h"
 #include "tools/cli/tuning_options.h"
 #include "framework/text.h"
 
@@ -33,19 +34,12 @@ namespace blocksim::cli {
 
 namespace {
 
-struct TuneArgs {
-  DiagramArgs input;
-  std::vector<std::string> vary, experiments;
+struct TuneArgs : StudyArgs {
   std::string objective, error = "e", signal = "x", ref = "x_ref";
   double max_overshoot = 10, max_settling = 2, max_ess = 1e-3;
   std::string combine = "sum", local = "bobyqa", global = "none";
-  int max_evals = 150, global_evals = 0, jobs = 0;
+  int max_evals = 150;
   double xtol = 1e-4;
-  unsigned long seed = 1;
-  SimulationOverrides sim;
-  std::string output_times;
-  std::string out, json;
-  bool quiet = false;
 };
 
 // tune's progress: the tuner's step with the score's first failure.
@@ -121,9 +115,7 @@ TuneProblem tune_problem(const TuneArgs& a) {
   TemplateCache diagrams(a.input.load_options());
   p.main_diagram = diagrams.get(a.input.diagram);
 
-  SimulationOverrides sim = a.sim;
-  if (!a.output_times.empty()) sim.output_times = parse_number_list(a.output_times, "--output-times");
-  sim.progress = false;
+  const SimulationOverrides sim = a.run_overrides();
   std::vector<std::string> experiment_texts = a.experiments;
   if (experiment_texts.empty()) experiment_texts.push_back("");
   for (const auto& text : experiment_texts) p.experiments.push_back(make_experiment(text, a, sim, vary, diagrams));
@@ -301,12 +293,9 @@ int tune(const TuneArgs& a) {
   }
   // The outputs are checked (and their temporary files made) before the tuning, and
   // committed together after it, by rank 0 only (framework/io/output_files.h).
-  OutputSet outputs;
-  AtomicFile* parameters_file = nullptr;
-  AtomicFile* json_file = nullptr;
+  std::unique_ptr<StudyOutputs> outputs;
   try {
-    if (!a.out.empty()) parameters_file = &outputs.add(a.out);
-    if (!a.json.empty()) json_file = &outputs.add(a.json);
+    outputs = std::make_unique<StudyOutputs>(a);
   } catch (...) {
     spread.finish();  // the other ranks wait in serve(): let them go
     throw;
@@ -346,12 +335,12 @@ int tune(const TuneArgs& a) {
     return kExitSolverFailure;
   }
   if (!a.out.empty()) {
-    write_tuned_parameters(parameters_file->stream(), p, o, a.local, r);
+    write_tuned_parameters(outputs->parameters->stream(), p, o, a.local, r);
     if (!a.quiet) std::cout << "  parameters -> " << a.out << "\n";
   }
   warn_of_bounds(std::cerr, p, r);
-  if (json_file) write_tune_json(json_file->stream(), p, r, scores, wall);
-  outputs.commit();
+  if (outputs->json) write_tune_json(outputs->json->stream(), p, r, scores, wall);
+  outputs->files.commit();
   if (r.interrupted) {
     std::cerr << "blocksim: tune interrupted (" << signal_name(r.interrupted) << ") after " << r.evaluations
               << " evaluations: the best of them is kept\n";
@@ -365,13 +354,16 @@ int tune(const TuneArgs& a) {
 Action add_tune_command(CLI::App& app) {
   auto a = std::make_shared<TuneArgs>();
   CLI::App* sub = app.add_subcommand("tune", "optimise diagram parameters (controller gains) against an objective");
-  add_diagram_options(*sub, a->input, " in every experiment");
-  sub->add_option("--vary", a->vary, "a parameter to tune: NAME=LO:HI[:START] (repeatable; START: the diagram's value)");
+  const StudyHelp help{"a parameter to tune: NAME=LO:HI[:START] (repeatable; START: the diagram's value)",
+                       "one experiment: \"NAME=VALUE; ...\" overrides, optionally with diagram:FILE objective:KIND "
+                       "weight:W t-end:T error:COLUMN (repeatable; default: the diagram as it is)",
+                       "of the budget, for the global stage (default half)",
+                       "experiments run in parallel (default: one per core)",
+                       "write the best values as a parameter file (for run/sweep --params)",
+                       "print nothing on success (no progress, no report; warnings still on stderr)"};
+  add_study_inputs(*sub, *a, help);
   sub->add_option("--objective", a->objective, "ise | iae | itae | rmse (of --error) | step-spec (of --signal vs --ref)")
       ->required();
-  sub->add_option("--experiment", a->experiments,
-                  "one experiment: \"NAME=VALUE; ...\" overrides, optionally with diagram:FILE objective:KIND "
-                  "weight:W t-end:T error:COLUMN (repeatable; default: the diagram as it is)");
   sub->add_option("--combine", a->combine, "sum (weighted sum, default) | max (worst weighted experiment)");
   sub->add_option("--error", a->error, "logged error column for ise/iae/itae/rmse (default e)");
   sub->add_option("--signal", a->signal, "step-spec: logged response column (default x)");
@@ -385,16 +377,10 @@ Action add_tune_command(CLI::App& app) {
       ->check(CLI::IsMember({"none", "direct", "crs2"}));
   sub->add_option("--max-evals", a->max_evals, "evaluation budget, the start's included (default 150)")
       ->check(CLI::Range(2, 1000000));
-  sub->add_option("--global-evals", a->global_evals, "of the budget, for the global stage (default half)")
-      ->check(CLI::NonNegativeNumber);
   sub->add_option("--xtol", a->xtol, "stop when steps are below this fraction of each range (default 1e-4)")
       ->check(finite_positive());
-  sub->add_option("--seed", a->seed, "seed of the randomised global method (crs2)");
-  sub->add_option("--jobs,-j", a->jobs, "experiments run in parallel (default: one per core)")->check(CLI::Range(0, 1024));
-  add_simulation_options(*sub, a->sim, a->output_times);
-  sub->add_option("--out", a->out, "write the best values as a parameter file (for run/sweep --params)");
-  sub->add_option("--json", a->json, "write the result as JSON");
-  sub->add_flag("--quiet,-q", a->quiet, "print nothing on success (no progress, no report; warnings still on stderr)");
+  add_study_search(*sub, *a, help);
+  add_study_outputs(*sub, *a, help);
   return [a]() { return tune(*a); };
 }
 
