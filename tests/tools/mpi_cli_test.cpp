@@ -1,7 +1,8 @@
 // `blocksim sweep` and `blocksim tune` under `mpirun -n 3 --oversubscribe`, against
 // the same commands as one process with --jobs 1: the sweep's CSV and the tuner's
-// parameter file are the same bytes; a sweep whose rank 0 is killed mid-way resumes
-// from its journal and ends with the uninterrupted CSV. Skipped without Open MPI.
+// parameter file are the same bytes; a sweep whose rank 0 is killed mid-way, or
+// whose mpirun gets SIGINT or SIGTERM, resumes from its journal and ends with the
+// uninterrupted CSV. Skipped without Open MPI.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -71,7 +72,26 @@ pid_t child_with_rank(pid_t parent, int rank) {
   return -1;
 }
 
+// Starts argv[0] with argv, stderr to `err_path`, not waited for; its pid.
+pid_t start(std::vector<std::string> argv, const std::string& err_path) {
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    std::freopen(err_path.c_str(), "w", stderr);
+    std::vector<char*> c;
+    for (auto& a : argv) c.push_back(a.data());
+    c.push_back(nullptr);
+    ::execv(c[0], c.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
 class MpiCli : public cli_testing::CliTest {
+ public:
+  const std::string& loop() const { return loop_; }
+  using CliTest::path;
+  using CliTest::run;
+
  protected:
   void SetUp() override {
     if (kMpirun.empty() || !fs::exists(kMpirun)) GTEST_SKIP() << "no mpirun: blocksim was built without Open MPI";
@@ -81,6 +101,7 @@ class MpiCli : public cli_testing::CliTest {
   }
 
   // `mpirun -n ranks blocksim args...`, waited for.
+ public:
   Result mpirun(int ranks, const std::vector<std::string>& args) const {
     std::vector<std::string> all = mpirun_args(ranks);
     all.push_back(cli_testing::kBinary);
@@ -158,16 +179,8 @@ TEST_F(MpiCli, ASweepWhoseRankZeroIsKilledResumesToTheUninterruptedCsv) {
   std::vector<std::string> argv = mpirun_args(3);
   argv.push_back(cli_testing::kBinary);
   for (const auto& a : with({"--out", out.string()})) argv.push_back(a);
-  pid_t mpirun_pid = ::fork();
+  pid_t mpirun_pid = start(argv, path("killed.err").string());
   ASSERT_GE(mpirun_pid, 0);
-  if (mpirun_pid == 0) {
-    std::freopen(path("killed.err").c_str(), "w", stderr);
-    std::vector<char*> c;
-    for (auto& a : argv) c.push_back(a.data());
-    c.push_back(nullptr);
-    ::execv(c[0], c.data());
-    ::_exit(127);
-  }
   // Wait for a tenth of the runs in the journal, then kill rank 0 with SIGKILL.
   auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (lines_in(journal) < 1 + 6 && std::chrono::steady_clock::now() < deadline)
@@ -189,6 +202,62 @@ TEST_F(MpiCli, ASweepWhoseRankZeroIsKilledResumesToTheUninterruptedCsv) {
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_EQ(slurp(out), slurp(path("whole.csv")));
   EXPECT_FALSE(fs::exists(journal));
+}
+
+// A user's Ctrl-C (SIGINT) or a batch system's SIGTERM goes to mpirun, not to the
+// ranks. Open MPI's mpirun (4.1) does not forward either as it is: it ends the job by
+// sending every rank SIGTERM (SIGKILL after odls_base_sigkill_timeout). blocksim's
+// ranks take that as any SIGTERM: runs under way stop, rank 0 writes the CSV with the
+// finished runs and `interrupted` for the rest, keeps the journal and says so
+// ("sweep interrupted (SIGTERM)", whichever signal mpirun got); mpirun itself exits 1.
+// --resume then completes the CSV of an uninterrupted run.
+void expect_signal_to_mpirun_resumes(MpiCli& test, int signal, const std::string& stem) {
+  SCOPED_TRACE(stem);
+  // 12 runs of some 0.2 s each: long enough for the signal to land mid-way (mpirun
+  // passes it on about a second later).
+  std::vector<std::string> args{"sweep", test.loop(), "--grid", "K=0.5,2", "--monte-carlo", "6", "--dist",
+                                "x0=uniform(0.5,1.5)", "--metrics", "tracking", "--output-interval", "1e-5",
+                                "--jobs", "1", "-q"};
+  auto with = [&](const std::vector<std::string>& extra) { return cli_testing::with_args(args, extra); };
+  const std::string whole = test.path(stem + "_whole.csv").string();
+  ASSERT_EQ(test.run(with({"--out", whole})).code, 0);
+  const fs::path out = test.path(stem + ".csv"), journal = test.path(stem + ".csv.journal");
+  std::vector<std::string> argv = mpirun_args(2);
+  argv.push_back(cli_testing::kBinary);
+  for (const auto& a : with({"--out", out.string()})) argv.push_back(a);
+  const std::string err_path = test.path(stem + ".err").string();
+  pid_t mpirun_pid = start(argv, err_path);
+  ASSERT_GE(mpirun_pid, 0);
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (lines_in(journal) < 1 + 2 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_EQ(::kill(mpirun_pid, signal), 0);
+  int status = 0;
+  ::waitpid(mpirun_pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1) << "mpirun's exit code for a job its signal ended";
+  EXPECT_THAT(slurp(err_path), HasSubstr("blocksim: sweep interrupted (SIGTERM): " + out.string() +
+                                         " has the finished runs; continue with --resume"));
+  const int journalled = lines_in(journal) - 1;
+  ASSERT_GE(journalled, 2);
+  ASSERT_LT(journalled, 12) << "the sweep finished before the signal: make the runs longer";
+  const std::string cut = slurp(out);
+  int interrupted = 0;
+  for (size_t at = cut.find(",interrupted,"); at != std::string::npos; at = cut.find(",interrupted,", at + 1))
+    ++interrupted;
+  EXPECT_EQ(interrupted, 12 - journalled) << cut;
+  cli_testing::CliResult resumed = test.mpirun(2, with({"--out", out.string(), "--resume"}));
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(slurp(out), slurp(whole));
+  EXPECT_FALSE(fs::exists(journal));
+}
+
+TEST_F(MpiCli, SigintToMpirunKeepsTheJournalAndResumesToTheUninterruptedCsv) {
+  expect_signal_to_mpirun_resumes(*this, SIGINT, "sigint");
+}
+
+TEST_F(MpiCli, SigtermToMpirunKeepsTheJournalAndResumesToTheUninterruptedCsv) {
+  expect_signal_to_mpirun_resumes(*this, SIGTERM, "sigterm");
 }
 
 TEST_F(MpiCli, ResumeRefusesTheJournalOfAnotherSweep) {
