@@ -3,7 +3,7 @@
 // tuner). Pure functions over (t, y) sample pairs; no dependency on the engine, so
 // CSV post-processing, the CLI summary and the tuner all compute the same numbers.
 //
-// Conventions shared by every function:
+// Conventions shared by every function (each computed by metric_accumulators.h):
 // - t must be finite and strictly increasing, with at least 2 samples, and every
 //   signal the same length as t; otherwise std::invalid_argument says which.
 // - The signal between samples is taken as piecewise linear (what the solver's
@@ -41,9 +41,9 @@ struct Step {
 };
 
 // The step of a sampled reference r: at the first sample whose value departs from
-// r[0] (by more than 1e-12 of the largest |r|, so rounding in a computed reference is
-// no step), to r.back(); at t.front() when r never departs (a constant reference, or
-// one that is already stepped at the first sample, as the paper's at t = 0).
+// r[0] (by more than 1e-12 of the largest |r| so far: rounding is no step; streamable),
+// to r.back(); at t.front() when r never departs (a constant reference, or one
+// that is already stepped at the first sample, as the paper's at t = 0).
 // std::invalid_argument for bad samples (as step_metrics).
 Step find_step(std::span<const double> t, std::span<const double> r);
 
