@@ -72,6 +72,7 @@ InstrumentedDiagram instrument(Diagram diagram, const AnalysisPoints& points) {
   InstrumentedDiagram result{Diagram(diagram.name()), {}, {}, false};
   Diagram& d = result.diagram;
   for (auto& b : diagram.blocks()) d.add_block(b.path, b.type, std::move(b.block), b.where);
+  for (const auto& g : diagram.conditionals()) d.add_conditional(g);
   // The logs first: signal_unit reads them from the new diagram.
   for (const LogRequest& log : diagram.logs()) d.log(log.signal, log.column, log.where, log.unit);
   std::vector<Point> injections;

@@ -34,12 +34,19 @@ std::string port_column(const std::vector<GraphPort>& ports, char side) {
   return cells + "</table></td>";
 }
 
+// A conditional subsystem's marker: its kind, signal and options, in italics.
+std::string condition_line(const std::vector<std::pair<std::string, std::string>>& attributes) {
+  const std::string label = conditional_label(attributes);
+  return label.empty() ? "" : "<br/><font point-size=\"8\"><i>" + html_escaped(label) + "</i></font>";
+}
+
 std::string node_statement(const GraphNode& n) {
   const std::string frame = n.in_loop ? kLoopColour : "#333333";
   std::string label = "<<table border=\"" + std::string(n.is_subsystem ? "3" : "1") +
                       "\" style=\"rounded\" cellspacing=\"0\" cellpadding=\"4\" color=\"" + frame + "\"><tr>" +
                       port_column(n.inputs, 'i') + "<td border=\"0\"><b>" + html_escaped(n.label) +
-                      "</b><br/><font point-size=\"8\">" + html_escaped(n.type) + "</font></td>" +
+                      "</b><br/><font point-size=\"8\">" + html_escaped(n.type) + "</font>" +
+                      condition_line(n.conditional) + "</td>" +
                       port_column(n.outputs, 'o') + "</tr></table>>";
   std::string out = "  " + quoted(n.id) + " [label=" + label + ", tooltip=" + quoted(n.id + " (" + n.type + ")");
   if (n.position) {
@@ -75,8 +82,10 @@ void write_level(std::ostream& out, const DiagramGraph& g, const std::string& pa
   for (const auto& f : g.frames) {
     if (f.parent != parent) continue;
     out << pad << "  subgraph " << quoted("cluster_" + f.id) << " {\n"
-        << pad << "    label=<<b>" << html_escaped(f.label) << "</b> : " << html_escaped(f.type) << ">;\n"
-        << pad << "    style=\"rounded\"; color=\"#888888\"; bgcolor=\"#fbfbfb\"; tooltip=" << quoted(f.id) << ";\n";
+        << pad << "    label=<<b>" << html_escaped(f.label) << "</b> : " << html_escaped(f.type)
+        << condition_line(f.conditional) << ">;\n"
+        << pad << "    style=\"" << (f.conditional.empty() ? "rounded" : "rounded,dashed")
+        << "\"; color=\"#888888\"; bgcolor=\"#fbfbfb\"; tooltip=" << quoted(f.id) << ";\n";
     write_level(out, g, f.id, indent + 1);
     out << pad << "  }\n";
   }

@@ -51,7 +51,7 @@ class Collapser {
 
 GraphNode block_node(const BlockInstance& b, const DiagramOutline& outline) {
   GraphNode n{b.path, last_part(b.path), b.type, parent_of(b.path), false, false, {}, {}, position_of(outline, b.path),
-              b.where};
+              b.where, {}};
   for (const auto& in : b.block->inputs()) n.inputs.push_back({in.name, in.unit});
   for (const auto& out : b.block->outputs_decl()) n.outputs.push_back({out.name, out.unit});
   return n;
@@ -59,8 +59,10 @@ GraphNode block_node(const BlockInstance& b, const DiagramOutline& outline) {
 
 GraphNode subsystem_node(const SubsystemOutline& s, const DiagramOutline& outline) {
   GraphNode n{s.path, last_part(s.path), s.type, parent_of(s.path), true, false, {}, {}, position_of(outline, s.path),
-              s.where};
+              s.where, s.conditional};
   for (size_t k = 0; k < s.inports.size(); ++k) n.inputs.push_back({s.inports[k], s.inport_units[k]});
+  for (const auto& [name, value] : s.conditional)
+    if (name == "enable" || name == "trigger") n.inputs.push_back({name, ""});
   for (size_t k = 0; k < s.outports.size(); ++k) n.outputs.push_back({s.outports[k], s.outport_units[k]});
   return n;
 }
@@ -120,7 +122,8 @@ void add_nodes(DiagramGraph& g, const Diagram& d, const DiagramOutline& outline,
   }
   for (const auto& s : outline.subsystems)
     if (view.is_frame(s.path))
-      g.frames.push_back({s.path, last_part(s.path), s.type, parent_of(s.path), position_of(outline, s.path), s.where});
+      g.frames.push_back(
+          {s.path, last_part(s.path), s.type, parent_of(s.path), position_of(outline, s.path), s.where, s.conditional});
 }
 
 void add_wires(DiagramGraph& g, const Diagram& d, const DiagramOutline& outline, const Collapser& view,
@@ -151,7 +154,27 @@ void add_wires(DiagramGraph& g, const Diagram& d, const DiagramOutline& outline,
   }
 }
 
+nlohmann::json conditional_json(const std::vector<std::pair<std::string, std::string>>& attributes) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, value] : attributes) j[name] = value;
+  return j;
+}
+
 }  // namespace
+
+std::string conditional_label(const std::vector<std::pair<std::string, std::string>>& attributes) {
+  std::string kind, signal, options;
+  for (const auto& [name, value] : attributes) {
+    if (name == "enable" || name == "trigger") {
+      kind = name == "enable" ? "enabled" : "triggered";
+      signal = value;
+    } else if (name != "initial_output") {
+      options += (options.empty() ? "" : ", ") + (name == "trigger_type" ? value : name + " " + value);
+    }
+  }
+  if (kind.empty()) return "";
+  return kind + " by " + signal + (options.empty() ? "" : " (" + options + ")");
+}
 
 DiagramGraph describe_diagram(const Diagram& diagram, const DiagramOutline& outline,
                               const std::vector<AlgebraicLoop>& loops, int depth) {
@@ -184,6 +207,7 @@ std::string graph_json(const DiagramGraph& g) {
            {"loops", json::array()}};
   for (const auto& f : g.frames) {
     json j{{"id", f.id}, {"label", f.label}, {"type", f.type}, {"parent", f.parent}};
+    if (!f.conditional.empty()) j["conditional"] = conditional_json(f.conditional);
     place(j, f.position, f.where);
     out["frames"].push_back(std::move(j));
   }
@@ -191,6 +215,7 @@ std::string graph_json(const DiagramGraph& g) {
     json j{{"id", n.id},           {"label", n.label},          {"type", n.type},
            {"parent", n.parent},   {"subsystem", n.is_subsystem}, {"in_loop", n.in_loop},
            {"inputs", ports(n.inputs)}, {"outputs", ports(n.outputs)}};
+    if (!n.conditional.empty()) j["conditional"] = conditional_json(n.conditional);
     place(j, n.position, n.where);
     out["nodes"].push_back(std::move(j));
   }

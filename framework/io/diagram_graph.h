@@ -33,6 +33,9 @@ struct GraphNode {
   std::vector<GraphPort> inputs, outputs;
   std::optional<LayoutPosition> position;
   SourceLocation where;
+  // A conditional subsystem's attributes as written (enable, trigger, states, ...);
+  // collapsed, its enable or trigger is one more input.
+  std::vector<std::pair<std::string, std::string>> conditional;
 };
 
 // A subsystem drawn expanded: a frame around its nodes and frames.
@@ -40,7 +43,11 @@ struct GraphFrame {
   std::string id, label, type, parent;
   std::optional<LayoutPosition> position;
   SourceLocation where;
+  std::vector<std::pair<std::string, std::string>> conditional;  // as GraphNode's
 };
+
+// "enabled by en (states reset)", "triggered by clk (falling)"; "" for a plain subsystem.
+std::string conditional_label(const std::vector<std::pair<std::string, std::string>>& attributes);
 
 struct GraphWire {
   std::string from_node, from_port;  // a node id and one of its outputs

@@ -131,7 +131,9 @@ bool AnalyticJacobian::evaluate(double t, const double* x, double* values) {
   std::fill(mat_.begin(), mat_.end(), 0.0);
   const auto& blocks = model_.diagram_.blocks();
   for (size_t b = 0; b < blocks.size(); ++b) {
-    if (!active_[b]) continue;
+    // A sleeping conditional subsystem's outputs hold and its states freeze: its
+    // partials stay zero, so are its rows and the sensitivities through it.
+    if (!active_[b] || model_.dormant(static_cast<int>(b))) continue;
     const auto& slot = model_.slots_[b];
     Partials p(mat_.data() + mat_at_[b], cols_[b], out_row_.data() + slot.out_first,
                in_col_.data() + slot.in_first, ny_[b], nu_[b]);

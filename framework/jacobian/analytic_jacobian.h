@@ -17,6 +17,8 @@
 // whose outputs reach some state's derivative. Sources without states (Step, Sine,
 // Constant) and discrete blocks (their outputs hold between hits) have zero
 // sensitivity and need none; blocks that feed only logs and sinks do not matter.
+// Conditional subsystems: a sleeping group's blocks contribute nothing (their
+// outputs hold, their derivatives are 0), so their rows are zero while it sleeps.
 // Modes: the partials are those of the current modes, as the outputs are (the
 // outputs are computed first at the same point, which updates modes that follow
 // their signals). Algebraic loops: not handled. Such a model runs on IDA, whose

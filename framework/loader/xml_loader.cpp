@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "framework/loader/conditional_attributes.h"
 #include "framework/loader/load_limits.h"
 #include "framework/near_names.h"
 #include "framework/loader/recipe.h"
@@ -262,7 +263,8 @@ class Loader {
     if (instance) {
       for (const auto* a = instance->FirstAttribute(); a; a = a->Next()) {
         std::string n = a->Name();
-        if (n == "type" || n == "name" || declared.count(n) || is_position_attribute(n)) continue;
+        if (n == "type" || n == "name" || declared.count(n) || is_position_attribute(n) || is_conditional_attribute(n))
+          continue;
         throw InputError({instance_file, instance->GetLineNum()},
                          "subsystem '" + std::string(instance->Attribute("name") ? instance->Attribute("name") : "?") +
                              "' has no parameter '" + n + "' (parameters: " + join_or(declared, "none") + ")");
@@ -317,6 +319,8 @@ class Loader {
         std::vector<std::string> targets = split_list(required(c, file, "to"));
         if (targets.empty()) throw InputError(where, "<connect> needs at least one target in 'to'");
         for (const auto& t : targets) wire(from, sink(level, t, where), where);
+      } else if (tag == "subsystem") {
+        wire_condition(level, c, where);
       } else if (tag == "outport" && c->Attribute("from")) {
         End from = source(level, c->Attribute("from"), where);
         End port = virtual_end(level.path, "out", c->Attribute("name"));
@@ -348,6 +352,11 @@ class Loader {
         throw InputError(where, "block '" + path + "': " + e.message());
       }
     }
+    if (type == "EnablePort" || type == "TriggerPort")
+      throw InputError(where, "block '" + path + "': " + type + " is the " +
+                                  (type == "EnablePort" ? "enable" : "trigger") +
+                                  " input of a conditional subsystem, placed by the loader: write <subsystem ... " +
+                                  (type == "EnablePort" ? "enable" : "trigger") + "=\"SIGNAL\"> (docs/diagrams.md)");
     std::map<std::string, std::string> given;
     for (const auto* a = el->FirstAttribute(); a; a = a->Next()) {
       std::string n = a->Name();
@@ -402,14 +411,48 @@ class Loader {
     auto& scope = new_scope(path, "subsystem '" + path + "' (" + type + ")", level.scope);
     define_parameters(def.element, def.file, scope, el, level.scope, file);
     read_position(el, where, path, nullptr, &scope);
-    outline_.subsystems.push_back({path, type, where, def.inports, def.outports, def.inport_units, def.outport_units});
+    std::optional<ConditionalAttributes> condition = read_conditional_attributes(el, file, path, *level.scope);
+    outline_.subsystems.push_back({path, type, where, def.inports, def.outports, def.inport_units, def.outport_units,
+                                   condition ? condition->written : std::vector<std::pair<std::string, std::string>>{}});
     apply_overrides(path, scope);
     instance_where_[path] = where;
     Level child{path, "subsystem '" + path + "' (" + type + ")", &scope, &def, {}, {}};
+    if (condition) add_control_block(*condition, scope, child);
     instantiating_.push_back(type);
     instantiate(def.element, def.file, child);
     instantiating_.pop_back();
+    if (condition) {
+      condition->group.end = static_cast<int>(diagram_->blocks().size());
+      diagram_->add_conditional(condition->group);
+    }
     level.children[name] = &def;
+  }
+
+  // A conditional subsystem's EnablePort or TriggerPort, "ctrl/enable", first of its
+  // blocks; the signal is wired to it with the level's connections (wire_condition).
+  void add_control_block(ConditionalAttributes& condition, const ParameterScope& scope, Level& child) {
+    const BlockType& t = Registry::instance().get(condition.control_type());
+    const std::string path = child.prefix() + condition.port();
+    condition.group.control = diagram_->add_block(path, t.name, t.create(bind_params(t.schema, {}, scope.lookup_function())),
+                                                  condition.group.where);
+    recipe_.blocks.push_back({{}, scope_index_.at(&scope)});
+    child.blocks.insert(condition.port());  // the name is taken: a block of the definition may not have it
+    conditions_[child.path] = condition;
+  }
+
+  void wire_condition(const Level& level, const XMLElement* el, const SourceLocation& where) {
+    const auto it = conditions_.find(level.prefix() + (el->Attribute("name") ? el->Attribute("name") : ""));
+    if (it == conditions_.end()) return;
+    const ConditionalAttributes& condition = it->second;
+    End from;
+    try {
+      from = source(level, condition.signal, where);
+    } catch (const InputError& e) {
+      throw InputError(where, "subsystem '" + condition.group.path + "': " + condition.port() + "=\"" +
+                                  condition.signal + "\": " + e.message());
+    }
+    pending_.push_back({from, PortRef{condition.group.control, 0}, where,
+                        PortCrossing{condition.group.path, false, condition.port()}});
   }
 
   void check_local_name(const std::string& name, const SourceLocation& where, const Level& level) {
@@ -496,7 +539,7 @@ class Loader {
 
   void wire(const End& from, const End& to, const SourceLocation& where) {
     if (!to.is_virtual) {
-      pending_.push_back({from, to.real, where});
+      pending_.push_back({from, to.real, where, std::nullopt});
       return;
     }
     if (auto it = drivers_.find(to.key); it != drivers_.end())
@@ -530,6 +573,7 @@ class Loader {
     for (const auto& p : pending_) {
       std::vector<PortCrossing> via;
       diagram_->connect(trace(p.from, p.where, nullptr, &via), p.to, p.where);
+      if (p.into) via.push_back(*p.into);
       outline_.connection_via.push_back(std::move(via));
     }
     for (const auto& l : pending_logs_) {
@@ -632,6 +676,7 @@ class Loader {
     End from;
     PortRef to;
     SourceLocation where;
+    std::optional<PortCrossing> into;  // a conditional subsystem's enable or trigger port
   };
   struct PendingLog {
     End signal;
@@ -658,6 +703,7 @@ class Loader {
   std::map<std::string, SourceLocation> instance_where_;
   std::map<std::string, std::string> port_units_;  // subsystem outport key -> declared unit
   std::vector<PendingWire> pending_;
+  std::map<std::string, ConditionalAttributes> conditions_;  // by instance path
   std::vector<PendingLog> pending_logs_;
 };
 

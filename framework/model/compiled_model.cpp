@@ -80,6 +80,7 @@ std::vector<double> CompiledModel::initial_states(double t0, bool solve_loops) {
     // consistent values (IDA's initial condition then starts there).
     if (solve_loops && num_algebraic() > 0) settle_loops(t0, x.data());
   }
+  start_conditionals(t0, x.data());
   ws_.clear_hits();
   return x;
 }
@@ -167,10 +168,11 @@ void CompiledModel::evaluate_outputs(double t, const double* x, const std::vecto
   // (virtual) block call could have changed the vectors' members.
   const char* follow = ws_.follow_.data();
   const char* skip = ws_.skip_.data();
+  const char* dormant = ws_.dormant_.data();
   const bool prefetch = order.size() >= kPrefetchFrom;
   for (const Step *s = order.data(), *end = s + order.size(); s != end; ++s) {
     if (prefetch && static_cast<size_t>(end - s) > kPrefetchAhead) prefetch_block(s[kPrefetchAhead].block);
-    if (skip[s->index]) continue;
+    if (skip[s->index] || dormant[s->index]) continue;
     Context& c = *s->context;
     c.place(t, x + s->x_offset, nullptr);
     if (follow[s->index]) s->block->update_modes(c.granting(Access::Modes));
@@ -191,8 +193,10 @@ bool CompiledModel::compute_derivatives(double t, const double* x, double* dx) {
   const int n = num_states();
   std::fill(dx, dx + n, 0.0);
   const bool prefetch = state_steps_.size() >= kPrefetchFrom;
+  const char* dormant = ws_.dormant_.data();  // a sleeping subsystem's states freeze: dx = 0
   for (const Step *s = state_steps_.data(), *end = s + state_steps_.size(); s != end; ++s) {
     if (prefetch && static_cast<size_t>(end - s) > kPrefetchAhead) prefetch_block(s[kPrefetchAhead].block);
+    if (dormant[s->index]) continue;
     Context& c = *s->context;
     c.place(t, x + s->x_offset, dx + s->x_offset);
     s->block->derivatives(c);

@@ -106,6 +106,20 @@ class CompiledModel {
   // exactly zero at a restart and then turned back). The modes are left as they were.
   bool modes_stale(double t, const double* x);
 
+  // --- Conditional subsystems (framework/model/compiled_model_conditional.cpp) ---
+  int num_conditionals() const { return static_cast<int>(L_->conditional.groups.size()); }
+  const ConditionalGroup& conditional(int k) const { return L_->conditional.groups[static_cast<size_t>(k)]; }
+  bool conditional_active(int k) const { return ws_.conditional_.active[static_cast<size_t>(k)] != 0; }
+  // True for a member of a conditional subsystem that is not active now.
+  bool dormant(int block) const { return ws_.dormant(block); }
+  // At an event instant, after the modes settled: compares each group's level and
+  // activity with the last instant's and acts on the changes (a triggered group
+  // fires for this instant; an enabled one waking with states="reset" gets its
+  // start states in x; one going to sleep with outputs="reset" its initial outputs).
+  // `first` (the start time) only records the levels and the start values. True
+  // when something changed that the outputs must be settled again for.
+  bool switch_conditionals(double t, double* x, bool first);
+
   // Logged columns (expanded: a width-3 signal gives name[1..3]) and their values.
   const std::vector<std::string>& log_columns() const { return L_->log_columns; }
   const std::vector<std::string>& log_units() const { return L_->log_units; }  // per column
@@ -181,6 +195,11 @@ class CompiledModel {
   void evaluate_constant_blocks();
   // initial_states: one pass of initialise hooks and outputs along the order.
   void initialize_pass(double t0, double* x);
+  // initial_states: the conditional groups' initial outputs, every surface once (a
+  // sleeping block's surface stays frozen), the levels and the dormant flags.
+  void start_conditionals(double t0, const double* x);
+  bool wake(size_t group, double* x);
+  bool sleep(size_t group);
 
   std::shared_ptr<const ModelLayout> layout_;
   const ModelLayout* L_;  // layout_.get(), shared by every run of the same structure

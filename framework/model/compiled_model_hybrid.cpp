@@ -21,6 +21,7 @@ bool CompiledModel::compute_zero_crossings(double t, const double* x, double* g)
   }
   // The surfaces are no input of any output: writing them keeps the memo.
   for (int b : h.zc_blocks) {
+    if (ws_.dormant(b)) continue;  // frozen with its subsystem
     const Slot& s = slots_[static_cast<size_t>(b)];
     s.block->zero_crossings(context(s, t, x, nullptr, nullptr, Access::ZeroCrossings));
   }
@@ -37,6 +38,7 @@ bool CompiledModel::update_modes(double t, const double* x) {
   bool changed = false;
   std::vector<int>& modes = ws_.modes_;
   for (int b : L_->hybrid.mode_blocks) {
+    if (ws_.dormant(b)) continue;
     const Slot& s = slots_[static_cast<size_t>(b)];
     const HybridView& v = ws_.views_[static_cast<size_t>(b)];
     const size_t n = s.block->modes_decl().size();
@@ -59,6 +61,7 @@ bool CompiledModel::settle_instant(double t, const double* x, int max_sweeps) {
   for (int k = 0; k < max_sweeps; ++k) {
     evaluate_outputs(t, x, all_steps_);
     if (!update_modes(t, x)) return true;
+    ws_.refresh_dormant();  // an enable's level may have changed
   }
   evaluate_outputs(t, x, all_steps_);
   return false;
@@ -69,6 +72,7 @@ bool CompiledModel::apply_crossings(double t, double* x) {
   const std::vector<double> before(x, x + num_states());
   const std::vector<signed char>& crossed = ws_.crossed();
   for (int b : L_->hybrid.zc_blocks) {
+    if (ws_.dormant(b)) continue;
     const Slot& s = slots_[static_cast<size_t>(b)];
     const HybridView& v = ws_.views_[static_cast<size_t>(b)];
     const size_t n = s.block->zero_crossings_decl().size();
@@ -93,7 +97,7 @@ void CompiledModel::update_discrete(double t, const double* x) {
   std::copy(ws_.xd_.begin(), ws_.xd_.end(), ws_.xd_next_.begin());
   bool any = false;
   for (int b : L_->hybrid.discrete_blocks) {
-    if (ws_.skip_[static_cast<size_t>(b)]) continue;
+    if (ws_.skip_[static_cast<size_t>(b)] || ws_.dormant(b)) continue;
     const Slot& s = slots_[static_cast<size_t>(b)];
     s.block->update(context(s, t, x, nullptr, nullptr, Access::Update));
     any = true;

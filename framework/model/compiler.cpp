@@ -359,6 +359,7 @@ std::unique_ptr<CompiledModel> compile(Diagram diagram) {
   for (int b : L.output_order) L.order_names.push_back(diagram.blocks()[b].path);
   lay_out_logs(L, diagram, g, w);
   lay_out_hybrid(L, diagram, g.input_sources());
+  lay_out_conditionals(L, diagram);
   return std::unique_ptr<CompiledModel>(new CompiledModel(std::move(layout), std::move(diagram)));
 }
 

@@ -1,5 +1,7 @@
 #include "framework/model/diagram.h"
 
+#include <algorithm>
+
 #include "framework/model/param_binding.h"
 #include "framework/registry.h"
 #include "framework/text.h"
@@ -29,6 +31,15 @@ int Diagram::add(const std::string& type, const std::string& path,
   } catch (const ParamError& e) {
     throw InputError(where, "block '" + path + "' (" + type + "): " + e.what());
   }
+}
+
+void Diagram::add_conditional(ConditionalGroup group) {
+  const int n = static_cast<int>(blocks_.size());
+  if (group.control < 0 || group.control >= n || group.end <= group.control || group.end > n)
+    throw InputError(group.where, describe(group) + ": its blocks are not in the diagram");
+  auto at = std::upper_bound(conditionals_.begin(), conditionals_.end(), group.control,
+                             [](int control, const ConditionalGroup& g) { return control < g.control; });
+  conditionals_.insert(at, std::move(group));
 }
 
 int Diagram::find_block(const std::string& path) const {

@@ -10,6 +10,7 @@
 
 #include "framework/block.h"
 #include "framework/error.h"
+#include "framework/model/conditional_group.h"
 
 namespace blocksim {
 
@@ -63,6 +64,11 @@ class Diagram {
   void log(const std::string& signal, std::string column = "", SourceLocation where = {});
   void log(PortRef signal, std::string column, SourceLocation where = {}, std::string unit = "");
 
+  // Marks blocks (group.control, group.end) as a conditional subsystem; they must be
+  // in the diagram already. A group inside another comes after it in the list.
+  void add_conditional(ConditionalGroup group);
+  const std::vector<ConditionalGroup>& conditionals() const { return conditionals_; }
+
   int find_block(const std::string& path) const;  // -1 if absent
   const std::vector<BlockInstance>& blocks() const { return blocks_; }
   std::vector<BlockInstance>& blocks() { return blocks_; }
@@ -80,6 +86,7 @@ class Diagram {
   std::map<std::string, int> index_;
   std::vector<Connection> connections_;
   std::vector<LogRequest> logs_;
+  std::vector<ConditionalGroup> conditionals_;  // sorted by control block
 };
 
 }  // namespace blocksim

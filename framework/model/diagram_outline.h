@@ -6,6 +6,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "framework/error.h"
@@ -25,6 +26,9 @@ struct SubsystemOutline {
   SourceLocation where;
   std::vector<std::string> inports, outports;  // in definition order
   std::vector<std::string> inport_units, outport_units;  // as declared ("" for none), the same order
+  // A conditional subsystem's attributes as written (enable, trigger, trigger_type,
+  // states, outputs, initial_output); empty for a plain one.
+  std::vector<std::pair<std::string, std::string>> conditional;
 };
 
 // One subsystem port a wire passes through on its way from the driving block to

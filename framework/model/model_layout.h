@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/model/conditional_layout.h"
 #include "framework/model/diagram.h"
 #include "framework/model/hybrid_layout.h"
 
@@ -59,6 +60,7 @@ struct ModelLayout {
   std::vector<int> log_offsets;  // per log column: offset in the signals
   LoopLayout loops;
   HybridLayout hybrid;
+  ConditionalLayout conditional;  // the conditional subsystems
 
   int diagram_block_of_output(int global_output) const;
   PortRef output_port_of(int global_output) const;

@@ -38,6 +38,12 @@ Workspace::Workspace(const ModelLayout& L) : layout_(L) {
   follow_.assign(nb, 0);
   skip_.assign(nb, 0);
   suspended_.assign(nb, 0);
+  dormant_.assign(nb, 0);
+  const size_t ng = L.conditional.groups.size();
+  conditional_.active.assign(ng, 0);
+  conditional_.was_active.assign(ng, 0);
+  conditional_.fired.assign(ng, 0);
+  conditional_.level_before.assign(ng, 0);
   for (int b : h.discrete_blocks) skip_[static_cast<size_t>(b)] = 1;
   has_loops_ = !L.loops.guess.empty();
   memo_x_.assign(static_cast<size_t>(L.num_states), 0.0);
@@ -55,6 +61,8 @@ void Workspace::start(const std::vector<int>& modes, const std::vector<double>& 
   std::fill(suspended_.begin(), suspended_.end(), 0);
   follow_modes();
   for (int b : layout_.hybrid.discrete_blocks) skip_[static_cast<size_t>(b)] = 0;
+  std::fill(conditional_.fired.begin(), conditional_.fired.end(), 0);
+  refresh_dormant();
 }
 
 void Workspace::finish() {
@@ -102,6 +110,23 @@ void Workspace::set_crossings(const std::vector<int>& directions) {
 void Workspace::clear_crossings() {
   blocks_write();
   std::fill(crossed_.begin(), crossed_.end(), 0);
+  std::fill(conditional_.fired.begin(), conditional_.fired.end(), 0);
+  refresh_dormant();
+}
+
+void Workspace::refresh_dormant() {
+  const ConditionalLayout& c = layout_.conditional;
+  if (c.empty()) return;
+  blocks_write();
+  for (size_t k = 0; k < c.groups.size(); ++k) {
+    const ConditionalGroup& g = c.groups[k];
+    const bool own = g.kind == ConditionKind::Enabled ? modes_[static_cast<size_t>(c.level_at[k])] == 1
+                                                       : conditional_.fired[k] != 0;
+    const int p = c.parent[k];
+    conditional_.active[k] = own && (p < 0 || conditional_.active[static_cast<size_t>(p)]);
+    // Parents come first: an inner group's members are written again by their own.
+    std::fill(dormant_.begin() + g.control + 1, dormant_.begin() + g.end, !conditional_.active[k]);
+  }
 }
 
 void Workspace::set_algebraic(const double* z) {

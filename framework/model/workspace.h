@@ -57,6 +57,12 @@ class Workspace {
   void set_crossings(const std::vector<int>& directions);
   void clear_crossings();
   const std::vector<signed char>& crossed() const { return crossed_; }
+  // Which conditional subsystems are active (framework/model/conditional_layout.h),
+  // from their control blocks' levels and the triggers fired at this instant; the
+  // dormant flags of their members follow. Clearing the crossings ends an instant,
+  // and with it every trigger.
+  void refresh_dormant();
+  bool dormant(int block) const { return dormant_[static_cast<size_t>(block)] != 0; }
   void set_algebraic(const double* z);
   void get_algebraic(double* z) const;
 
@@ -112,6 +118,10 @@ class Workspace {
   bool any_follow_ = false;      // some block's follow is set
   std::vector<char> skip_;       // per block: a discrete block not at a hit now
   std::vector<char> suspended_;  // per block: zero-crossing detection suspended
+  // Per block: a member of an inactive conditional subsystem, skipped by every
+  // evaluation (framework/model/conditional_layout.h); the groups' run state.
+  std::vector<char> dormant_;
+  ConditionalState conditional_;
   bool detection_ = false;
   bool has_loops_ = false;
   std::optional<NonFinite> non_finite_;

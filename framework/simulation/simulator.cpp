@@ -73,6 +73,7 @@ Simulator::Simulator(CompiledModel& model, const SimulationOptions& o, std::vect
       r_.warnings.push_back("solver " + r_.solver +
                             " does not locate zero crossings: modes follow their signals and no event is detected");
   }
+  if (!detect_ && model.num_conditionals() > 0) refuse_conditionals(model, o);
   const auto nz = static_cast<size_t>(nz_);
   g_before_.resize(nz);
   g_after_.resize(nz);
@@ -83,6 +84,18 @@ Simulator::Simulator(CompiledModel& model, const SimulationOptions& o, std::vect
 }
 
 Simulator::~Simulator() { model_.finish_run(); }
+
+// A conditional subsystem switches where the solver locates its signal's crossing:
+// a run that locates none would switch it at whatever instant came next.
+void Simulator::refuse_conditionals(const CompiledModel& model, const SimulationOptions& o) {
+  const std::string why = !o.zero_crossing           ? "zero-crossing detection is off"
+                          : model.num_states() == 0 ? "the diagram has no continuous states, so nothing is integrated"
+                                                     : "solver " + r_.solver + " does not locate zero crossings";
+  const ConditionalGroup& g = model.conditional(0);
+  throw InputError(g.where, describe(g) + " switches at located zero crossings, and this run locates none (" + why +
+                                "): use cvode-bdf or cvode-adams with zero-crossing detection on" +
+                                (model.num_states() == 0 ? ", and give the diagram a continuous state" : ""));
+}
 
 std::unique_ptr<Solver> Simulator::make_solver_for(const SolverOptions& requested) {
   SolverOptions options = requested;

@@ -67,6 +67,9 @@ namespace blocksim {
 //        block's on_crossing may reset states, and the modes settle again
 //     5. surfaces exactly zero now: the side they leave to, probed a short step
 //        ahead, decides the modes (the solver could not report them leaving zero)
+//     5b. conditional subsystems: a level change fires a triggered one for this
+//        instant, wakes or puts to sleep an enabled one (states or outputs reset as
+//        configured); then the outputs settle again (framework/model/conditional_layout.h)
 //     6. the discrete blocks at a hit update their states
 //     7. every output at t from the values just after the instant
 //
@@ -109,6 +112,7 @@ class Simulator {
 
  private:
   void process_instant(double t, bool root, bool first);
+  void refuse_conditionals(const CompiledModel& model, const SimulationOptions& o);
   void take_hits(double t);
   void take_roots();
   void crossings_across(double t);

@@ -26,6 +26,7 @@ void Simulator::process_instant(double t, bool root, bool first) {
     settle(t);
   }
   if (detect_) resolve_zero_surfaces(t);
+  if (model_.switch_conditionals(t, x_.data(), first)) settle(t);
   model_.update_discrete(t, x_.data());
   model_.clear_crossings();
   model_.clear_hits();

@@ -245,6 +245,7 @@ DiagramInstance DiagramTemplate::instantiate(const Overrides& overrides) const {
     // The connections and logs name ports by index: valid for blocks with the same ports.
     for (const auto& c : layout.connections()) d.connect(c.from, c.to, c.where);
     for (const auto& l : layout.logs()) d.log(l.signal, l.column, l.where, l.unit);
+    for (const auto& g : layout.conditionals()) d.add_conditional(g);
     inst.model = compile(std::move(d), layout_->layout());
     inst.reused = true;
   } else {

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "framework/analysis/linearizer.h"
+#include "framework/io/diagram_graph.h"
 #include "framework/jacobian/analytic_jacobian.h"
 #include "framework/model/compiled_model.h"
 #include "framework/error.h"
@@ -19,6 +20,20 @@ struct CheckArgs {
   DiagramArgs input;
   bool quiet = false;
 };
+
+// Only for a diagram that has them: the output of the others stays as it was.
+void print_conditionals(std::ostream& out, const CompiledModel& model, const DiagramOutline& outline) {
+  if (model.num_conditionals() == 0) return;
+  out << "conditional subsystems: " << model.num_conditionals() << "\n";
+  for (int k = 0; k < model.num_conditionals(); ++k) {
+    const ConditionalGroup& g = model.conditional(k);
+    std::string label;
+    for (const auto& s : outline.subsystems)
+      if (s.path == g.path) label = conditional_label(s.conditional);
+    const int members = g.end - g.control - 1;
+    out << "  " << g.path << ": " << label << ", " << members << (members == 1 ? " block" : " blocks") << "\n";
+  }
+}
 
 int check(const CheckArgs& a) {
   std::ostream& out = report_stream(a.quiet);
@@ -74,6 +89,7 @@ int check(const CheckArgs& a) {
       out << " " << model->zero_crossing_name(z);
     out << "\n";
   }
+  print_conditionals(out, *model, loaded.outline);
   const auto& rates = model->sample_rates();
   out << "sample rates: " << (rates.empty() ? "none (continuous)" : std::to_string(rates.size())) << "\n";
   for (const auto& rate : rates) {
