@@ -41,16 +41,28 @@ SimulationResult run_xml(const std::string& xml, bool analytic = false) {
   return r;
 }
 
+// The body of a definition that integrates 1: y = t while it runs.
+const std::string kIntegrateOne = R"(
+    <block type="Constant" name="one" value="1"/>
+    <block type="Integrator" name="x"/>
+    <connect from="one" to="x"/>
+    <outport name="y" from="x"/>
+  </define>)";
+
+// A definition that passes u through: sample and hold where it runs.
+const std::string kHold = R"(  <define name="Hold">
+    <inport name="u"/>
+    <block type="Gain" name="g" K="1"/>
+    <connect from="u" to="g"/>
+    <outport name="y" from="g"/>
+  </define>)";
+
 // An integrator of 1 inside a subsystem enabled by `enable`; y its output, seen
 // through the subsystem's outport.
 std::string enabled_integrator(const std::string& enable_block, const std::string& attributes) {
   return R"(<diagram name="e">
   <define name="Acc">
-    <block type="Constant" name="one" value="1"/>
-    <block type="Integrator" name="x"/>
-    <connect from="one" to="x"/>
-    <outport name="y" from="x"/>
-  </define>
+)" + kIntegrateOne + R"(
   )" + enable_block + R"(
   <subsystem type="Acc" name="acc" enable=")" + std::string(enable_block.find("Sine") != std::string::npos ? "en.y" : "en") + R"(" )" + attributes + R"(/>
   <log signal="acc.y" as="y"/>
@@ -111,11 +123,7 @@ TEST(EnabledSubsystem, EnablingAndDisablingAreLocatedCrossings) {
 TEST(EnabledSubsystem, NestedGroupsRunOnlyWhileBothAreEnabled) {
   const std::string xml = R"(<diagram name="n">
   <define name="Inner">
-    <block type="Constant" name="one" value="1"/>
-    <block type="Integrator" name="x"/>
-    <connect from="one" to="x"/>
-    <outport name="y" from="x"/>
-  </define>
+)" + kIntegrateOne + R"(
   <define name="Outer">
     <inport name="e2"/>
     <subsystem type="Inner" name="in" enable="e2"/>
@@ -139,12 +147,7 @@ TEST(EnabledSubsystem, NestedGroupsRunOnlyWhileBothAreEnabled) {
 // outside gives the run a state to integrate.
 std::string sample_and_hold(const std::string& trigger_type) {
   return R"(<diagram name="sh">
-  <define name="Hold">
-    <inport name="u"/>
-    <block type="Gain" name="g" K="1"/>
-    <connect from="u" to="g"/>
-    <outport name="y" from="g"/>
-  </define>
+)" + kHold + R"(
   <block type="Sine" name="s" frequency="0.15915494309189535"/>
   <block type="Square" name="clk" frequency="1"/>
   <block type="Integrator" name="i"/>
@@ -173,12 +176,7 @@ TEST(TriggeredSubsystem, SamplesAtRisingFallingOrEitherEdges) {
 // subsystem samples the time: the held value is the located crossing time.
 TEST(TriggeredSubsystem, HoldsTheTimeOfTheLocatedCrossing) {
   const std::string xml = R"(<diagram name="tc">
-  <define name="Hold">
-    <inport name="u"/>
-    <block type="Gain" name="g" K="1"/>
-    <connect from="u" to="g"/>
-    <outport name="y" from="g"/>
-  </define>
+)" + kHold + R"(
   <block type="Clock" name="t"/>
   <block type="Sine" name="trig" frequency="0.5"/>
   <block type="Integrator" name="i"/>

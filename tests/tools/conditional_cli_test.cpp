@@ -20,6 +20,17 @@ const std::string kExample = BLOCKSIM_SOURCE_DIR "/diagrams/examples/controller_
 
 class ConditionalCli : public cli_testing::CliTest {};
 
+// A diagram whose subsystem `sub` (on line 5) has these conditional attributes.
+std::string with_instance(const std::string& attributes) {
+  return R"(<diagram name="bad">
+  <define name="G"><inport name="u"/><block type="Gain" name="g"/><connect from="u" to="g"/><outport name="y" from="g"/></define>
+  <block type="Step" name="en"/>
+  <block type="Integrator" name="i"/>
+  <subsystem type="G" name="sub" )" + attributes + R"(/>
+  <connect from="en" to="sub.u, i"/>
+</diagram>)";
+}
+
 TEST_F(ConditionalCli, CheckListsTheConditionalSubsystems) {
   Result r = run({"check", kExample});
   ASSERT_EQ(r.code, 0) << r.err;
@@ -86,24 +97,12 @@ TEST_F(ConditionalCli, TheExampleSwitchesControllersAtTAuto) {
 
 TEST_F(ConditionalCli, BadConditionalAttributesExit2AndWriteNothing) {
   const auto bad = path("bad.xml");
-  std::ofstream(bad) << R"(<diagram name="bad">
-  <define name="G"><inport name="u"/><block type="Gain" name="g"/><connect from="u" to="g"/><outport name="y" from="g"/></define>
-  <block type="Step" name="en"/>
-  <block type="Integrator" name="i"/>
-  <subsystem type="G" name="sub" enable="en" outputs="rest"/>
-  <connect from="en" to="sub.u, i"/>
-</diagram>)";
+  std::ofstream(bad) << with_instance(R"(enable="en" outputs="rest")");
   Result r = run({"run", bad.string(), "--out", path("out.csv").string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_THAT(r.err, HasSubstr("bad.xml:5: error: subsystem 'sub': outputs 'rest' is not one of held, reset; did you mean 'reset'?"));
   EXPECT_FALSE(std::filesystem::exists(path("out.csv")));
-  std::ofstream(bad) << R"(<diagram name="bad">
-  <define name="G"><inport name="u"/><block type="Gain" name="g"/><connect from="u" to="g"/><outport name="y" from="g"/></define>
-  <block type="Step" name="en"/>
-  <block type="Integrator" name="i"/>
-  <subsystem type="G" name="sub" trigger="en" trigger_type="up"/>
-  <connect from="en" to="sub.u, i"/>
-</diagram>)";
+  std::ofstream(bad) << with_instance(R"(trigger="en" trigger_type="up")");
   r = run({"check", bad.string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_THAT(r.err, HasSubstr("bad.xml:5: error: subsystem 'sub': trigger_type 'up' is not one of rising, falling, either"));
