@@ -1,5 +1,8 @@
 #include "blocks/math/elementwise_function.h"
 
+#include <cmath>
+#include <sstream>
+
 namespace blocksim::blocks {
 
 ElementwiseFunction::ElementwiseFunction(const ScalarFunction& f) : f_(f) {
@@ -18,6 +21,20 @@ std::string ElementwiseFunction::check_widths(std::span<const int> w) const {
   if (!binary() || w[1] == 1 || w[1] == w[0]) return "";
   return "input 'u2' must be scalar or as wide as 'u1' (" + std::to_string(w[0]) + "), got width " +
          std::to_string(w[1]);
+}
+
+std::string ElementwiseFunction::why_not_finite(const Context& c, OutputPort, int element) const {
+  const auto i = static_cast<size_t>(element);
+  const double a = c.in_vec(u_)[i];
+  const double b = binary() ? second(c, i) : 0.0;
+  std::ostringstream s;
+  s.precision(10);
+  s << f_.name << " of " << (binary() ? "u1 = " : "u = ") << a;
+  if (binary()) s << ", u2 = " << b;
+  if (!std::isfinite(a) || !std::isfinite(b)) s << ": the input is not finite";
+  else if (std::string(f_.domain).rfind("any", 0) == 0) s << ": the result overflows";
+  else s << " is outside its domain " << f_.domain;
+  return s.str();
 }
 
 void ElementwiseFunction::outputs(const Context& c) const {

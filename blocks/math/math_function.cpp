@@ -8,7 +8,10 @@
 namespace blocksim::blocks {
 
 void MathFunction::declare_params(ParamSchema& s) {
-  s.text("function", "exp", "one of: " + function_choices(math_functions()));
+  s.text("function", "exp",
+         "one of: " + function_choices(math_functions()) +
+             ". Outside its domain, or where it overflows, the run fails (exit 3) naming the block, the function, "
+             "the argument and the time; pow(0, 0) = 1 and a negative base to a whole power keep their IEEE values");
 }
 
 MathFunction::MathFunction(const Params& p)

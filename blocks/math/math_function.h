@@ -9,9 +9,16 @@
 // for mod; for rem [q, q+1] if q > 0, [q-1, q] if q < 0, [-1, 1] if q = 0. At a
 // crossing of the whole number k in direction d, q = quotient(k + d/2): absolute,
 // so update_modes is idempotent.
-// Outside a function's domain (log of u <= 0, sqrt of u < 0, reciprocal of 0, mod
-// by 0, pow of a negative base to a fractional power) the output is NaN, which stops
-// the run naming this output ("non-finite output 'f.y'") at that time.
+// Domain errors, decided per function: outside its domain a function's result is
+// an error, never a NaN or inf passed on to the diagram: log and log10 of u <= 0,
+// sqrt of u < 0, reciprocal of 0, pow of a negative base to a fractional power or
+// of 0 to a negative one, mod and rem by 0, and exp, square, pow where the result
+// overflows. The output is then not finite and the run fails at that time (exit 3)
+// with "non-finite output 'f.y' (log of u = -0.5 is outside its domain u > 0) = nan
+// at t = 1.2": the block, the function, the argument and the time. IEEE results are
+// kept where they are finite: pow(0, 0) = 1, pow of a negative base to a whole power,
+// sqrt(-0) = -0. (A trial step of the solver that leaves the domain is retried with a
+// shorter step first: only a solution that leaves it fails.)
 // Ports: in u, or u1, u2 (u2 scalar or as wide as u1); out y (width of u / u1).
 // Parameters: function (text). Partials: the function's; mod/rem dy/du1 = 1, dy/du2 = -q.
 #pragma once

@@ -60,5 +60,5 @@ void Backlash::partials(const Context& c, const blocksim::Partials& p) const {
 
 }  // namespace backlash
 
-BLOCKSIM_REGISTER_BLOCK(backlash::Backlash, "Backlash", "mechanics",
-                        "play of width w: T dy/dt = DZ(u - y), held while u moves inside the play")
+BLOCKSIM_REGISTER_BLOCK(backlash::Backlash, "ExampleBacklash", "mechanics",
+                        "play of width w with a contact time constant: T dy/dt = DZ(u - y) (the built-in Backlash is the ideal one)")

@@ -1,4 +1,5 @@
-// Backlash: play of width w between a driving member u and a driven one y (gears,
+// ExampleBacklash (registered under that type, so it never clashes with the built-in
+// ideal Backlash): play of width w between a driving member u and a driven one y (gears,
 // a lead screw), the "dead-zone model" of M. Nordin and P.-O. Gutman, "Controlling
 // mechanical systems with backlash - a survey", Automatica 38 (2002), section 2.1,
 // with a massless, viscously damped driven side:

@@ -9,7 +9,7 @@
     <param name="width" value="0.4" unit="-" doc="total play"/>
   </parameters>
   <block type="Sine" name="drive" amplitude="1" frequency="1"/>
-  <block type="Backlash" name="play" width="width" T="1e-3"/>
+  <block type="ExampleBacklash" name="play" width="width" T="1e-3"/>
   <connect from="drive.y" to="play.u"/>
   <log signal="drive.y" as="u"/>
   <log signal="play" as="y"/>

@@ -16,7 +16,7 @@ class BacklashTest : public ::testing::Test {
   static void SetUpTestSuite() { blocksim::load_plugin(BACKLASH_LIBRARY); }
   // width 0.5 (half width 0.25), T = 0.01 s, driven side at y.
   static BlockHarness at(double u, double y) {
-    BlockHarness h("Backlash", {{"width", "0.5"}, {"T", "0.01"}});
+    BlockHarness h("ExampleBacklash", {{"width", "0.5"}, {"T", "0.01"}});
     h.set_input("u", u);
     h.set_state("y", y);
     return h;
@@ -70,7 +70,7 @@ TEST_F(BacklashTest, PartialsMatchFiniteDifferencesInEveryRegion) {
 }
 
 TEST_F(BacklashTest, ANegativeWidthIsRejected) {
-  EXPECT_ANY_THROW(BlockHarness("Backlash", {{"width", "-0.1"}}));
+  EXPECT_ANY_THROW(BlockHarness("ExampleBacklash", {{"width", "-0.1"}}));
 }
 
 }  // namespace

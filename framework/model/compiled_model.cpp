@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "framework/non_finite_reason.h"
+
 namespace blocksim {
 
 CompiledModel::CompiledModel(std::shared_ptr<const ModelLayout> layout, Diagram diagram)
@@ -135,14 +137,37 @@ bool all_finite(const double* v, size_t n) {
 
 }  // namespace
 
+namespace {
+
+// What the block that wrote a non-finite output says of it (framework/non_finite_reason.h),
+// as " (reason)", or "".
+std::string reason_of(const Block& block, const Context& c, int port, int element) {
+  const auto* explainer = dynamic_cast<const ExplainsNonFinite*>(&block);
+  const std::string why = explainer ? explainer->why_not_finite(c, OutputPort{port}, element) : "";
+  return why.empty() ? "" : " (" + why + ")";
+}
+
+}  // namespace
+
 bool CompiledModel::check_outputs(double t) {
   const std::vector<double>& signals = ws_.signals_;
   if (all_finite(signals.data(), signals.size())) return true;
-  for (size_t i = 0; i < signals.size(); ++i)
-    if (!std::isfinite(signals[i])) {
-      ws_.note_non_finite(NonFinite{t, "output '" + L_->signal_names[i] + "'", signals[i]});
-      return false;
+  for (size_t i = 0; i < signals.size(); ++i) {
+    if (std::isfinite(signals[i])) continue;
+    // The block that wrote it may say why (a loop's guess slot has no writer).
+    std::string why;
+    const auto at = static_cast<int>(i);
+    for (size_t b = 0; b < slots_.size() && why.empty(); ++b) {
+      const int outputs = static_cast<int>(slots_[b].block->outputs_decl().size());
+      for (int o = 0; o < outputs; ++o) {
+        const auto g = static_cast<size_t>(L_->out_global_first[b] + o);
+        if (at >= L_->out_offset[g] && at < L_->out_offset[g] + L_->out_width[g])
+          why = reason_of(*slots_[b].block, contexts_[b], o, at - L_->out_offset[g]);
+      }
     }
+    ws_.note_non_finite(NonFinite{t, "output '" + L_->signal_names[i] + "'" + why, signals[i]});
+    return false;
+  }
   return true;
 }
 

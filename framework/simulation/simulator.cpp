@@ -63,7 +63,10 @@ Simulator::Simulator(CompiledModel& model, const SimulationOptions& o, std::vect
   if (keep_) r_.values.reserve(times_.size() * width_);
   ode_.enable_roots(o.zero_crossing);
   dae_.enable_roots(o.zero_crossing);
+  if (HistoryRecorder::needed(model)) history_ = std::make_unique<HistoryRecorder>(model, eps_);
   solver_ = make_solver_for(o.solver);
+  // make_solver_for refused the back-ends that cannot serve the histories (IDA).
+  if (history_) observe_steps(*solver_, history_.get());
   // Events: the solver locates crossings only when detection is on and it can.
   detect_ = o.zero_crossing && nz_ > 0;
   if (detect_ && !solver_->locates_roots()) {
@@ -87,6 +90,7 @@ Simulator::~Simulator() { model_.finish_run(); }
 std::unique_ptr<Solver> Simulator::make_solver_for(const SolverOptions& requested) {
   SolverOptions options = requested;
   options.method = solver_method_for(model_, requested);
+  if (history_) options = history_->capped(options, options.method);
   std::unique_ptr<Solver> solver = model_.num_algebraic() > 0 ? make_ida_solver(options, dae_)
                                    : model_.num_states() > 0  ? make_solver(options, ode_)
                                                               : std::make_unique<AlgebraicOnly>();
@@ -120,7 +124,9 @@ void Simulator::advance_to(double t_out) {
     const double target = inside ? t_out : stop_;
     if (target > t_) {
       model_.expect_output_at(target);
+      if (history_) history_->segment_ends_at(stop_);
       solver_->advance(target, stop_, x_.data());
+      if (history_) history_->advanced_without_states(t_, target);
       model_.clear_non_finite();
       if (solver_->at_root()) {
         t_ = solver_->root_time();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "framework/model/compiled_model.h"
+#include "framework/simulation/history_recorder.h"
 #include "framework/simulation/model_dae.h"
 #include "framework/simulation/model_ode.h"
 #include "framework/simulation/options.h"
@@ -106,6 +107,8 @@ class Simulator {
 
   double time() const { return t_; }
   const std::vector<double>& state() const { return x_; }
+  // The signal histories of this run (null when no block declared one).
+  const HistoryStore* history() const { return history_ ? &history_->store() : nullptr; }
 
  private:
   void process_instant(double t, bool root, bool first);
@@ -140,6 +143,7 @@ class Simulator {
   RowBuffer rows_;
   ModelOde ode_;
   ModelDae dae_;  // a model with algebraic loops runs on IDA, as the DAE of its states and loop unknowns
+  std::unique_ptr<HistoryRecorder> history_;  // when some block declared a history
   std::unique_ptr<Solver> solver_;
   const std::vector<double> discontinuities_;
   const double eps_;

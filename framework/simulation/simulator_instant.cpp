@@ -14,6 +14,7 @@ namespace blocksim {
 void Simulator::process_instant(double t, bool root, bool first) {
   // At a stop the solver did not locate, a surface may have jumped across zero.
   const bool jumps = detect_ && !root && !first;
+  if (history_) history_->instant_starts(t);
   if (jumps)
     model_.compute_zero_crossings(std::nextafter(t, -std::numeric_limits<double>::infinity()), x_.data(),
                                   g_before_.data());
@@ -31,6 +32,7 @@ void Simulator::process_instant(double t, bool root, bool first) {
   model_.clear_hits();
   model_.clear_non_finite();
   if (!model_.compute_outputs(t, x_.data())) throw SolverError(t, non_finite_message(*model_.non_finite()));
+  if (history_) history_->instant_ends(t, x_.data());
 }
 
 void Simulator::take_hits(double t) {

@@ -45,6 +45,7 @@
 #include "framework/interrupt.h"
 #include "framework/solvers/sparsity_pattern.h"
 #include "framework/solvers/backends.h"
+#include "framework/solvers/step_observer.h"
 #include "framework/solvers/output_root_check.h"
 #include "framework/solvers/sundials_support.h"
 
@@ -60,7 +61,7 @@ struct NonlinearSolverDeleter {
   void operator()(_generic_SUNNonlinearSolver* s) const { SUNNonlinSolFree(s); }
 };
 
-class CvodeSolver : public RootLocatingSolver {
+class CvodeSolver : public RootLocatingSolver, public StepReporter {
  public:
   CvodeSolver(const SolverOptions& o, OdeProblem& p) : options_(o), problem_(p), n_(p.size()) {
     bdf_ = o.method == SolverMethod::CvodeBdf;
@@ -214,8 +215,12 @@ class CvodeSolver : public RootLocatingSolver {
   // root, the root's state is kept in root_y_ and the root held back.
   void take_step(double t_stop) {
     double t_reached = t_step_;
+    const double t_start = t_step_;
     const int flag = CVode(mem_.get(), t_stop, y_.get(), &t_reached, CV_ONE_STEP);
     if (flag < 0) fail(flag, t_reached);
+    // The step's interpolant is CVODE's until the next call: the observer reads it now,
+    // up to the root where there is one (the rest of the step is not the solution).
+    if (step_observer_) step_observer_->step_accepted(t_start, flag == CV_TSTOP_RETURN ? t_stop : t_reached, dense_);
     if (flag == CV_ROOT_RETURN) {
       check(CVodeGetRootInfo(mem_.get(), roots_found_.data()), "CVodeGetRootInfo", t_reached);
       held_root_ = true;
@@ -447,6 +452,17 @@ class CvodeSolver : public RootLocatingSolver {
   double t_left_ = std::numeric_limits<double>::infinity();  // see the file comment
   double t_stop_ = std::numeric_limits<double>::quiet_NaN();  // the stop time CVODE has
   double t_step_ = 0;  // where CVODE's last step ended: y_ holds the state there
+  // The last step's interpolant, for the step observer.
+  struct Dense : DenseOutput {
+    explicit Dense(CvodeSolver* s) : solver(s) {}
+    CvodeSolver* solver;
+    void state_at(double t, double* x) const override {
+      solver->check(CVodeGetDky(solver->mem_.get(), t, 0, solver->scratch_.get()), "CVodeGetDky", t);
+      const double* v = N_VGetArrayPointer(solver->scratch_.get());
+      std::copy(v, v + solver->n_, x);
+    }
+  };
+  Dense dense_{this};
   bool held_root_ = false;  // a root located past the output times asked for so far
   double held_root_time_ = 0;
   std::vector<double> root_y_;  // the state at the held root

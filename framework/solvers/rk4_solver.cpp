@@ -15,11 +15,12 @@
 
 #include "framework/error.h"
 #include "framework/solvers/backends.h"
+#include "framework/solvers/step_observer.h"
 
 namespace blocksim {
 namespace {
 
-class Rk4Solver : public RootLocatingSolver {
+class Rk4Solver : public RootLocatingSolver, public StepReporter {
  public:
   Rk4Solver(const SolverOptions& o, OdeProblem& p)
       : problem_(p), h_max_(o.fixed_step), n_(p.size()), nr_(p.num_roots()), x_(n_), k1_(n_), k2_(n_),
@@ -50,13 +51,13 @@ class Rk4Solver : public RootLocatingSolver {
       const double t_start = t_;
       for (long s = 0; s < steps && !at_root(); ++s) {
         const double ts = t_start + h * static_cast<double>(s);
-        if (nr_ > 0) {
-          x0_ = x_;
-          step(ts, h);
-          if (!check_roots(ts, h)) continue;
-        } else {
-          step(ts, h);
+        if (nr_ > 0 || step_observer_) x0_ = x_;
+        step(ts, h);
+        if (nr_ > 0 && check_roots(ts, h)) {
+          report_step_to_root(ts);
+          continue;
         }
+        report_step(ts, h);
       }
       if (!at_root()) t_ = t_out;
     }
@@ -137,6 +138,46 @@ class Rk4Solver : public RootLocatingSolver {
     ++stats_.steps;
   }
 
+  // The step (ts, h) from x0_ with the stages k1_..k4_, to the step observer.
+  void report_step(double ts, double h) {
+    if (!step_observer_) return;
+    dense_.t_start = ts;
+    dense_.h = h;
+    step_observer_->step_accepted(ts, ts + h, dense_);
+  }
+  // A step cut at a root: its stages again from x0_ over the shortened length, for
+  // the interpolant (x_ keeps the bisection's state at the root).
+  void report_step_to_root(double ts) {
+    if (!step_observer_) return;
+    const std::vector<double> at_root = x_;
+    x_ = x0_;
+    step(ts, t_ - ts);
+    --stats_.steps;
+    x_ = at_root;
+    report_step(ts, t_ - ts);
+  }
+
+  // RK4's continuous extension of order 3 (E. Hairer, S. P. Norsett, G. Wanner,
+  // "Solving Ordinary Differential Equations I", 2nd ed., section II.6, the dense
+  // output of the classical method): with theta = (t - ts) / h,
+  //   x(t) = x0 + h (b1 k1 + b2 (k2 + k3) + b4 k4),
+  //   b1 = theta - 3 theta^2 / 2 + 2 theta^3 / 3,  b2 = theta^2 - 2 theta^3 / 3,
+  //   b4 = -theta^2 / 2 + 2 theta^3 / 3   (theta = 1: the step's weights 1/6, 1/3, 1/6).
+  struct Dense : DenseOutput {
+    explicit Dense(const Rk4Solver* s) : solver(s) {}
+    const Rk4Solver* solver;
+    double t_start = 0, h = 0;
+    void state_at(double t, double* x) const override {
+      const double th = h > 0 ? (t - t_start) / h : 0.0;
+      const double b1 = th - 1.5 * th * th + 2.0 / 3.0 * th * th * th;
+      const double b2 = th * th - 2.0 / 3.0 * th * th * th;
+      const double b4 = -0.5 * th * th + 2.0 / 3.0 * th * th * th;
+      const Rk4Solver& s = *solver;
+      for (int i = 0; i < s.n_; ++i)
+        x[i] = s.x0_[i] + h * (b1 * s.k1_[i] + b2 * (s.k2_[i] + s.k3_[i]) + b4 * s.k4_[i]);
+    }
+  };
+
   OdeProblem& problem_;
   double h_max_;
   int n_;
@@ -148,6 +189,7 @@ class Rk4Solver : public RootLocatingSolver {
   std::vector<double> x0_, g_lo_, g_;  // step start, functions at it and at the step end
   std::vector<int> directions_;
   SolverStats stats_;
+  Dense dense_{this};
 };
 
 }  // namespace

@@ -232,6 +232,12 @@ std::vector<Case> cases() {
          h.states() = {uniform(r, -0.9, 0.9), uniform(r, -2, 2)};
        }},
       {"Quantizer", "Quantizer", {{"q", "0.3"}}, [](BlockHarness& h, Rng& r) { h.set_input("u", uniform_vec(r, 2, -3, 3)); }},
+      // Outside a run the history blocks read their initial output: no present input matters.
+      {"TransportDelay", "TransportDelay", {{"delay", "0.3"}, {"y0", "2"}},
+       [](BlockHarness& h, Rng& r) { h.set_input("u", uniform_vec(r, 2, -3, 3)); }},
+      {"Memory", "Memory", {{"x0", "-1"}}, [](BlockHarness& h, Rng& r) { h.set_input("u", uniform(r, -3, 3)); }},
+      {"Backlash", "Backlash", {{"width", "0.6"}, {"y0", "0.1"}},
+       [](BlockHarness& h, Rng& r) { h.set_input("u", uniform(r, -3, 3)); }},
       {"CoulombViscousFriction", "CoulombViscousFriction", {{"Fc", "2"}, {"Fv", "0.7"}},
        [](BlockHarness& h, Rng& r) { h.set_input("u", {nonzero(r, 0.1, 3), nonzero(r, 0.1, 3)}); }},
       {"ProportionalValve", "ProportionalValve", {},

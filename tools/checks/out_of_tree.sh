@@ -57,7 +57,7 @@ ctest --test-dir "$work/backlash" --output-on-failure | tail -n 3
 step "run its diagram through the installed blocksim"
 "$blocksim" run "$work/backlash/backlash_demo.xml" --out "$work/backlash.csv" --quiet
 head -n 1 "$work/backlash.csv" | grep -qx 'time,u,y'
-"$blocksim" blocks --plugin "$work/backlash/libbacklash_blocks.so" | grep -F "Backlash  [mechanics, from $work/backlash/libbacklash_blocks.so]"
+"$blocksim" blocks --plugin "$work/backlash/libbacklash_blocks.so" | grep -F "ExampleBacklash  [mechanics, from $work/backlash/libbacklash_blocks.so]"
 
 # The installed cluster layer: a sweep on 2 ranks writes the CSV of one process.
 if command -v mpirun >/dev/null; then
