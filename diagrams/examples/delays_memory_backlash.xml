@@ -15,13 +15,13 @@
   <block type="Backlash" name="play" width="0.4" y0="0"/>
   <block type="Integrator" name="travel"/>
 
-  <connect from="drive" to="wobbly.u"/>
-  <connect from="tau" to="wobbly.tau"/>
-  <connect from="drive" to="held"/>
+  <connect from="drive.y" to="wobbly.u"/>
+  <connect from="tau.y" to="wobbly.tau"/>
+  <connect from="drive.y" to="held"/>
   <connect from="triangle" to="play"/>
   <connect from="play" to="travel"/>
 
-  <log signal="drive" as="u"/>
+  <log signal="drive.y" as="u"/>
   <log signal="wobbly" as="u_delayed"/>
   <log signal="held" as="u_previous"/>
   <log signal="triangle" as="drive_position"/>

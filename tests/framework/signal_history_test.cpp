@@ -170,6 +170,29 @@ TEST(SignalHistory, Rk4WithAFixedStepLongerThanTheDelayIsRefused) {
   }
 }
 
+// IDA (which a diagram with an algebraic loop needs) does not report its steps.
+TEST(SignalHistory, AnAlgebraicLoopBesideAHistoryIsRefused) {
+  Diagram d = delayed_sine(0.3);
+  d.add("Constant", "one", {{"value", "1"}});
+  d.add("Sum", "loop", {{"signs", "+-"}});
+  d.add("Gain", "half", {{"K", "0.5"}});
+  d.connect("one", "loop.in1");
+  d.connect("half", "loop.in2");
+  d.connect("loop", "half.u");
+  d.log("loop", "loop");
+  auto model = compile(std::move(d));
+  ASSERT_GT(model->num_algebraic(), 0);
+  try {
+    simulate(*model, options(1, 1e-6));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("block 'd' (TransportDelay) records a signal history, which needs a solver "
+                                         "that reports its steps"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 // A source's edge at 0.75 stops and restarts the solver; what was recorded before
 // stays, so the delay reads across the restart unchanged.
 TEST(SignalHistory, RestartsKeepTheHistory) {

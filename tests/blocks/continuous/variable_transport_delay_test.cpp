@@ -16,15 +16,15 @@ TEST(VariableTransportDelay, ASinusoidalDelayOfAParabolaIsAnalytic) {
   Diagram d("vtd");
   d.add("Clock", "clock");
   d.add("Fcn", "square", {{"expr", "u^2"}});
-  d.add("Sine", "wobble", {{"amplitude", "0.25"}, {"frequency", std::to_string(1 / (2 * M_PI))}, {"bias", "0.5"}});
+  d.add("Sine", "wobble", {{"amplitude", "0.25"}, {"frequency", "0.15915494309189535"}, {"bias", "0.5"}});
   d.add("VariableTransportDelay", "d", {{"max_delay", "1"}, {"y0", "-1"}});
   d.add("Integrator", "area");  // states, so that the solver steps
   d.connect("clock", "square.u");
   d.connect("square", "d.u");
-  d.connect("wobble", "d.tau");
+  d.connect("wobble.y", "d.tau");
   d.connect("d", "area.u");
   d.log("d", "y");
-  d.log("wobble", "tau");
+  d.log("wobble.y", "tau");
   const SimulationResult r = test_support::simulate_diagram(std::move(d), 6, 0.01);
   const auto t = r.column("time"), y = r.column("y"), tau = r.column("tau");
   for (size_t k = 0; k < t.size(); ++k) {

@@ -67,12 +67,19 @@ TEST(Backlash, ATriangleWaveGivesTheHandComputedOutput) {
 
 TEST(Backlash, ModesFollowTheEdgesOfThePlay) {
   testing::BlockHarness h("Backlash", {{"width", "1"}, {"y0", "0.25"}});
+  // Outside a run y_prev is y0 = 0.25.
   h.set_input("u", 0.5);  // gap 0.25 < 0.5: in the play
+  h.compute_outputs(0);
   EXPECT_DOUBLE_EQ(h.output("y"), 0.25);
+  EXPECT_EQ(h.mode("contact"), 0);
   h.set_input("u", 1.0);  // gap 0.75: pushed up
+  h.compute_outputs(0);
   EXPECT_DOUBLE_EQ(h.output("y"), 0.5);
+  EXPECT_EQ(h.mode("contact"), 1);
   h.set_input("u", -0.5);  // gap -0.75: pushed down
+  h.compute_outputs(0);
   EXPECT_DOUBLE_EQ(h.output("y"), 0.0);
+  EXPECT_EQ(h.mode("contact"), -1);
   EXPECT_TRUE(testing::partials_mismatches(h, 0).empty());
 }
 

@@ -18,7 +18,7 @@ TEST(Memory, OnADiscreteRunItLagsOneSampleHit) {
   d.add("Sine", "s", {{"frequency", "0.3"}});
   d.add("ZeroOrderHold", "zoh", {{"Ts", "0.1"}});
   d.add("Memory", "m", {{"x0", "5"}});
-  d.connect("s", "zoh.u");
+  d.connect("s.y", "zoh.u");
   d.connect("zoh", "m.u");
   d.log("zoh", "u");
   d.log("m", "y");
