@@ -8,7 +8,9 @@
 // jumps (t0 + tau, from y0 to u(t0)) and, in a delay-differential loop, where the
 // solution's derivatives jump (t0 + k tau: the k-th derivative, R. Bellman and K. L.
 // Cooke, "Differential-Difference Equations", 1963, ch. 3, the method of steps),
-// are solver stops for k = 1..5 (a higher derivative's jump is beyond BDF's order).
+// are solver stops for k = 1..5 (a higher derivative's jump is beyond BDF's order);
+// so are the diagram's other edges moved by k tau (HistoryRecorder::stops), where a
+// delayed edge arrives.
 // No direct feedthrough: a loop through a TransportDelay is not algebraic.
 // Ports: in u (any width), out y (width of u).
 // Parameters: delay tau [s] > 0, y0 [-] (initial output), buffer_limit [-] (the most

@@ -51,6 +51,24 @@ std::vector<HistoryStore::Spec> HistoryRecorder::specs_of(const CompiledModel& m
   return specs;
 }
 
+std::vector<double> HistoryRecorder::stops(const CompiledModel& model, double t0, double t_end) {
+  std::vector<double> times = model.discontinuities(t0, t_end);
+  if (!needed(model)) return times;
+  const std::size_t sources = times.size();
+  for (const Signal& s : signals_of(model)) {
+    const double tau = s.decl->min_delay;
+    if (!(tau > 0 && tau == s.decl->max_delay)) continue;
+    for (std::size_t i = 0; i < sources; ++i)
+      for (int k = 1; k <= kDelayedCopies && times[i] + k * tau < t_end; ++k) times.push_back(times[i] + k * tau);
+  }
+  std::sort(times.begin(), times.end());
+  const double eps = 1e-12 * std::max(1.0, std::abs(t_end));  // the Simulator's resolution
+  std::vector<double> merged;
+  for (double t : times)
+    if (merged.empty() || t > merged.back() + eps) merged.push_back(t);
+  return merged;
+}
+
 HistoryRecorder::HistoryRecorder(CompiledModel& model, double eps)
     : model_(model), signals_(signals_of(model)), store_(specs_of(model, signals_), eps),
       x_(static_cast<size_t>(model.num_states())) {

@@ -25,6 +25,12 @@ namespace blocksim {
 
 class HistoryRecorder final : public StepObserver {
  public:
+  // The model's discontinuities in (t0, t_end) (CompiledModel::discontinuities) and,
+  // for every constant delay tau (min_delay = max_delay > 0), each of them moved
+  // k tau later, k = 1..kDelayedCopies: where a delayed edge arrives (and, in a
+  // delay loop, where its echoes do). Sorted, merged to the run's resolution.
+  static std::vector<double> stops(const CompiledModel& model, double t0, double t_end);
+  static constexpr int kDelayedCopies = 5;
   // True when some block of the model declared a history.
   static bool needed(const CompiledModel& model);
   // `eps`: the run's time resolution. The model's blocks read the store from now on.

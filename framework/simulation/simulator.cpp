@@ -56,7 +56,7 @@ Simulator::Simulator(CompiledModel& model, const SimulationOptions& o, std::vect
       rows_(width_, sinks_or_result(std::move(sinks), r_)),
       ode_(model),
       dae_(model),
-      discontinuities_(model.discontinuities(o.t0, o.t_end)),
+      discontinuities_(HistoryRecorder::stops(model, o.t0, o.t_end)),
       eps_(1e-12 * std::max(1.0, std::abs(o.t_end))),
       clock_(model.sample_rates(), o.t0, eps_),
       nz_(model.num_zero_crossings()) {

@@ -5,6 +5,7 @@
 // serve a history.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "framework/error.h"
@@ -167,6 +168,29 @@ TEST(SignalHistory, Rk4WithAFixedStepLongerThanTheDelayIsRefused) {
     EXPECT_NE(std::string(e.what()).find("block 'd' (TransportDelay): delay 0.002 s is shorter than rk4's fixed_step 0.01 s"),
               std::string::npos)
         << e.what();
+  }
+}
+
+// A source's edge at 0.5 arrives through a delay of 0.3 at 0.8, which is a solver
+// stop too: the integral of the delayed step is (t - 0.8) exactly, not a smeared corner.
+TEST(SignalHistory, ADelayedEdgeIsASolverStop) {
+  Diagram d("delayed_edge");
+  d.add("Step", "edge", {{"time", "0.5"}});
+  d.add("TransportDelay", "d", {{"delay", "0.3"}});
+  d.add("Integrator", "x");
+  d.connect("edge", "d.u");
+  d.connect("d", "x.u");
+  d.log("d", "d");
+  d.log("x", "x");
+  auto model = compile(std::move(d));
+  const std::vector<double> stops = HistoryRecorder::stops(*model, 0, 2);
+  EXPECT_NE(std::find_if(stops.begin(), stops.end(), [](double t) { return std::abs(t - 0.8) < 1e-12; }), stops.end());
+  const SimulationResult r = simulate(*model, options(2, 1e-6, 0.05));
+  ASSERT_FALSE(r.failure) << *r.failure;
+  const auto t = r.column("time"), y = r.column("d"), x = r.column("x");
+  for (size_t k = 0; k < t.size(); ++k) {
+    EXPECT_EQ(y[k], t[k] < 0.8 - 1e-9 ? 0.0 : 1.0) << "t = " << t[k];
+    EXPECT_NEAR(x[k], std::max(0.0, t[k] - 0.8), 1e-10) << "t = " << t[k];
   }
 }
 

@@ -76,10 +76,13 @@ TEST_F(HistoryBlocksCli, BlocksListsTheHistoryBlocksWithTheirParameters) {
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* type : {"TransportDelay", "VariableTransportDelay", "Memory", "Backlash"})
     EXPECT_NE(r.out.find(type), std::string::npos) << type;
-  const Result one = run({"blocks", "TransportDelay"});
-  EXPECT_EQ(one.code, 0) << one.err;
-  EXPECT_NE(one.out.find("delay"), std::string::npos) << one.out;
-  EXPECT_NE(one.out.find("buffer_limit"), std::string::npos) << one.out;
+  EXPECT_NE(r.out.find("  delay = 1 [s] (scalar): dead time tau, > 0\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  buffer_limit = 0 [-] (integer): the most history samples kept"), std::string::npos);
+  EXPECT_NE(r.out.find("  max_delay = 1 [s] (scalar): longest delay kept; tau is clamped to [0, max_delay]"),
+            std::string::npos);
+  EXPECT_NE(r.out.find("  width = 1 [-] (scalar): deadband width w"), std::string::npos);
+  // MathFunction's decision between an error and the IEEE result, where a user reads it.
+  EXPECT_NE(r.out.find("Outside its domain, or where it overflows, the run fails (exit 3)"), std::string::npos);
 }
 
 TEST_F(HistoryBlocksCli, Rk4LongerThanTheDelayIsBadInput) {
