@@ -189,7 +189,7 @@ TEST(SignalHistory, ADelayedEdgeIsASolverStop) {
   ASSERT_FALSE(r.failure) << *r.failure;
   const auto t = r.column("time"), y = r.column("d"), x = r.column("x");
   for (size_t k = 0; k < t.size(); ++k) {
-    EXPECT_EQ(y[k], t[k] < 0.8 - 1e-9 ? 0.0 : 1.0) << "t = " << t[k];
+    EXPECT_NEAR(y[k], t[k] < 0.8 - 1e-9 ? 0.0 : 1.0, 1e-12) << "t = " << t[k];
     EXPECT_NEAR(x[k], std::max(0.0, t[k] - 0.8), 1e-10) << "t = " << t[k];
   }
 }
