@@ -25,6 +25,12 @@ double HistoryBlock::delayed(History h, double at, double before, int i) const {
   return store_->value_at(k, i, at);
 }
 
+double HistoryBlock::delayed_slope(History h, double at, int i) const {
+  const int k = first_ + h.index;
+  if (store_ == nullptr || store_->before_start(k, at)) return 0.0;
+  return store_->slope_at(k, i, at);
+}
+
 double HistoryBlock::previous_step(const Context& c, History h, double before, int i) const {
   double value = before;
   if (store_ != nullptr) store_->previous_step(first_ + h.index, i, c.time(), value);

@@ -61,6 +61,9 @@ class HistoryBlock {
   // Element i of the port's value at time `at`, interpolated; `before` when `at`
   // precedes the run's start (a delay's initial output) or outside a run.
   double delayed(History h, double at, double before, int i = 0) const;
+  // d/dt of delayed(h, at, ...): the slope of the recorded past at `at`; 0 before the
+  // start or outside a run (where the value is the constant `before`).
+  double delayed_slope(History h, double at, int i = 0) const;
   // Element i of the port's value at the last accepted step (or event instant)
   // strictly before c.time(); `before` when there is none (at the start).
   double previous_step(const Context& c, History h, double before, int i = 0) const;

@@ -23,6 +23,8 @@ class SignalHistory {
   virtual bool before_start(int history, double t) const = 0;
   // Element i of history `history` at time t (interpolated, extrapolated past the end).
   virtual double value_at(int history, int i, double t) const = 0;
+  // d/dt of value_at: the slope of the same polynomial at t (0 at a single sample).
+  virtual double slope_at(int history, int i, double t) const = 0;
   // Element i at the last step end strictly before t; false when there is none.
   virtual bool previous_step(int history, int i, double t, double& value) const = 0;
 };

@@ -19,6 +19,7 @@ VariableTransportDelay::VariableTransportDelay(const Params& p)
   tau_ = declare_input("tau", 1, "s");
   y_ = declare_output("y", Width::of(u_), Depends::on({tau_}));
   past_ = declare_history(u_, max_delay_, 0.0, p.integer("buffer_limit"));
+  declare_partials();
 }
 
 void VariableTransportDelay::outputs(const Context& c) const {
@@ -26,6 +27,14 @@ void VariableTransportDelay::outputs(const Context& c) const {
   const double at = c.time() - d;
   auto y = c.out_vec(y_);
   for (size_t i = 0; i < y.size(); ++i) y[i] = delayed(past_, at, y0_, static_cast<int>(i));
+}
+
+void VariableTransportDelay::partials(const Context& c, const Partials& p) const {
+  const double tau = c.in(tau_);
+  if (!(tau > 0 && tau < max_delay_)) return;  // clamped: y does not move with tau
+  const double at = c.time() - tau;
+  for (int i = 0, n = static_cast<int>(c.out_vec(y_).size()); i < n; ++i)
+    p.dy_du(y_, tau_, i, 0) = -delayed_slope(past_, at, i);
 }
 
 }  // namespace blocksim::blocks

@@ -11,7 +11,8 @@
 // y depends directly on tau, not on u: a loop through u is not algebraic.
 // Ports: in u (any width), tau [s] (scalar); out y (width of u).
 // Parameters: max_delay [s] > 0, y0 [-] (initial output), buffer_limit [-] (0: no limit).
-// No analytic partials (dy/dtau = -u'(t - d) is not kept): the Jacobian is by differences.
+// Partials: dy/dtau = -u'(t - d), the slope of the recorded cubic, where the clamp
+// is inactive (0 < tau < max_delay), else 0; dy/du = 0 (the present u is never read).
 #pragma once
 
 #include "framework/block.h"
@@ -24,6 +25,7 @@ class VariableTransportDelay : public Block, public HistoryBlock {
   static void declare_params(ParamSchema& s);
   explicit VariableTransportDelay(const Params& p);
   void outputs(const Context& c) const override;
+  void partials(const Context& c, const Partials& p) const override;
 
  private:
   double max_delay_, y0_;

@@ -136,6 +136,9 @@ void HistoryRecorder::step_accepted(double t_start, double t_end, const DenseOut
       throw SolverError(t, "a non-finite value while recording the signal histories");
     append_all(t, k == 3);
   }
+  last_dense_ = &dense;
+  last_start_ = t_start;
+  last_end_ = t_end;
   history_changed();
 }
 
@@ -151,10 +154,19 @@ void HistoryRecorder::advanced_without_states(double t_from, double t_to) {
   for (long k = 0; k < n; ++k)
     step_accepted(t_from + span * static_cast<double>(k) / static_cast<double>(n),
                   k + 1 == n ? t_to : t_from + span * static_cast<double>(k + 1) / static_cast<double>(n), none);
+  last_dense_ = nullptr;  // `none` ends here
 }
 
 void HistoryRecorder::instant_starts(double t) {
-  store_.truncate_after(t);
+  const DenseOutput* cut = last_dense_ && t > last_start_ && t < last_end_ ? last_dense_ : nullptr;
+  last_dense_ = nullptr;
+  if (cut) {
+    store_.truncate_after(last_start_);
+    step_accepted(last_start_, t, *cut);
+    last_dense_ = nullptr;
+  } else {
+    store_.truncate_after(t);
+  }
   history_changed();
 }
 

@@ -49,7 +49,8 @@ class HistoryRecorder final : public StepObserver {
   // recorded as steps of its own, none longer than the smallest min_delay (so its
   // major steps are the output times, the stops and those). Nothing for a model with states.
   void advanced_without_states(double t_from, double t_to);
-  // Before an event instant at t: forget what the solver stepped past it.
+  // Before an event instant at t: forget what the solver stepped past it (the last
+  // step, when t cuts it, is sampled again up to t from its interpolant, still valid).
   void instant_starts(double t);
   // After it: the values just after the instant (outputs computed at (t, x)).
   void instant_ends(double t, const double* x);
@@ -79,6 +80,9 @@ class HistoryRecorder final : public StepObserver {
   HistoryStore store_;
   std::vector<double> x_;
   double t_stop_ = 0;
+  // The last step reported, while its interpolant is valid (until the next instant).
+  const DenseOutput* last_dense_ = nullptr;
+  double last_start_ = 0, last_end_ = 0;
 };
 
 }  // namespace blocksim

@@ -97,16 +97,14 @@ double HistoryStore::lagrange(const Track& tr, std::size_t a, std::size_t b, int
   return sum;
 }
 
-double HistoryStore::value_at(int k, int i, double t) const {
-  const Track& tr = h_[static_cast<std::size_t>(k)];
+void HistoryStore::segment(const Track& tr, double t, std::size_t& a, std::size_t& b) {
   const std::size_t n = tr.times.size();
-  if (n == 0) return 0;
   // The sample at or before t (the later one at a jump), then the step ends around it.
-  std::size_t j = static_cast<std::size_t>(std::upper_bound(tr.times.begin(), tr.times.end(), t) - tr.times.begin());
+  const auto j = static_cast<std::size_t>(std::upper_bound(tr.times.begin(), tr.times.end(), t) - tr.times.begin());
   const std::size_t at = j == 0 ? 0 : j - 1;
-  std::size_t a = at;
+  a = at;
   while (a > 0 && !tr.ends[a]) --a;
-  std::size_t b = std::min(at + 1, n - 1);
+  b = std::min(at + 1, n - 1);
   while (b + 1 < n && !tr.ends[b]) ++b;
   // Past the last sample: the last step's polynomial, extrapolated.
   if (j == n && n > 1) {
@@ -114,8 +112,42 @@ double HistoryStore::value_at(int k, int i, double t) const {
     a = b - 1;
     while (a > 0 && !tr.ends[a]) --a;
   }
-  if (a == b || tr.times[b] == tr.times[a]) return tr.values[b * static_cast<std::size_t>(tr.spec.width) + static_cast<std::size_t>(i)];
+  if (tr.times[b] == tr.times[a]) a = b;  // a jump: the later value, held
+}
+
+double HistoryStore::value_at(int k, int i, double t) const {
+  const Track& tr = h_[static_cast<std::size_t>(k)];
+  if (tr.times.empty()) return 0;
+  std::size_t a = 0, b = 0;
+  segment(tr, t, a, b);
+  if (a == b) return tr.values[b * static_cast<std::size_t>(tr.spec.width) + static_cast<std::size_t>(i)];
   return lagrange(tr, a, b, i, t);
+}
+
+double HistoryStore::slope_at(int k, int i, double t) const {
+  const Track& tr = h_[static_cast<std::size_t>(k)];
+  if (tr.times.empty()) return 0;
+  std::size_t a = 0, b = 0;
+  segment(tr, t, a, b);
+  return a == b ? 0.0 : lagrange_slope(tr, a, b, i, t);
+}
+
+double HistoryStore::lagrange_slope(const Track& tr, std::size_t a, std::size_t b, int i, double t) {
+  const auto w = static_cast<std::size_t>(tr.spec.width);
+  double sum = 0;
+  for (std::size_t j = a; j <= b; ++j) {
+    // d/dt of basis j: the sum over l != j of 1/(t_j - t_l) times the other factors.
+    double basis_slope = 0;
+    for (std::size_t l = a; l <= b; ++l) {
+      if (l == j) continue;
+      double term = 1 / (tr.times[j] - tr.times[l]);
+      for (std::size_t m = a; m <= b; ++m)
+        if (m != j && m != l) term *= (t - tr.times[m]) / (tr.times[j] - tr.times[m]);
+      basis_slope += term;
+    }
+    sum += basis_slope * tr.values[j * w + static_cast<std::size_t>(i)];
+  }
+  return sum;
 }
 
 bool HistoryStore::previous_step(int k, int i, double t, double& value) const {

@@ -37,6 +37,7 @@ class HistoryStore final : public SignalHistory {
 
   bool before_start(int k, double t) const override;
   double value_at(int k, int i, double t) const override;
+  double slope_at(int k, int i, double t) const override;
   bool previous_step(int k, int i, double t, double& value) const override;
 
  private:
@@ -53,10 +54,13 @@ class HistoryStore final : public SignalHistory {
   // (the previous step end - max_delay); reads come from the step being tried and
   // from output times inside the last accepted step.
   void prune(Track& tr);
-  // The Lagrange polynomial through samples [a, b] of `tr`, element i, at t.
   // last_end, end_before and end_count from the samples held.
   static void count_ends(Track& tr);
+  // The samples [a, b] whose polynomial value_at reads at t (a == b: a single one).
+  static void segment(const Track& tr, double t, std::size_t& a, std::size_t& b);
+  // The Lagrange polynomial through samples [a, b] of `tr`, element i, at t, and its slope.
   static double lagrange(const Track& tr, std::size_t a, std::size_t b, int i, double t);
+  static double lagrange_slope(const Track& tr, std::size_t a, std::size_t b, int i, double t);
 
   std::vector<Track> h_;
   double eps_;

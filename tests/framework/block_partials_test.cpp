@@ -235,6 +235,11 @@ std::vector<Case> cases() {
       // Outside a run the history blocks read their initial output: no present input matters.
       {"TransportDelay", "TransportDelay", {{"delay", "0.3"}, {"y0", "2"}},
        [](BlockHarness& h, Rng& r) { h.set_input("u", uniform_vec(r, 2, -3, 3)); }},
+      {"VariableTransportDelay", "VariableTransportDelay", {{"max_delay", "2"}},
+       [](BlockHarness& h, Rng& r) {
+         h.set_input("u", uniform(r, -3, 3));
+         h.set_input("tau", uniform(r, -1, 3));
+       }},
       {"Memory", "Memory", {{"x0", "-1"}}, [](BlockHarness& h, Rng& r) { h.set_input("u", uniform(r, -3, 3)); }},
       {"Backlash", "Backlash", {{"width", "0.6"}, {"y0", "0.1"}},
        [](BlockHarness& h, Rng& r) { h.set_input("u", uniform(r, -3, 3)); }},
