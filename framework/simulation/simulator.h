@@ -76,6 +76,13 @@ namespace blocksim {
 // block whose crossings come max_consecutive_crossings times in a row, each within
 // chatter_interval of the previous one; its modes then follow its signals.
 //
+// Signal histories (a model with TransportDelay, Memory, Backlash...): the
+// HistoryRecorder (framework/simulation/history_recorder.h) sees every step the
+// solver accepts and samples the declared ports from its interpolant; process_instant
+// first drops what the solver stepped past t and at its end records the values just
+// after it. The stops include the sources' edges moved by each constant delay, and the
+// solver's step is capped at the shortest one.
+//
 // Rows go to the sinks given (framework/simulation/row_sink.h) through a bounded
 // buffer; without sinks they are kept in the result.
 //
