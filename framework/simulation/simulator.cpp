@@ -56,14 +56,17 @@ Simulator::Simulator(CompiledModel& model, const SimulationOptions& o, std::vect
       rows_(width_, sinks_or_result(std::move(sinks), r_)),
       ode_(model),
       dae_(model),
-      discontinuities_(model.discontinuities(o.t0, o.t_end)),
+      discontinuities_(HistoryRecorder::stops(model, o.t0, o.t_end)),
       eps_(1e-12 * std::max(1.0, std::abs(o.t_end))),
       clock_(model.sample_rates(), o.t0, eps_),
       nz_(model.num_zero_crossings()) {
   if (keep_) r_.values.reserve(times_.size() * width_);
   ode_.enable_roots(o.zero_crossing);
   dae_.enable_roots(o.zero_crossing);
+  if (HistoryRecorder::needed(model)) history_ = std::make_unique<HistoryRecorder>(model, eps_);
   solver_ = make_solver_for(o.solver);
+  // make_solver_for refused the back-ends that cannot serve the histories (IDA).
+  if (history_) observe_steps(*solver_, history_.get());
   // Events: the solver locates crossings only when detection is on and it can.
   detect_ = o.zero_crossing && nz_ > 0;
   if (detect_ && !solver_->locates_roots()) {
@@ -100,6 +103,7 @@ void Simulator::refuse_conditionals(const CompiledModel& model, const Simulation
 std::unique_ptr<Solver> Simulator::make_solver_for(const SolverOptions& requested) {
   SolverOptions options = requested;
   options.method = solver_method_for(model_, requested);
+  if (history_) options = history_->capped(options, options.method);
   std::unique_ptr<Solver> solver = model_.num_algebraic() > 0 ? make_ida_solver(options, dae_)
                                    : model_.num_states() > 0  ? make_solver(options, ode_)
                                                               : std::make_unique<AlgebraicOnly>();
@@ -133,7 +137,9 @@ void Simulator::advance_to(double t_out) {
     const double target = inside ? t_out : stop_;
     if (target > t_) {
       model_.expect_output_at(target);
+      if (history_) history_->segment_ends_at(stop_);
       solver_->advance(target, stop_, x_.data());
+      if (history_) history_->advanced_without_states(t_, target);
       model_.clear_non_finite();
       if (solver_->at_root()) {
         t_ = solver_->root_time();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "framework/model/compiled_model.h"
+#include "framework/simulation/history_recorder.h"
 #include "framework/simulation/model_dae.h"
 #include "framework/simulation/model_ode.h"
 #include "framework/simulation/options.h"
@@ -78,6 +79,13 @@ namespace blocksim {
 // block whose crossings come max_consecutive_crossings times in a row, each within
 // chatter_interval of the previous one; its modes then follow its signals.
 //
+// Signal histories (a model with TransportDelay, Memory, Backlash...): the
+// HistoryRecorder (framework/simulation/history_recorder.h) sees every step the
+// solver accepts and samples the declared ports from its interpolant; process_instant
+// first drops what the solver stepped past t and at its end records the values just
+// after it. The stops include the sources' edges moved by each constant delay, and the
+// solver's step is capped at the shortest one.
+//
 // Rows go to the sinks given (framework/simulation/row_sink.h) through a bounded
 // buffer; without sinks they are kept in the result.
 //
@@ -109,6 +117,8 @@ class Simulator {
 
   double time() const { return t_; }
   const std::vector<double>& state() const { return x_; }
+  // The signal histories of this run (null when no block declared one).
+  const HistoryStore* history() const { return history_ ? &history_->store() : nullptr; }
 
  private:
   void process_instant(double t, bool root, bool first);
@@ -144,6 +154,7 @@ class Simulator {
   RowBuffer rows_;
   ModelOde ode_;
   ModelDae dae_;  // a model with algebraic loops runs on IDA, as the DAE of its states and loop unknowns
+  std::unique_ptr<HistoryRecorder> history_;  // when some block declared a history
   std::unique_ptr<Solver> solver_;
   const std::vector<double> discontinuities_;
   const double eps_;
