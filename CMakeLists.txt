@@ -29,6 +29,7 @@ find_package(CLI11 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)  # libceres-dev 2.1: Levenberg-Marquardt of `blocksim fit`
 find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED)  # libfmt-dev: Dragonbox digits of the CSV values (framework/io/shortest_double.h)
 find_package(Threads REQUIRED)
 find_package(benchmark QUIET)
 # Open MPI (libopenmpi-dev, which tools/bootstrap installs): `sweep` and `tune` over

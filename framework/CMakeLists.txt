@@ -60,11 +60,11 @@ blocksim_framework_layer(loader loader
   PUBLIC blocksim::model blocksim::simulation
   PRIVATE tinyxml2::tinyxml2)
 # HDF5 and matio: the binary run files; libgvc draws diagrams in the process
-# (io/graphviz_render.h); the report embeds the plotting library web/report installs
+# (io/graphviz_render.h); fmt gives the CSV's digits (io/shortest_double.h); the report embeds the plotting library web/report installs
 # (io/report_assets.cmake). All private: no installed header includes them.
 blocksim_framework_layer(io io
   PUBLIC blocksim::simulation
-  PRIVATE tinyxml2::tinyxml2 HDF5::HDF5 PkgConfig::MATIO PkgConfig::GVC nlohmann_json::nlohmann_json)
+  PRIVATE tinyxml2::tinyxml2 HDF5::HDF5 PkgConfig::MATIO PkgConfig::GVC nlohmann_json::nlohmann_json fmt::fmt)
 include(io/report_assets.cmake)
 blocksim_framework_layer(studies studies
   PUBLIC blocksim::loader blocksim::io blocksim::simulation

@@ -340,7 +340,9 @@ class Block {
 
   // Writes every output from t, x and the inputs its outputs depend on.
   virtual void outputs(const Context& c) const = 0;
-  // Writes dx/dt of every state. Blocks without states need not override.
+  // Writes dx/dt of every state. Blocks without states need not override. Always
+  // called after `outputs` at the same (t, x, u, modes), so it may read this block's
+  // own outputs (c.out) instead of computing them again.
   virtual void derivatives(const Context& c) const;
   // Called once at the start time, inputs already computed, before this block's
   // outputs are; may overwrite initial states (a filter starting at rest on its input).

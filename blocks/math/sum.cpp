@@ -21,6 +21,7 @@ Sum::Sum(const Params& p) {
   }
   y_ = declare_output("y", Width::of(in_[0]), Depends::all_inputs());
   declare_partials();
+  if (in_.size() == 2) sign1_ = sign_[0], sign2_ = sign_[1], in1_ = in_[0], in2_ = in_[1];
 }
 
 namespace {
@@ -43,6 +44,12 @@ void Sum::outputs(const Context& c) const {
   if (y.size() != 1) return sum_vectors(c, sign_, in_, y);
   // Scalar signals (the usual case: an error, a net flow): the same additions in the
   // same order as sum_vectors, so the results are identical.
+  // Two of them (an error, a net flow: every Sum of the shipped diagrams) without the
+  // loop; the same value (the loop's 0 + s1*a adds nothing but the sign of a zero).
+  if (in2_.index >= 0) {
+    y[0] = sign1_ * c.in(in1_) + sign2_ * c.in(in2_);
+    return;
+  }
   double acc = 0.0;
   for (size_t k = 0; k < in_.size(); ++k) acc += sign_[k] * c.in(in_[k]);
   y[0] = acc;

@@ -25,6 +25,11 @@ class Sum : public Block {
   std::vector<double> sign_;
   std::vector<InputPort> in_;
   OutputPort y_;
+  // The first two signs and ports again, in the object: the two-input case (every
+  // Sum of the shipped diagrams) then reads no other heap block, which a model of
+  // thousands of blocks pays for in cache misses.
+  double sign1_ = 1.0, sign2_ = 1.0;
+  InputPort in1_, in2_;
 };
 
 }  // namespace blocksim::blocks

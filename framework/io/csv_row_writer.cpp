@@ -1,6 +1,8 @@
 #include "framework/io/csv_row_writer.h"
 
-#include <charconv>
+#include <algorithm>
+
+#include "framework/io/shortest_double.h"
 
 namespace blocksim {
 
@@ -13,31 +15,39 @@ CsvRowWriter::~CsvRowWriter() {
 
 void CsvRowWriter::begin(const std::vector<std::string>& columns, const std::vector<std::string>& units) {
   width_ = columns.size();
-  for (std::size_t c = 0; c < columns.size(); ++c) (chunk_ += c ? "," : "") += columns[c];
-  chunk_ += '\n';
+  std::string header;
+  for (std::size_t c = 0; c < columns.size(); ++c) (header += c ? "," : "") += columns[c];
+  header += '\n';
   if (units_row_) {
-    for (std::size_t c = 0; c < columns.size(); ++c) (chunk_ += c ? "," : "") += c < units.size() ? units[c] : "";
-    chunk_ += '\n';
+    for (std::size_t c = 0; c < columns.size(); ++c) (header += c ? "," : "") += c < units.size() ? units[c] : "";
+    header += '\n';
   }
-  chunk_.reserve(kChunkBytes + 32 * width_);
+  // Room for a full chunk and one row more, each value at most kShortestDoubleRoom
+  // with its comma: rows are written in place, and write_shortest may scribble past
+  // its text, never past its room.
+  row_room_ = width_ * (kShortestDoubleRoom + 1) + 1;
+  chunk_.resize(std::max(kChunkBytes, header.size()) + row_room_);
+  header.copy(chunk_.data(), header.size());
+  used_ = header.size();
 }
 
 void CsvRowWriter::write(const double* rows, std::size_t count) {
-  char buffer[32];
   for (std::size_t r = 0; r < count; ++r) {
+    char* p = chunk_.data() + used_;
+    const double* row = rows + r * width_;
     for (std::size_t c = 0; c < width_; ++c) {
-      if (c) chunk_ += ',';
-      const auto written = std::to_chars(buffer, buffer + sizeof buffer, rows[r * width_ + c]);
-      chunk_.append(buffer, written.ptr);
+      if (c) *p++ = ',';
+      p = write_shortest(p, row[c]);
     }
-    chunk_ += '\n';
-    if (chunk_.size() >= kChunkBytes) flush();
+    *p++ = '\n';
+    used_ = static_cast<std::size_t>(p - chunk_.data());
+    if (used_ >= kChunkBytes) flush();
   }
 }
 
 void CsvRowWriter::flush() {
-  out_.write(chunk_.data(), static_cast<std::streamsize>(chunk_.size()));
-  chunk_.clear();
+  out_.write(chunk_.data(), static_cast<std::streamsize>(used_));
+  used_ = 0;
 }
 
 }  // namespace blocksim

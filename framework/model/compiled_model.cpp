@@ -39,6 +39,7 @@ CompiledModel::CompiledModel(std::shared_ptr<const ModelLayout> layout, Diagram 
   }
   continuous_steps_ = steps_of(L_->hybrid.continuous_order);
   zc_steps_ = steps_of(L_->hybrid.zc_order);
+  row_steps_ = steps_of(L_->hybrid.row_order);
   all_steps_ = steps_of(L_->output_order);
   state_steps_ = steps_of(L_->state_blocks);
   ws_.start(start_.modes, start_.discrete_states);
@@ -113,11 +114,17 @@ constexpr size_t kPrefetchAhead = 4;
 // A small model stays in the cache: there the prefetches are only extra work (a
 // tenth of the evaluation loop's instructions for the 17 blocks of one actuator).
 constexpr size_t kPrefetchFrom = 256;
-inline void prefetch_block(const Block* b) {
+// An evaluation reads the object's vtable pointer and the derived class's members,
+// which start after the Block base (192 bytes of declarations the hooks never
+// read): those lines, not the base's. And it moves the step's Context, a separate
+// table. (bench_scaling, 1000 actuators, callgrind with a 1 MB last-level cache:
+// these lines were most of the evaluation's misses.)
+inline void prefetch_step(const Block* b, const Context* c) {
   const char* p = reinterpret_cast<const char*>(b);
   __builtin_prefetch(p);
-  __builtin_prefetch(p + 64);
-  __builtin_prefetch(p + 128);
+  __builtin_prefetch(p + sizeof(Block));
+  __builtin_prefetch(p + sizeof(Block) + 64);
+  __builtin_prefetch(c);
 }
 
 // True when every value is finite: a double is inf or NaN exactly when its exponent
@@ -161,6 +168,16 @@ bool CompiledModel::compute_outputs(double t, const double* x) {
   return true;
 }
 
+bool CompiledModel::compute_row_outputs(double t, const double* x) {
+  // With loops the unknowns tie every signal together: all of them.
+  if (num_algebraic() > 0 || ws_.outputs_hold(t, x)) return compute_outputs(t, x);
+  if (ws_.row_outputs_hold(t, x)) return true;  // scanned when computed
+  evaluate_outputs(t, x, row_steps_);
+  if (!check_outputs(t)) return false;
+  ws_.row_outputs_computed(t, x);
+  return true;
+}
+
 void CompiledModel::evaluate_outputs(double t, const double* x, const std::vector<Step>& order) {
   ws_.blocks_write();  // a partial order, or one run for the modes, leaves other values
   // The flags are read through local pointers: the compiler must assume each
@@ -169,7 +186,8 @@ void CompiledModel::evaluate_outputs(double t, const double* x, const std::vecto
   const char* skip = ws_.skip_.data();
   const bool prefetch = order.size() >= kPrefetchFrom;
   for (const Step *s = order.data(), *end = s + order.size(); s != end; ++s) {
-    if (prefetch && static_cast<size_t>(end - s) > kPrefetchAhead) prefetch_block(s[kPrefetchAhead].block);
+    if (prefetch && static_cast<size_t>(end - s) > kPrefetchAhead)
+      prefetch_step(s[kPrefetchAhead].block, s[kPrefetchAhead].context);
     if (skip[s->index]) continue;
     Context& c = *s->context;
     c.place(t, x + s->x_offset, nullptr);
@@ -192,7 +210,8 @@ bool CompiledModel::compute_derivatives(double t, const double* x, double* dx) {
   std::fill(dx, dx + n, 0.0);
   const bool prefetch = state_steps_.size() >= kPrefetchFrom;
   for (const Step *s = state_steps_.data(), *end = s + state_steps_.size(); s != end; ++s) {
-    if (prefetch && static_cast<size_t>(end - s) > kPrefetchAhead) prefetch_block(s[kPrefetchAhead].block);
+    if (prefetch && static_cast<size_t>(end - s) > kPrefetchAhead)
+      prefetch_step(s[kPrefetchAhead].block, s[kPrefetchAhead].context);
     Context& c = *s->context;
     c.place(t, x + s->x_offset, dx + s->x_offset);
     s->block->derivatives(c);

@@ -53,6 +53,10 @@ class CompiledModel {
   // while they are finite: an output that reaches no state is found by
   // compute_outputs or compute_zero_crossings, where it is read).
   bool compute_derivatives(double t, const double* x, double* dx);
+  // The outputs a row at (t, x) reads: the logged signals and the surfaces' inputs,
+  // with every block upstream of them (HybridLayout::row_order), not every output.
+  // The other signals keep their last values. Returns false as compute_outputs.
+  bool compute_row_outputs(double t, const double* x);
   const std::optional<NonFinite>& non_finite() const { return ws_.non_finite(); }
   void clear_non_finite() { ws_.clear_non_finite(); }
 
@@ -75,8 +79,8 @@ class CompiledModel {
   // Outputs at (t, x), then every surface into g (num_zero_crossings() values); the
   // surfaces of a block whose detection is suspended read 1, so they never cross.
   bool compute_zero_crossings(double t, const double* x, double* g);
-  // The next output time: surfaces evaluated there compute every output, which the
-  // row recorded there then reuses (CVODE evaluates the surfaces at each output time
+  // The next output time: surfaces evaluated there compute the row's outputs, which
+  // the row recorded there then reuses (CVODE evaluates the surfaces at each output time
   // before it returns). Elsewhere they compute only what they read.
   void expect_output_at(double t) { ws_.expect_output_at(t); }
   // Detection on (the Simulator sets it): modes change only at event instants. Off
@@ -191,8 +195,8 @@ class CompiledModel {
   std::vector<Context> contexts_;  // per block, diagram order, Access::None
   bool memo_unchecked_ = false;    // the memo's outputs are not yet scanned for non-finite values
   // The layout's orders as steps: continuous outputs, the surfaces' upstream blocks,
-  // every output (instants), the blocks with states.
-  std::vector<Step> continuous_steps_, zc_steps_, all_steps_, state_steps_;
+  // a row's, every output (instants), the blocks with states.
+  std::vector<Step> continuous_steps_, zc_steps_, row_steps_, all_steps_, state_steps_;
 };
 
 // The most algebraic-loop unknowns a model may have: the loops' Newton solve

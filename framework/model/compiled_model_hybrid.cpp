@@ -8,13 +8,15 @@
 namespace blocksim {
 
 bool CompiledModel::compute_zero_crossings(double t, const double* x, double* g) {
-  // Only the outputs the surfaces read, unless every output is wanted here anyway
-  // (the memo holds this point, or it is an output time, where the row is recorded
-  // next) or the loops' unknowns tie the signals together.
+  // Only the outputs the surfaces read, unless more are wanted here anyway: the
+  // memo holds this point, or it is an output time, where the row recorded next
+  // reads its own (a superset), or the loops' unknowns tie the signals together.
   bool ok = true;
   const HybridLayout& h = L_->hybrid;
-  if (ws_.outputs_hold(t, x) || ws_.is_output_time(t) || num_algebraic() > 0) {
+  if (ws_.outputs_hold(t, x) || num_algebraic() > 0) {
     ok = compute_outputs(t, x);
+  } else if (ws_.is_output_time(t)) {
+    ok = compute_row_outputs(t, x);
   } else {
     evaluate_outputs(t, x, zc_steps_);
     ok = check_outputs(t);

@@ -177,15 +177,18 @@ void order_continuous(HybridLayout& h, const Blocks& blocks, const ModelLayout& 
   }
 }
 
-// Backwards from the blocks with surfaces: all of their inputs, then the
-// feedthrough inputs of every block found (its outputs are what is read).
-void order_surfaces(HybridLayout& h, const Blocks& blocks, const ModelLayout& L) {
+// The part of continuous_order that computes what `all_inputs` read (every input
+// of these blocks) and what `outputs_of` output: backwards along the signals, every
+// block whose outputs reach them through direct feedthrough (a block's outputs read
+// only its feedthrough inputs).
+std::vector<int> upstream_order(const HybridLayout& h, const Blocks& blocks, const ModelLayout& L,
+                                const std::vector<int>& all_inputs, const std::vector<int>& outputs_of) {
   std::vector<char> needed(blocks.size(), 0);
   std::vector<int> stack;
-  auto need_sources_of = [&](int b, bool all_inputs) {
+  auto need_sources_of = [&](int b, bool every_input) {
     const Block& block = *blocks[static_cast<size_t>(b)].block;
     for (size_t i = 0; i < block.inputs().size(); ++i) {
-      bool read = all_inputs;
+      bool read = every_input;
       for (size_t o = 0; o < block.outputs_decl().size() && !read; ++o)
         read = block.feeds_through(static_cast<int>(o), static_cast<int>(i));
       if (!read) continue;
@@ -194,15 +197,31 @@ void order_surfaces(HybridLayout& h, const Blocks& blocks, const ModelLayout& L)
       if (!needed[static_cast<size_t>(src)]) needed[static_cast<size_t>(src)] = 1, stack.push_back(src);
     }
   };
-  for (int b : h.zc_blocks) needed[static_cast<size_t>(b)] = 1;
-  for (int b : h.zc_blocks) need_sources_of(b, true);
+  for (int b : all_inputs) needed[static_cast<size_t>(b)] = 1;
+  for (int b : all_inputs) need_sources_of(b, true);
+  for (int b : outputs_of)
+    if (!needed[static_cast<size_t>(b)]) needed[static_cast<size_t>(b)] = 1, stack.push_back(b);
   while (!stack.empty()) {
     const int b = stack.back();
     stack.pop_back();
     need_sources_of(b, false);
   }
+  std::vector<int> order;
   for (int b : h.continuous_order)
-    if (needed[static_cast<size_t>(b)]) h.zc_order.push_back(b);
+    if (needed[static_cast<size_t>(b)]) order.push_back(b);
+  return order;
+}
+
+// The surfaces read every input of their blocks. A row reads the logged outputs,
+// checks the surfaces (framework/solvers/output_root_check.h) and may ask the modes
+// (CompiledModel::modes_stale), which read every input of theirs.
+void order_surfaces_and_rows(HybridLayout& h, const Diagram& d, const ModelLayout& L) {
+  h.zc_order = upstream_order(h, d.blocks(), L, h.zc_blocks, {});
+  std::vector<int> read_whole = h.zc_blocks;
+  read_whole.insert(read_whole.end(), h.mode_blocks.begin(), h.mode_blocks.end());
+  std::vector<int> logged;
+  for (const auto& l : d.logs()) logged.push_back(l.signal.block);
+  h.row_order = upstream_order(h, d.blocks(), L, read_whole, logged);
 }
 
 }  // namespace
@@ -218,7 +237,7 @@ void lay_out_hybrid(ModelLayout& L, const Diagram& d, std::vector<int> input_sou
   declare(h, d.blocks(), L);
   group_rates(h, d, L, signal_rates(d.blocks(), L));
   order_continuous(h, d.blocks(), L);
-  order_surfaces(h, d.blocks(), L);
+  order_surfaces_and_rows(h, d, L);
 }
 
 int ModelLayout::diagram_block_of_output(int global_output) const {

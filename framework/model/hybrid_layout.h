@@ -47,6 +47,10 @@ struct HybridLayout {
   // lies downstream of a valve's voltage or a saturation's input, and CVODE
   // evaluates the surfaces after every step.
   std::vector<int> zc_order;
+  // The part of continuous_order a row needs: zc_order and, backwards from the
+  // blocks of the logged signals, every block that reaches them through direct
+  // feedthrough. A row computes only these (CompiledModel::compute_row_outputs).
+  std::vector<int> row_order;
   std::vector<int> input_source;  // per global input: the global output feeding it
 };
 

@@ -85,8 +85,18 @@ class Workspace {
     memo_t_ = t;
     std::copy(x, x + memo_x_.size(), memo_x_.data());
   }
+  // The same for the outputs a row needs (HybridLayout::row_order): true when they,
+  // or every output, were last computed at (t, x).
+  bool row_outputs_hold(double t, const double* x) const {
+    return (memo_valid_ || row_memo_valid_) && t == memo_t_ && std::equal(x, x + memo_x_.size(), memo_x_.data());
+  }
+  void row_outputs_computed(double t, const double* x) {
+    outputs_computed(t, x);
+    row_memo_valid_ = memo_valid_;
+    memo_valid_ = false;
+  }
   // A block hook is about to write the workspace (outputs, modes, discrete states).
-  void blocks_write() { memo_valid_ = false; }
+  void blocks_write() { memo_valid_ = row_memo_valid_ = false; }
 
   const std::vector<double>& signals() const { return signals_; }
   const std::vector<int>& modes() const { return modes_; }
@@ -116,6 +126,7 @@ class Workspace {
   bool has_loops_ = false;
   std::optional<NonFinite> non_finite_;
   bool memo_valid_ = false;
+  bool row_memo_valid_ = false;  // only the row's outputs hold at (memo_t_, memo_x_)
   double memo_t_ = 0;
   std::vector<double> memo_x_;  // one per state
   double full_outputs_at_ = std::numeric_limits<double>::quiet_NaN();

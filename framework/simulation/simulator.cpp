@@ -193,7 +193,7 @@ void Simulator::fail(const SolverError& e) {
 }
 
 void Simulator::record(double t) {
-  if (!model_.compute_outputs(t, x_.data())) throw SolverError(t, non_finite_message(*model_.non_finite()));
+  if (!model_.compute_row_outputs(t, x_.data())) throw SolverError(t, non_finite_message(*model_.non_finite()));
   double* row = rows_.next_row();
   row[0] = t;
   model_.read_logs(row + 1);

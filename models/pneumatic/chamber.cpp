@@ -13,7 +13,11 @@ double chamber_volume(double x, const ChamberConstants& c) {
 
 double chamber_pressure_rate(double P, double mdot, double x, double v,
                              const ChamberConstants& c) {
-  const double V = chamber_volume(x, c);
+  return chamber_pressure_rate_at_volume(P, mdot, chamber_volume(x, c), v, c);
+}
+
+double chamber_pressure_rate_at_volume(double P, double mdot, double V, double v,
+                                       const ChamberConstants& c) {
   // dV/dt: A grows as the piston extends (v > 0), B shrinks.
   const double dV = c.side == ChamberSide::A ? c.area * v : -c.area * v;
   return c.k * (c.R * c.T * mdot - P * dV) / V;
@@ -57,8 +61,10 @@ void Chamber::outputs(const Context& c) const {
   c.out(V_out_) = chamber_volume(c.in(x_), c_);
 }
 
+// The volume is this block's output V, computed at the same point just before
+// (Block::derivatives): not computed again.
 void Chamber::derivatives(const Context& c) const {
-  c.dx(P_) = chamber_pressure_rate(c.x(P_), c.in(mdot_), c.in(x_), c.in(v_), c_);
+  c.dx(P_) = chamber_pressure_rate_at_volume(c.x(P_), c.in(mdot_), c.out(V_out_), c.in(v_), c_);
 }
 
 void Chamber::partials(const Context& c, const Partials& p) const {

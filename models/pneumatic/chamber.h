@@ -38,6 +38,9 @@ double chamber_volume(double x, const ChamberConstants& c);
 // dP/dt [Pa/s] at pressure P, net inflow mdot, piston position x and velocity v.
 double chamber_pressure_rate(double P, double mdot, double x, double v,
                              const ChamberConstants& c);
+// The same at the volume V = chamber_volume(x, c), already computed.
+double chamber_pressure_rate_at_volume(double P, double mdot, double V, double v,
+                                       const ChamberConstants& c);
 
 class Chamber : public Block {
  public:

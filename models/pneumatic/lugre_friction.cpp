@@ -18,7 +18,11 @@ double lugre_z_rate(double v, double z, const LuGreConstants& c) {
 }
 
 double lugre_force(double v, double z, const LuGreConstants& c) {
-  return c.sigma0 * z + c.sigma1 * lugre_z_rate(v, z, c) + c.B * v;
+  return lugre_force_at_rate(v, z, lugre_z_rate(v, z, c), c);
+}
+
+double lugre_force_at_rate(double v, double z, double z_rate, const LuGreConstants& c) {
+  return c.sigma0 * z + c.sigma1 * z_rate + c.B * v;
 }
 
 void LuGreFriction::declare_params(ParamSchema& s) {
@@ -45,12 +49,22 @@ LuGreFriction::LuGreFriction(const Params& p)
   declare_partials();
 }
 
+double LuGreFriction::z_rate(double v, double z) const {
+  if (v != memo_v_ || z != memo_z_) {
+    memo_rate_ = lugre_z_rate(v, z, c_);
+    memo_v_ = v;
+    memo_z_ = z;
+  }
+  return memo_rate_;
+}
+
 void LuGreFriction::outputs(const Context& c) const {
-  c.out(Ff_) = lugre_force(c.in(v_), c.x(z_), c_);
+  const double v = c.in(v_), z = c.x(z_);
+  c.out(Ff_) = lugre_force_at_rate(v, z, z_rate(v, z), c_);
 }
 
 void LuGreFriction::derivatives(const Context& c) const {
-  c.dx(z_) = lugre_z_rate(c.in(v_), c.x(z_), c_);
+  c.dx(z_) = z_rate(c.in(v_), c.x(z_));
 }
 
 void LuGreFriction::partials(const Context& c, const Partials& p) const {

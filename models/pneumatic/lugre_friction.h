@@ -15,6 +15,8 @@
 //   dFf/dz = sigma0 + sigma1*dzr/dz,  dFf/dv = sigma1*dzr/dv + B.
 #pragma once
 
+#include <limits>
+
 #include "framework/block.h"
 
 namespace blocksim::pneumatic {
@@ -26,6 +28,8 @@ struct LuGreConstants {
 double lugre_stribeck(double v, const LuGreConstants& c);                // g(v) [N]
 double lugre_z_rate(double v, double z, const LuGreConstants& c);        // dz/dt [m/s]
 double lugre_force(double v, double z, const LuGreConstants& c);         // Ff [N]
+// Ff [N] from dz/dt already computed at (v, z).
+double lugre_force_at_rate(double v, double z, double z_rate, const LuGreConstants& c);
 
 class LuGreFriction : public Block {
  public:
@@ -36,6 +40,14 @@ class LuGreFriction : public Block {
   void derivatives(const Context& c) const override;
 
  private:
+  // dz/dt at (v, z), remembered: outputs and derivatives both need it at the same
+  // point (Ff reads it), and it costs an exp and a division. Mutable for the same
+  // reason as Fcn's variables: each compiled model instance owns its blocks, so no
+  // two threads share it. NaN at first, which equals nothing.
+  double z_rate(double v, double z) const;
+  mutable double memo_v_ = std::numeric_limits<double>::quiet_NaN();
+  mutable double memo_z_ = std::numeric_limits<double>::quiet_NaN();
+  mutable double memo_rate_ = 0.0;
   LuGreConstants c_;
   State z_;
   InputPort v_;

@@ -99,7 +99,9 @@ Orifice::Orifice(const Params& p)
 }
 
 void Orifice::outputs(const Context& c) const {
-  c.out(mdot_) = orifice_mass_flow(c.in(p1_), c.in(p2_), c.in(area_), c_);
+  // Two of the valve's four paths are closed at any time: they read no pressure.
+  const double area = c.in(area_);
+  c.out(mdot_) = area > 0 ? orifice_mass_flow(c.in(p1_), c.in(p2_), area, c_) : 0.0;
 }
 
 void Orifice::partials(const Context& c, const Partials& p) const {

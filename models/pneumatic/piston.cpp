@@ -100,9 +100,11 @@ void Piston::update_modes(const Context& c) const {
   c.set_mode(contact_, contact);
 }
 
+// The stop force is this block's output Fstop, computed at the same point just
+// before (Block::derivatives): not computed again.
 void Piston::derivatives(const Context& c) const {
-  const double x = c.x(x_), v = c.x(v_);
-  const double Fstop = end_stop_force(c.mode(contact_), x, v, L_, kstop_, cstop_);
+  const double v = c.x(v_);
+  const double Fstop = c.out(Fstop_out_);
   c.dx(x_) = v;
   c.dx(v_) = piston_net_force(c.in(PA_), c.in(PB_), c.in(Ff_), c.in(FL_), Fstop, Pa_, g_) / mass_;
 }

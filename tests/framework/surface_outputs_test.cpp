@@ -1,7 +1,7 @@
 // The zero-crossing surfaces compute only the outputs they read: a block upstream of
 // a Saturation's input is evaluated for them, one downstream of it or beside it is
-// not, except at an output time (the row recorded there needs every output) or
-// where every output was just computed anyway. The surfaces' values are the same
+// not, except where every output was just computed anyway (at an output time they
+// compute the row's outputs, tests/framework/row_outputs_test.cpp). The surfaces' values are the same
 // either way.
 #include <gtest/gtest.h>
 
@@ -69,7 +69,10 @@ TEST(SurfaceOutputs, SurfacesEvaluateOnlyWhatTheyRead) {
   EXPECT_NEAR(std::abs(g[0]) + std::abs(g[1]), 0.4 + 1.6, 1e-15);
 }
 
-TEST(SurfaceOutputs, AtAnOutputTimeEveryOutputIsComputedOnceForTheSurfacesAndTheRow) {
+// At an output time the surfaces compute the row's outputs (the logged `area`, an
+// Integrator, and what the surfaces read), which the row then reuses; `beside` and
+// `after` reach neither and wait for the next right-hand side.
+TEST(SurfaceOutputs, AtAnOutputTimeTheRowsOutputsAreComputedOnceForTheSurfacesAndTheRow) {
   int up = 0, beside = 0, after = 0;
   auto m = model(&up, &beside, &after);
   std::vector<double> x = m->initial_states(0.0);
@@ -79,8 +82,13 @@ TEST(SurfaceOutputs, AtAnOutputTimeEveryOutputIsComputedOnceForTheSurfacesAndThe
   up = beside = after = 0;
   m->expect_output_at(0.5);
   ASSERT_TRUE(m->compute_zero_crossings(0.5, x.data(), g.data()));
-  ASSERT_TRUE(m->compute_outputs(0.5, x.data()));
+  ASSERT_TRUE(m->compute_row_outputs(0.5, x.data()));
   EXPECT_EQ(up, 1);
+  EXPECT_EQ(beside, 0);
+  EXPECT_EQ(after, 0);
+  // Every output, asked for, is computed: the row's memo is not the full one.
+  ASSERT_TRUE(m->compute_outputs(0.5, x.data()));
+  EXPECT_EQ(up, 2);
   EXPECT_EQ(beside, 1);
   EXPECT_EQ(after, 1);
 }
