@@ -88,7 +88,9 @@ TEST(RowOutputs, ASimulationsRowsEvaluateOnlyTheirCone) {
   ASSERT_EQ(y.size(), 11u);
   for (size_t k = 0; k < y.size(); ++k) EXPECT_NEAR(y[k], 4 * t[k], 1e-12) << t[k];
   EXPECT_EQ(up, logged);
-  EXPECT_GE(logged - beside, 10);  // a row at each of the 10 output times after t0 at least
+  // The rows at 0.1 ... 0.9 evaluate the cone alone; those at t0 and t_end follow an
+  // instant, which computes every output, and reuse it.
+  EXPECT_GE(logged - beside, 9);
 }
 
 }  // namespace

@@ -94,7 +94,8 @@ TEST(SurfaceOutputs, AtAnOutputTimeTheRowsOutputsAreComputedOnceForTheSurfacesAn
 }
 
 // In a simulation the downstream blocks are evaluated less often than the upstream
-// one, by at most the surface evaluations, and the integral of the clipped ramp is
+// one, by at most the surface evaluations and the rows (whose cone holds the
+// surfaces' inputs, not `beside` or `after`), and the integral of the clipped ramp is
 // exact: the limit at t = 0.5 is located, area = t^2 before it, t - 0.25 after.
 TEST(SurfaceOutputs, ASimulationEvaluatesTheRestOnlyForDerivativesAndRows) {
   int up = 0, beside = 0, after = 0;
@@ -107,7 +108,7 @@ TEST(SurfaceOutputs, ASimulationEvaluatesTheRestOnlyForDerivativesAndRows) {
   ASSERT_FALSE(r.failure) << *r.failure;
   EXPECT_GT(up, beside);
   EXPECT_EQ(beside, after);
-  EXPECT_LE(up - beside, r.stats.root_evals);
+  EXPECT_LE(up - beside, r.stats.root_evals + static_cast<long>(r.column("time").size()));
   EXPECT_NEAR(r.column("area").back(), 0.75, 1e-6);
 }
 
