@@ -73,6 +73,7 @@ void CompiledModel::evaluate_constant_blocks() {
 std::vector<double> CompiledModel::initial_states(double t0, bool solve_loops) {
   std::vector<double> x = start_.states;
   ws_.start(start_.modes, start_.discrete_states);
+  rows_compute_all_ = false;
   // Two passes: a block initialised from an input that itself comes from a block
   // initialised later in the same pass sees the settled value on the second pass.
   for (int pass = 0; pass < 2; ++pass) {
@@ -142,6 +143,25 @@ bool all_finite(const double* v, size_t n) {
 
 }  // namespace
 
+bool CompiledModel::compute_row_outputs(double t, const double* x) {
+  // With loops the unknowns tie every signal together: all of them.
+  if (num_algebraic() > 0 || rows_compute_all_ || ws_.outputs_hold(t, x)) return compute_outputs(t, x);
+  if (ws_.row_outputs_hold(t, x)) return true;  // scanned when computed
+  evaluate_outputs(t, x, row_steps_);
+  // The signals outside the cone hold the values of the last right-hand side, which
+  // scans only the derivatives. A non-finite one (an output that reaches no state)
+  // is computed again here, with every output, and so are the rows after it: it is
+  // reported at the first row where it is not finite, as when rows computed every
+  // output.
+  const std::vector<double>& signals = ws_.signals_;
+  if (!all_finite(signals.data(), signals.size())) {
+    rows_compute_all_ = true;
+    return compute_outputs(t, x);
+  }
+  ws_.row_outputs_computed(t, x);
+  return true;
+}
+
 bool CompiledModel::check_outputs(double t) {
   const std::vector<double>& signals = ws_.signals_;
   if (all_finite(signals.data(), signals.size())) return true;
@@ -165,16 +185,6 @@ bool CompiledModel::compute_outputs(double t, const double* x) {
   if (!check_outputs(t)) return false;
   ws_.outputs_computed(t, x);
   memo_unchecked_ = false;
-  return true;
-}
-
-bool CompiledModel::compute_row_outputs(double t, const double* x) {
-  // With loops the unknowns tie every signal together: all of them.
-  if (num_algebraic() > 0 || ws_.outputs_hold(t, x)) return compute_outputs(t, x);
-  if (ws_.row_outputs_hold(t, x)) return true;  // scanned when computed
-  evaluate_outputs(t, x, row_steps_);
-  if (!check_outputs(t)) return false;
-  ws_.row_outputs_computed(t, x);
   return true;
 }
 

@@ -55,7 +55,9 @@ class CompiledModel {
   bool compute_derivatives(double t, const double* x, double* dx);
   // The outputs a row at (t, x) reads: the logged signals and the surfaces' inputs,
   // with every block upstream of them (HybridLayout::row_order), not every output.
-  // The other signals keep their last values. Returns false as compute_outputs.
+  // The other signals keep their last values; once one of those is not finite, rows
+  // compute every output (until the next initial_states), so a non-finite output is
+  // reported at the first row where it is. Returns false as compute_outputs.
   bool compute_row_outputs(double t, const double* x);
   const std::optional<NonFinite>& non_finite() const { return ws_.non_finite(); }
   void clear_non_finite() { ws_.clear_non_finite(); }
@@ -194,6 +196,7 @@ class CompiledModel {
   Workspace ws_;
   std::vector<Context> contexts_;  // per block, diagram order, Access::None
   bool memo_unchecked_ = false;    // the memo's outputs are not yet scanned for non-finite values
+  bool rows_compute_all_ = false;  // a signal outside the rows' cone was not finite: rows compute every output
   // The layout's orders as steps: continuous outputs, the surfaces' upstream blocks,
   // a row's, every output (instants), the blocks with states.
   std::vector<Step> continuous_steps_, zc_steps_, row_steps_, all_steps_, state_steps_;
