@@ -41,6 +41,7 @@ CompiledModel::CompiledModel(std::shared_ptr<const ModelLayout> layout, Diagram 
   }
   continuous_steps_ = steps_of(L_->hybrid.continuous_order);
   zc_steps_ = steps_of(L_->hybrid.zc_order);
+  row_steps_ = steps_of(L_->hybrid.row_order);
   all_steps_ = steps_of(L_->output_order);
   state_steps_ = steps_of(L_->state_blocks);
   ws_.start(start_.modes, start_.discrete_states);
@@ -74,6 +75,7 @@ void CompiledModel::evaluate_constant_blocks() {
 std::vector<double> CompiledModel::initial_states(double t0, bool solve_loops) {
   std::vector<double> x = start_.states;
   ws_.start(start_.modes, start_.discrete_states);
+  rows_compute_all_ = false;
   // Two passes: a block initialised from an input that itself comes from a block
   // initialised later in the same pass sees the settled value on the second pass.
   for (int pass = 0; pass < 2; ++pass) {
@@ -116,11 +118,17 @@ constexpr size_t kPrefetchAhead = 4;
 // A small model stays in the cache: there the prefetches are only extra work (a
 // tenth of the evaluation loop's instructions for the 17 blocks of one actuator).
 constexpr size_t kPrefetchFrom = 256;
-inline void prefetch_block(const Block* b) {
+// An evaluation reads the object's vtable pointer and the derived class's members,
+// which start after the Block base (192 bytes of declarations the hooks never
+// read): those lines, not the base's. And it moves the step's Context, a separate
+// table. (bench_scaling, 1000 actuators, callgrind with a 1 MB last-level cache:
+// these lines were most of the evaluation's misses.)
+inline void prefetch_step(const Block* b, const Context* c) {
   const char* p = reinterpret_cast<const char*>(b);
   __builtin_prefetch(p);
-  __builtin_prefetch(p + 64);
-  __builtin_prefetch(p + 128);
+  __builtin_prefetch(p + sizeof(Block));
+  __builtin_prefetch(p + sizeof(Block) + 64);
+  __builtin_prefetch(c);
 }
 
 // True when every value is finite: a double is inf or NaN exactly when its exponent
@@ -149,6 +157,25 @@ std::string reason_of(const Block& block, const Context& c, int port, int elemen
 }
 
 }  // namespace
+
+bool CompiledModel::compute_row_outputs(double t, const double* x) {
+  // With loops the unknowns tie every signal together: all of them.
+  if (num_algebraic() > 0 || rows_compute_all_ || ws_.outputs_hold(t, x)) return compute_outputs(t, x);
+  if (ws_.row_outputs_hold(t, x)) return true;  // scanned when computed
+  evaluate_outputs(t, x, row_steps_);
+  // The signals outside the cone hold the values of the last right-hand side, which
+  // scans only the derivatives. A non-finite one (an output that reaches no state)
+  // is computed again here, with every output, and so are the rows after it: it is
+  // reported at the first row where it is not finite, as when rows computed every
+  // output.
+  const std::vector<double>& signals = ws_.signals_;
+  if (!all_finite(signals.data(), signals.size())) {
+    rows_compute_all_ = true;
+    return compute_outputs(t, x);
+  }
+  ws_.row_outputs_computed(t, x);
+  return true;
+}
 
 bool CompiledModel::check_outputs(double t) {
   const std::vector<double>& signals = ws_.signals_;
@@ -196,7 +223,8 @@ void CompiledModel::evaluate_outputs(double t, const double* x, const std::vecto
   const char* dormant = ws_.dormant_.data();
   const bool prefetch = order.size() >= kPrefetchFrom;
   for (const Step *s = order.data(), *end = s + order.size(); s != end; ++s) {
-    if (prefetch && static_cast<size_t>(end - s) > kPrefetchAhead) prefetch_block(s[kPrefetchAhead].block);
+    if (prefetch && static_cast<size_t>(end - s) > kPrefetchAhead)
+      prefetch_step(s[kPrefetchAhead].block, s[kPrefetchAhead].context);
     if (skip[s->index] || dormant[s->index]) continue;
     Context& c = *s->context;
     c.place(t, x + s->x_offset, nullptr);
@@ -220,7 +248,8 @@ bool CompiledModel::compute_derivatives(double t, const double* x, double* dx) {
   const bool prefetch = state_steps_.size() >= kPrefetchFrom;
   const char* dormant = ws_.dormant_.data();  // a sleeping subsystem's states freeze: dx = 0
   for (const Step *s = state_steps_.data(), *end = s + state_steps_.size(); s != end; ++s) {
-    if (prefetch && static_cast<size_t>(end - s) > kPrefetchAhead) prefetch_block(s[kPrefetchAhead].block);
+    if (prefetch && static_cast<size_t>(end - s) > kPrefetchAhead)
+      prefetch_step(s[kPrefetchAhead].block, s[kPrefetchAhead].context);
     if (dormant[s->index]) continue;
     Context& c = *s->context;
     c.place(t, x + s->x_offset, dx + s->x_offset);

@@ -1,7 +1,7 @@
 // The zero-crossing surfaces compute only the outputs they read: a block upstream of
 // a Saturation's input is evaluated for them, one downstream of it or beside it is
-// not, except at an output time (the row recorded there needs every output) or
-// where every output was just computed anyway. The surfaces' values are the same
+// not, except where every output was just computed anyway (at an output time they
+// compute the row's outputs, tests/framework/row_outputs_test.cpp). The surfaces' values are the same
 // either way.
 #include <gtest/gtest.h>
 
@@ -69,7 +69,10 @@ TEST(SurfaceOutputs, SurfacesEvaluateOnlyWhatTheyRead) {
   EXPECT_NEAR(std::abs(g[0]) + std::abs(g[1]), 0.4 + 1.6, 1e-15);
 }
 
-TEST(SurfaceOutputs, AtAnOutputTimeEveryOutputIsComputedOnceForTheSurfacesAndTheRow) {
+// At an output time the surfaces compute the row's outputs (the logged `area`, an
+// Integrator, and what the surfaces read), which the row then reuses; `beside` and
+// `after` reach neither and wait for the next right-hand side.
+TEST(SurfaceOutputs, AtAnOutputTimeTheRowsOutputsAreComputedOnceForTheSurfacesAndTheRow) {
   int up = 0, beside = 0, after = 0;
   auto m = model(&up, &beside, &after);
   std::vector<double> x = m->initial_states(0.0);
@@ -79,14 +82,20 @@ TEST(SurfaceOutputs, AtAnOutputTimeEveryOutputIsComputedOnceForTheSurfacesAndThe
   up = beside = after = 0;
   m->expect_output_at(0.5);
   ASSERT_TRUE(m->compute_zero_crossings(0.5, x.data(), g.data()));
-  ASSERT_TRUE(m->compute_outputs(0.5, x.data()));
+  ASSERT_TRUE(m->compute_row_outputs(0.5, x.data()));
   EXPECT_EQ(up, 1);
+  EXPECT_EQ(beside, 0);
+  EXPECT_EQ(after, 0);
+  // Every output, asked for, is computed: the row's memo is not the full one.
+  ASSERT_TRUE(m->compute_outputs(0.5, x.data()));
+  EXPECT_EQ(up, 2);
   EXPECT_EQ(beside, 1);
   EXPECT_EQ(after, 1);
 }
 
 // In a simulation the downstream blocks are evaluated less often than the upstream
-// one, by at most the surface evaluations, and the integral of the clipped ramp is
+// one, by at most the surface evaluations and the rows (whose cone holds the
+// surfaces' inputs, not `beside` or `after`), and the integral of the clipped ramp is
 // exact: the limit at t = 0.5 is located, area = t^2 before it, t - 0.25 after.
 TEST(SurfaceOutputs, ASimulationEvaluatesTheRestOnlyForDerivativesAndRows) {
   int up = 0, beside = 0, after = 0;
@@ -99,7 +108,7 @@ TEST(SurfaceOutputs, ASimulationEvaluatesTheRestOnlyForDerivativesAndRows) {
   ASSERT_FALSE(r.failure) << *r.failure;
   EXPECT_GT(up, beside);
   EXPECT_EQ(beside, after);
-  EXPECT_LE(up - beside, r.stats.root_evals);
+  EXPECT_LE(up - beside, r.stats.root_evals + static_cast<long>(r.column("time").size()));
   EXPECT_NEAR(r.column("area").back(), 0.75, 1e-6);
 }
 
