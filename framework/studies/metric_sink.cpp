@@ -74,6 +74,12 @@ void MetricSink::add(double t, double x, double r) {
   tracking_departed_.add(t, r - x);
 }
 
+void check_step_in_record(const std::optional<double>& step_time, double t_first, double t_end) {
+  if (step_time && !(*step_time >= t_first && *step_time < t_end))
+    throw InputError("the step time " + message_number(*step_time) + " s is outside the record [" +
+                     message_number(t_first) + ", " + message_number(t_end) + ") s");
+}
+
 MetricReport MetricSink::from_kept_rows(const std::string& why) const {
   if (keeping_) return measure_metrics(request_, kept_);
   throw InputError("the " + request_.set + " metrics of a run of more than " + std::to_string(keep_up_to_) +
@@ -84,9 +90,7 @@ MetricReport MetricSink::from_kept_rows(const std::string& why) const {
 MetricReport MetricSink::report() const {
   if (request_.set == "travel") return from_kept_rows("the travel band needs the whole record");
   if (rows_ < 2) throw std::invalid_argument("metrics need at least 2 rows, got " + std::to_string(rows_));
-  if (request_.step_time && !(*request_.step_time >= t_first_ && *request_.step_time < t_end_))
-    throw InputError("the step time " + message_number(*request_.step_time) + " s is outside the record [" +
-                     message_number(t_first_) + ", " + message_number(t_end_) + ") s");
+  check_step_in_record(request_.step_time, t_first_, t_end_);
   const bool departed = finder_.departure().has_value();
   MetricReport report;
   report.request = request_;

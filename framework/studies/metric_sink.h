@@ -22,6 +22,10 @@
 
 namespace blocksim {
 
+// InputError unless a given step time lies in the record [t_first, t_end): known
+// before the solve from the output grid, so the run can refuse it up front.
+void check_step_in_record(const std::optional<double>& step_time, double t_first, double t_end);
+
 class MetricSink : public RowSink {
  public:
   // `request` resolved against the run's columns (resolve_metric_columns); `t_last`

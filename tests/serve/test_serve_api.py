@@ -173,13 +173,13 @@ def test_conditional_subsystem_attributes_round_trip(server):
     JSON shows them as they are written and a save of its blocks keeps them."""
     path = "examples/controller_switching.xml"
     _, view = server.request("GET", "/api/diagram?path=" + path)
-    nodes = {b["name"]: b for b in view["blocks"]}
+    nodes = {b["name"]: b for b in view["top"]["blocks"]}
     assert nodes["pi"]["params"] == {"Kp": "Kp", "Ki": "Ki", "enable": "automatic", "states": "reset",
                                      "outputs": "reset"}
     assert nodes["display"]["params"] == {"trigger": "clock"}
     status, saved = server.request("POST", "/api/save", {"path": path, "as": "examples/copy.xml",
-                                                         "edits": {"blocks": view["blocks"]}})
+                                                         "edits": {"blocks": view["top"]["blocks"]}})
     assert status == 200 and saved["validation"]["ok"], saved
     _, again = server.request("GET", "/api/diagram?path=examples/copy.xml")
-    assert {b["name"]: b["params"] for b in again["blocks"]} == {b["name"]: b["params"] for b in view["blocks"]}
+    assert {b["name"]: b["params"] for b in again["top"]["blocks"]} == {b["name"]: b["params"] for b in view["top"]["blocks"]}
     assert run_csv(os.path.join(server.folder, path)) == run_csv(os.path.join(server.folder, "examples/copy.xml"))

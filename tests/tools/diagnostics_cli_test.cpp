@@ -94,6 +94,40 @@ TEST_F(DiagnosticsCli, StepMetricsAgainstAConstantFromAGivenStepTime) {
   EXPECT_NEAR(m["settling_time_s"].get<double>(), -std::log(0.02) * kTau, 1e-4);
 }
 
+// A long run (over the 100,000 rows --metrics keeps) whose reference steps at 0.5 s
+// and again at 2 s: the step figures need the rows it did not keep, which is known
+// only after the solve, so the run's outputs are written and the exit code says the
+// metrics were not measured.
+TEST_F(DiagnosticsCli, MetricsALongRunCannotStreamLeaveItsOutputsWritten) {
+  write_file(path("twice.xml"), R"(<diagram name="twice" version="1">
+  <block type="Step" name="a" time="0.5" final="1"/>
+  <block type="Step" name="b" time="2" final="1"/>
+  <block type="Sum" name="ref" signs="++"/>
+  <block type="TransferFunction" name="lag" num="1" den="0.25, 1"/>
+  <connect from="a" to="ref.in1"/>
+  <connect from="b" to="ref.in2"/>
+  <connect from="ref" to="lag"/>
+  <log signal="ref" as="ref"/>
+  <log signal="lag" as="y"/>
+  <simulation t_end="4" output_interval="3e-5"/>
+</diagram>
+)");
+  const auto r = run({"run", path("twice.xml").string(), "--metrics", "step", "--out", path("t.csv").string(),
+                      "--json", path("t.json").string()});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("leaves the value it steps to later on"));
+  EXPECT_THAT(r.err, HasSubstr("the run's outputs are written: " + path("t.csv").string()));
+  std::ifstream csv(path("t.csv"));
+  std::string line;
+  std::string last;
+  std::size_t lines = 0;
+  for (; std::getline(csv, line); ++lines) last = line;
+  EXPECT_GT(lines, 133000u);  // the header and every row, t = 0 .. 4 s every 30 us
+  EXPECT_EQ(std::stod(last.substr(0, last.find(','))), 4.0);  // to the end of the run
+  const nlohmann::json j = nlohmann::json::parse(cli_testing::slurp(path("t.json")));
+  EXPECT_THAT(j["metrics"]["error"].get<std::string>(), HasSubstr("leaves the value it steps to later on"));
+}
+
 // A bad-input case: its arguments (inputs written into the folder), the message, and
 // exit code 2 with nothing written.
 struct Case {

@@ -100,6 +100,7 @@ class RunCommand {
   MetricRequest metric_request_;  // with the columns found
   std::unique_ptr<MetricSink> metric_sink_;  // the figures, as the rows stream
   nlohmann::json metrics_;
+  std::string metrics_error_;  // the metrics could not be measured after the run
 };
 
 RunRequest RunCommand::request() const {
@@ -125,6 +126,9 @@ void RunCommand::resolve_metric_columns_before_the_solve() {
       MetricRequest request = resolve_metric_columns(a_.metrics, shape.columns);
       for (const auto& column : {request.signal, request.reference})
         if (!column.empty()) logged_column(shape, column, "the " + a_.metrics.set + " metrics");
+      // A given step outside the record is known now too, in MetricSink's words.
+      const OutputGrid grid(run_.outcome.options);
+      check_step_in_record(request.step_time, grid[0], grid[grid.size() - 1]);
       return request;
     } catch (const InputError& e) {
       throw InputError(e.where(), e.message() + " (choose with --signal, --ref, --ref-value, --step-time)");
@@ -239,13 +243,22 @@ int RunCommand::execute() {
     if (RowSink* sink = report_sink()) sinks.push_back(sink);
   simulate_run(run_, sinks);
   const SimulationResult& r = run_.outcome.result;
-  if (!a_.metrics.set.empty() && !r.failure && !r.interrupted)
-    metrics_ = metrics_json(a_.metrics.set, [&] { return metric_sink_->report(); });
+  if (!a_.metrics.set.empty() && !r.failure && !r.interrupted) {
+    try {
+      metrics_ = metrics_json(a_.metrics.set, [&] { return metric_sink_->report(); });
+    } catch (const InputError& e) {
+      // Found only after the solve (a long run's figures that need rows it did not
+      // keep): the rows are the run's own and are written; the exit code says the
+      // metrics asked for were not measured.
+      metrics_error_ = e.what();
+    }
+  }
   finish_outputs();
   draw_plot();
   if (json_file_) {
     nlohmann::json summary = summary_json(run_.outcome);
     if (!metrics_.is_null()) summary["metrics"] = metrics_;
+    if (!metrics_error_.empty()) summary["metrics"] = nlohmann::json{{"error", metrics_error_}};
     json_file_->stream() << summary.dump(2) << "\n";
   }
   if (report_file_) {
@@ -276,6 +289,10 @@ int RunCommand::report() const {
     std::cerr << o.file << ": error: solver failed at t = " << r.failure_time << ": " << *r.failure << "\n  the "
               << kind << " keeps the " << r.rows() << " rows computed before the failure: " << out_path_ << "\n";
     return kExitSolverFailure;
+  }
+  if (!metrics_error_.empty()) {
+    std::cerr << o.file << ": error: " << metrics_error_ << "\n  the run's outputs are written: " << out_path_ << "\n";
+    return kExitBadInput;
   }
   return 0;
 }
