@@ -104,15 +104,22 @@ export default function App() {
 
   // The loader's verdict on every edit, a moment after the last keystroke.
   const editsText = state ? JSON.stringify(edit.editsOf(state)) : '';
+  // A later edit makes a verdict still on its way stale: under load the answers can
+  // arrive out of order, and an old one would put back the errors of a fixed edit.
   useEffect(() => {
     if (!state || !path) return undefined;
+    let current = true;
     const timer = setTimeout(() => {
       api.validate(path, edit.editsOf(state)).then((v) => {
+        if (!current) return;
         setValidation(v);
         replace((s) => withServerPorts(s, v.view));
-      }).catch((e) => setMessage(e.message));
+      }).catch((e) => { if (current) setMessage(e.message); });
     }, 300);
-    return () => clearTimeout(timer);
+    return () => {
+      current = false;
+      clearTimeout(timer);
+    };
   }, [editsText]);
 
   const typeName = key ? level.name : '';

@@ -182,8 +182,21 @@ try {
   await T('palette-Gain').click();
   await T('node-gain1').waitFor();
   await T('handle-plant-out-x').dragTo(T('handle-gain1-in-u'));
-  verdict = (text) => page.waitForFunction((t) => document.querySelector('[data-testid="verdict"]').textContent === t,
-                                                 text, { timeout: 60000 });
+  verdict = async (text) => {
+    try {
+      await page.waitForFunction((t) => document.querySelector('[data-testid="verdict"]').textContent === t,
+                                 text, { timeout: 60000 });
+    } catch (e) {
+      // Say what the page shows instead, for the log.
+      const shown = await page.evaluate(() => ({
+        verdict: document.querySelector('[data-testid="verdict"]').textContent,
+        message: document.querySelector('[data-testid="message"]').textContent,
+        errors: [...document.querySelectorAll('[data-testid^="error-"]')].map((n) => n.textContent),
+        K: (document.querySelector('[data-testid="block-param-K"]') || {}).value,
+      }));
+      throw new Error(`verdict '${text}' not shown: ${JSON.stringify(shown)} (${e.message})`);
+    }
+  };
   await verdict('loads');
   // A bad gain: the loader's message, at the block.
   await page.locator('[data-testid="node-gain1"] .block-name').click();
