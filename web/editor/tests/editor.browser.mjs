@@ -181,6 +181,19 @@ try {
   await T('palette-filter').fill('Gain');
   await T('palette-Gain').click();
   await T('node-gain1').waitFor();
+  // The new node is laid out and the view fitted a moment after it appears: a drag
+  // started before that lands beside the moving handle and makes no wire.
+  const settled = async (locator) => {
+    let previous = null;
+    for (let i = 0; i < 50; i++) {
+      const box = await locator.boundingBox();
+      if (previous && box && box.x === previous.x && box.y === previous.y) return;
+      previous = box;
+      await page.waitForTimeout(150);
+    }
+  };
+  await settled(T('handle-gain1-in-u'));
+  await settled(T('handle-plant-out-x'));
   await T('handle-plant-out-x').dragTo(T('handle-gain1-in-u'));
   verdict = async (text) => {
     try {
