@@ -12,7 +12,7 @@
 #include "tests/analysis/analysis_fixtures.h"
 
 namespace blocksim::analysis {
-namespace {
+namespace linearize_test {
 
 using testing::linearize_text;
 using testing::mass_spring_damper_xml;

@@ -9,7 +9,7 @@
 #include "tests/analysis/analysis_fixtures.h"
 
 namespace blocksim::analysis {
-namespace {
+namespace loop_margins_test {
 
 // Plant P(s) = K/(tau s + 1) with K = 1, tau = 1 s; PI C(s) = Kp + Ki/s, Kp = 1,
 // Ki = 0.5 1/s (the PID block with Kd = 0). Loop transfer

@@ -13,7 +13,7 @@
 #include "framework/model/compiled_model.h"
 
 namespace blocksim::analysis {
-namespace {
+namespace pneumatic_linear_test {
 
 const std::string kDiagrams = std::string(BLOCKSIM_SOURCE_DIR) + "/diagrams/";
 

@@ -11,7 +11,7 @@
 #include "tests/analysis/analysis_fixtures.h"
 
 namespace blocksim::analysis {
-namespace {
+namespace trim_step_test {
 
 // x'' = u - x^3 - c x', u a Constant u0; the cube is Product(x, x, x).
 // Equilibrium: x = cbrt(u0), v = 0. Linearised: A = [0 1; -3 x0^2 -c], B = [0; 1].

@@ -8,7 +8,7 @@
 #include "framework/registry.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace library_test {
 
 TEST(Library, EveryGenericBlockIsRegistered) {
   const std::vector<std::pair<std::string, std::string>> expected{

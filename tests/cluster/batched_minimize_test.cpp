@@ -9,7 +9,7 @@
 #include "framework/cluster/batched_minimize.h"
 
 namespace blocksim::cluster {
-namespace {
+namespace batched_minimize_test {
 
 // A curved valley with its minimum at (1, 2), infeasible where x0 + x1 > 5.5.
 std::pair<double, bool> valley(const std::vector<double>& x) {

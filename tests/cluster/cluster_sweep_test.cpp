@@ -14,7 +14,7 @@
 #include "tests/framework/tuning_fixtures.h"
 
 namespace blocksim::cluster {
-namespace {
+namespace cluster_sweep_test {
 
 using ::testing::HasSubstr;
 

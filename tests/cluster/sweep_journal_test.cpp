@@ -16,7 +16,7 @@
 #include "tests/framework/tuning_fixtures.h"
 
 namespace blocksim::cluster {
-namespace {
+namespace sweep_journal_test {
 
 using ::testing::HasSubstr;
 

@@ -14,7 +14,7 @@
 #include "tests/scratch_dir.h"
 
 namespace blocksim {
-namespace {
+namespace detailed_actuator_test {
 
 namespace fs = std::filesystem;
 

@@ -8,7 +8,7 @@
 #include "framework/studies/runner.h"
 
 namespace blocksim {
-namespace {
+namespace example_loops_test {
 
 const std::string kExamples = BLOCKSIM_SOURCE_DIR "/diagrams/examples/";
 

@@ -13,7 +13,7 @@
 #include "framework/studies/runner.h"
 
 namespace blocksim {
-namespace {
+namespace examples_run_test {
 
 namespace fs = std::filesystem;
 

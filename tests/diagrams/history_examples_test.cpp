@@ -7,7 +7,7 @@
 #include "framework/studies/runner.h"
 
 namespace blocksim {
-namespace {
+namespace history_examples_test {
 
 RunOutcome run_example(const std::string& diagram, std::vector<std::pair<std::string, std::string>> sets = {}) {
   RunRequest r;

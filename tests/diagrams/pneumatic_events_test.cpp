@@ -9,7 +9,7 @@
 #include "framework/studies/runner.h"
 
 namespace blocksim {
-namespace {
+namespace pneumatic_events_test {
 
 const std::string kOpenLoopStep = BLOCKSIM_SOURCE_DIR "/diagrams/open_loop_step.xml";
 constexpr double kStroke = 0.5;

@@ -10,7 +10,7 @@
 #include "framework/studies/runner.h"
 
 namespace blocksim {
-namespace {
+namespace shipped_diagrams_test {
 
 const std::string kDiagrams = BLOCKSIM_SOURCE_DIR "/diagrams/";
 const std::vector<std::string> kOpenLoopColumns{"time", "X", "u", "x", "v", "PA", "PB", "mA", "mB", "Ff"};

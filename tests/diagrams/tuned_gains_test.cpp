@@ -12,7 +12,7 @@
 #include "framework/io/parameter_file.h"
 
 namespace blocksim {
-namespace {
+namespace tuned_gains_test {
 
 const std::string kDiagrams = BLOCKSIM_SOURCE_DIR "/diagrams/";
 

@@ -13,7 +13,7 @@
 #include "framework/loader/xml_loader.h"
 
 namespace blocksim {
-namespace {
+namespace algebraic_loop_test {
 
 using ::testing::HasSubstr;
 using ::testing::UnorderedElementsAre;

@@ -20,7 +20,7 @@
 #include "framework/loader/xml_loader.h"
 
 namespace blocksim {
-namespace {
+namespace analytic_jacobian_test {
 
 using ::testing::HasSubstr;
 

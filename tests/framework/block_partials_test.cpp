@@ -17,7 +17,7 @@
 #include "framework/testing/partials_check.h"
 
 namespace blocksim {
-namespace {
+namespace block_partials_test {
 
 using testing::BlockHarness;
 using testing::partials_mismatches;

@@ -23,7 +23,7 @@
 #include "framework/simulation/simulation.h"
 
 namespace blocksim {
-namespace {
+namespace closed_loop_test {
 
 constexpr double kK = 2.0, kTau = 0.5;
 

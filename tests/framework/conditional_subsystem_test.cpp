@@ -18,7 +18,7 @@
 #include "framework/simulation/simulator.h"
 
 namespace blocksim {
-namespace {
+namespace conditional_subsystem_test {
 
 using ::testing::HasSubstr;
 

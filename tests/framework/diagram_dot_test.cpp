@@ -15,7 +15,7 @@
 #include "framework/model/compiled_model.h"
 
 namespace blocksim {
-namespace {
+namespace diagram_dot_test {
 
 using ::testing::HasSubstr;
 using ::testing::Not;

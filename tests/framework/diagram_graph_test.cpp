@@ -16,7 +16,7 @@
 #include "framework/simulation/simulation.h"
 
 namespace blocksim {
-namespace {
+namespace diagram_graph_test {
 
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;

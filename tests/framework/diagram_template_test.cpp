@@ -13,7 +13,7 @@
 #include "tests/framework/tuning_fixtures.h"
 
 namespace blocksim {
-namespace {
+namespace diagram_template_test {
 
 using ::testing::HasSubstr;
 

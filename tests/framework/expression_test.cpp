@@ -11,7 +11,7 @@
 #include "framework/expression.h"
 
 namespace blocksim {
-namespace {
+namespace expression_test {
 
 using ::testing::HasSubstr;
 

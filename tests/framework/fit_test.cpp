@@ -20,7 +20,7 @@
 #include "tests/framework/tuning_fixtures.h"
 
 namespace blocksim {
-namespace {
+namespace fit_test {
 
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;

@@ -14,7 +14,7 @@
 #include "framework/loader/xml_loader.h"
 
 namespace blocksim {
-namespace {
+namespace graph_test {
 
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;

@@ -9,7 +9,7 @@
 #include "framework/error.h"
 
 namespace blocksim {
-namespace {
+namespace history_store_test {
 
 // One accepted step [t0, t1] of f, sampled as the recorder does: t0 + h/3, t0 + 2h/3, t1.
 template <class F>

@@ -12,7 +12,7 @@
 #include "framework/io/report_assets.h"
 
 namespace blocksim {
-namespace {
+namespace html_report_test {
 
 using ::testing::HasSubstr;
 using ::testing::Not;

@@ -20,7 +20,7 @@
 #include "tools/bench/scaling_diagram.h"
 
 namespace blocksim {
-namespace {
+namespace jacobian_sparsity_test {
 
 using Entries = std::set<std::pair<int, int>>;  // (row, column)
 

@@ -19,7 +19,7 @@
 #include "tools/bench/scaling_diagram.h"
 
 namespace blocksim {
-namespace {
+namespace linear_solver_test {
 
 using ::testing::HasSubstr;
 

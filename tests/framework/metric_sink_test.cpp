@@ -16,7 +16,7 @@
 #include "framework/simulation/simulation.h"
 
 namespace blocksim {
-namespace {
+namespace metric_sink_test {
 
 using ::testing::HasSubstr;
 const std::string kDiagrams = BLOCKSIM_SOURCE_DIR "/diagrams";
@@ -59,7 +59,9 @@ void expect_streamed_equals_in_memory(CompiledModel& model, const SimulationOpti
       SCOPED_TRACE(streamed.values[i].first);
       EXPECT_EQ(streamed.values[i].first, in_memory.values[i].first);
       ASSERT_EQ(streamed.values[i].second.has_value(), in_memory.values[i].second.has_value());
-      if (streamed.values[i].second) EXPECT_EQ(*streamed.values[i].second, *in_memory.values[i].second);
+      if (streamed.values[i].second) {
+        EXPECT_EQ(*streamed.values[i].second, *in_memory.values[i].second);
+      }
     }
   }
 }

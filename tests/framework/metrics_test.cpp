@@ -11,7 +11,7 @@
 #include <vector>
 
 namespace blocksim::metrics {
-namespace {
+namespace metrics_test {
 
 using ::testing::HasSubstr;
 

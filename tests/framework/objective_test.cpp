@@ -14,7 +14,7 @@
 #include "tests/framework/tuning_fixtures.h"
 
 namespace blocksim {
-namespace {
+namespace objective_test {
 
 using ::testing::HasSubstr;
 

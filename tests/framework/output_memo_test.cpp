@@ -13,7 +13,7 @@
 #include "tests/framework/counting_block.h"
 
 namespace blocksim {
-namespace {
+namespace output_memo_test {
 
 using testing::Counting;
 

@@ -11,7 +11,7 @@
 #include "tests/framework/tuning_fixtures.h"
 
 namespace blocksim {
-namespace {
+namespace parameter_file_test {
 
 using ::testing::HasSubstr;
 using testing::write_file;

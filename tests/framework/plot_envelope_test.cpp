@@ -9,7 +9,7 @@
 #include "framework/io/plot_envelope.h"
 
 namespace blocksim {
-namespace {
+namespace plot_envelope_test {
 
 // time, a sine with one spike, a ramp: `rows` rows over [0, 10].
 std::vector<double> record(size_t rows) {

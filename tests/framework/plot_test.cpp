@@ -16,7 +16,7 @@
 #include "framework/error.h"
 
 namespace blocksim {
-namespace {
+namespace plot_test {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;

@@ -17,7 +17,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim {
-namespace {
+namespace plugin_test {
 
 namespace fs = std::filesystem;
 

@@ -14,7 +14,7 @@
 #include "tests/framework/counting_block.h"
 
 namespace blocksim {
-namespace {
+namespace row_outputs_test {
 
 using testing::Counting;
 

@@ -19,7 +19,7 @@
 #include "framework/simulation/validate.h"
 
 namespace blocksim {
-namespace {
+namespace row_sink_test {
 
 // u = sin(2 pi t) into an integrator: x = (1 - cos(2 pi t)) / (2 pi).
 std::unique_ptr<CompiledModel> sine_into_integrator() {
@@ -177,7 +177,7 @@ TEST(RowLimits, TheRowCapAppliesToKeptRowsNotToStreamedOnes) {
 }  // namespace blocksim
 
 namespace blocksim {
-namespace {
+namespace row_sink_test {
 
 TEST(Progress, LineGivesTimeStepsRateAndTimeLeft) {
   // 12.5 s of 100 s simulated in 2 s of wall: 6.25 s/s, 87.5 s left -> 14 s.

@@ -12,7 +12,7 @@
 #include "framework/error.h"
 
 namespace blocksim {
-namespace {
+namespace run_metrics_test {
 
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;

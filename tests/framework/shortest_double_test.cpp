@@ -13,7 +13,7 @@
 #include "framework/io/shortest_double.h"
 
 namespace blocksim {
-namespace {
+namespace shortest_double_test {
 
 std::string shortest(double v) {
   char buffer[kShortestDoubleRoom];

@@ -15,7 +15,7 @@
 #include "framework/simulation/simulator.h"
 
 namespace blocksim {
-namespace {
+namespace signal_history_test {
 
 // x1 = sin t from states (x1' = x2, x2' = -x1, x1(0) = 0, x2(0) = 1), so the solver
 // steps on it and its error is the run's; d = x1 delayed by tau.

@@ -12,7 +12,7 @@
 #include "framework/simulation/simulation.h"
 
 namespace blocksim {
-namespace {
+namespace simulation_test {
 
 using ::testing::HasSubstr;
 

@@ -12,7 +12,7 @@
 #include "framework/simulation/validate.h"
 
 namespace blocksim {
-namespace {
+namespace simulation_validate_test {
 
 using ::testing::HasSubstr;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -85,9 +85,10 @@ TEST(ValidateKeptRows, RefusesMoreThan5e7RowsAndWhatCannotFit) {
   EXPECT_THAT([&] { validate_kept_rows(50000001, 2); },
               ::testing::ThrowsMessage<InputError>(HasSubstr("output_interval: the output grid has 5e+07 rows")));
   const size_t rows = static_cast<size_t>(result_memory_limit() / 8.0 / 1000.0) + 1000;  // 1000 columns: just over
-  if (static_cast<double>(rows) <= limits::kMaxOutputRows)
+  if (static_cast<double>(rows) <= limits::kMaxOutputRows) {
     EXPECT_THAT([&] { validate_kept_rows(rows, 1000); },
                 ::testing::ThrowsMessage<InputError>(HasSubstr("columns x 8 bytes")));
+  }
 }
 
 TEST(ValidateResultSize, RefusesWhatCannotFitWithBothFigures) {

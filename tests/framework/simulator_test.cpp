@@ -18,7 +18,7 @@
 #include "framework/simulation/simulation.h"
 
 namespace blocksim {
-namespace {
+namespace simulator_test {
 
 // Constant c -> Integrator x (x0): x(t) = x0 + c t. A Saturation of a sine adds
 // modes and surfaces; a UnitDelay of a sampled clock adds a discrete rate.

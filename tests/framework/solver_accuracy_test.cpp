@@ -40,7 +40,7 @@
 #include "framework/simulation/simulation.h"
 
 namespace blocksim {
-namespace {
+namespace solver_accuracy_test {
 
 constexpr double kRtol = 1e-6;
 constexpr double kRk4Step = 5e-3;

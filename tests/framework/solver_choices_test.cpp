@@ -9,7 +9,7 @@
 #include "framework/loader/xml_loader.h"
 
 namespace blocksim {
-namespace {
+namespace solver_choices_test {
 
 using ::testing::HasSubstr;
 

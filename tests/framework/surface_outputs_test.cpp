@@ -16,7 +16,7 @@
 #include "framework/simulation/simulation.h"
 
 namespace blocksim {
-namespace {
+namespace surface_outputs_test {
 
 using testing::Counting;
 

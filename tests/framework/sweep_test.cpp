@@ -14,7 +14,7 @@
 #include "tests/framework/tuning_fixtures.h"
 
 namespace blocksim {
-namespace {
+namespace sweep_test {
 
 using ::testing::HasSubstr;
 

@@ -9,7 +9,7 @@
 #include "framework/model/tearing.h"
 
 namespace blocksim {
-namespace {
+namespace tearing_test {
 
 using ::testing::ElementsAre;
 

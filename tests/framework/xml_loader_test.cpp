@@ -18,7 +18,7 @@
 #include "tests/scratch_dir.h"
 
 namespace blocksim {
-namespace {
+namespace xml_loader_test {
 
 namespace fs = std::filesystem;
 using ::testing::ElementsAre;

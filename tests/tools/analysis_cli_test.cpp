@@ -10,7 +10,7 @@
 #include "tests/tools/cli_support.h"
 
 namespace blocksim::cli_testing {
-namespace {
+namespace analysis_cli_test {
 
 const std::string kDiagrams = std::string(BLOCKSIM_SOURCE_DIR) + "/diagrams/";
 

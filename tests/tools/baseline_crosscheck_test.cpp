@@ -19,7 +19,7 @@
 #include "tools/bench/baseline_actuator.h"
 
 namespace blocksim {
-namespace {
+namespace baseline_crosscheck_test {
 
 using bench::BaselineConfig;
 using bench::BaselineMode;

@@ -12,7 +12,7 @@
 #include <stdexcept>
 
 namespace blocksim::bench {
-namespace {
+namespace baseline_test {
 
 using ::testing::HasSubstr;
 

@@ -13,7 +13,7 @@
 #include "tools/paper/paper_experiments.h"
 
 namespace blocksim::paper {
-namespace {
+namespace calibrated_model_test {
 
 using ::testing::HasSubstr;
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace cli_jacobian_test {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;

@@ -11,7 +11,7 @@
 #include "cli_support.h"
 
 namespace blocksim {
-namespace {
+namespace cli_linear_solver_test {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;

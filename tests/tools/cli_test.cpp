@@ -15,7 +15,7 @@
 #include "cli_support.h"
 
 namespace blocksim {
-namespace {
+namespace cli_test {
 
 namespace fs = std::filesystem;
 using cli_testing::slurp;

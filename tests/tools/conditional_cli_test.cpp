@@ -12,7 +12,7 @@
 #include "cli_support.h"
 
 namespace blocksim {
-namespace {
+namespace conditional_cli_test {
 
 using ::testing::HasSubstr;
 

@@ -19,7 +19,7 @@
 #include "cli_support.h"
 
 namespace blocksim {
-namespace {
+namespace diagnostics_cli_test {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;

@@ -10,7 +10,7 @@
 #include "tests/tools/cli_support.h"
 
 namespace blocksim {
-namespace {
+namespace embed_studies_test {
 
 using cli_testing::slurp;
 

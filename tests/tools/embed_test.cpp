@@ -13,7 +13,7 @@
 #include "tests/tools/cli_support.h"
 
 namespace blocksim {
-namespace {
+namespace embed_test {
 
 using cli_testing::slurp;
 

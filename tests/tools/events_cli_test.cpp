@@ -14,7 +14,7 @@
 #include "cli_support.h"
 
 namespace blocksim {
-namespace {
+namespace events_cli_test {
 
 namespace fs = std::filesystem;
 using cli_testing::slurp;

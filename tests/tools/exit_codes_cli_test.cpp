@@ -12,7 +12,7 @@
 #include "cli_support.h"
 
 namespace blocksim {
-namespace {
+namespace exit_codes_cli_test {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;

@@ -13,7 +13,7 @@
 #include "cli_support.h"
 
 namespace blocksim {
-namespace {
+namespace fit_cli_test {
 
 namespace fs = std::filesystem;
 using cli_testing::slurp;

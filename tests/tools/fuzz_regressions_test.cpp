@@ -15,7 +15,7 @@
 #include "fuzz/fuzz_targets.h"
 
 namespace blocksim {
-namespace {
+namespace fuzz_regressions_test {
 
 namespace fs = std::filesystem;
 using Body = int (*)(const uint8_t*, size_t);

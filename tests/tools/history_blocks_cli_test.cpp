@@ -7,7 +7,7 @@
 #include "tests/tools/cli_support.h"
 
 namespace blocksim::cli_testing {
-namespace {
+namespace history_blocks_cli_test {
 
 class HistoryBlocksCli : public CliTest {
  protected:

@@ -20,7 +20,7 @@
 #include "tests/framework/tuning_fixtures.h"
 
 namespace blocksim {
-namespace {
+namespace mpi_cli_test {
 
 namespace fs = std::filesystem;
 using cli_testing::quote;

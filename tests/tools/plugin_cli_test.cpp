@@ -11,7 +11,7 @@
 #include "tests/tools/cli_support.h"
 
 namespace blocksim {
-namespace {
+namespace plugin_cli_test {
 
 namespace fs = std::filesystem;
 using cli_testing::slurp;

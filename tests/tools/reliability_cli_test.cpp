@@ -20,7 +20,7 @@
 #include "cli_support.h"
 
 namespace blocksim {
-namespace {
+namespace reliability_cli_test {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;

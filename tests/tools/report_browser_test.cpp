@@ -9,7 +9,7 @@
 #include "cli_support.h"
 
 namespace blocksim {
-namespace {
+namespace report_browser_test {
 
 using ::testing::HasSubstr;
 using ::testing::Not;

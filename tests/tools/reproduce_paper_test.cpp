@@ -16,7 +16,7 @@
 #include "tools/paper/paper_experiments.h"
 
 namespace blocksim::paper {
-namespace {
+namespace reproduce_paper_test {
 
 namespace fs = std::filesystem;
 

@@ -17,7 +17,7 @@
 #include "tools/serve/validation.h"
 
 namespace blocksim::serve {
-namespace {
+namespace serve_edits_test {
 
 namespace fs = std::filesystem;
 

@@ -21,7 +21,7 @@
 #include "tests/scratch_dir.h"
 
 namespace blocksim::serve {
-namespace {
+namespace serve_units_test {
 
 namespace fs = std::filesystem;
 const fs::path kDiagrams = fs::path(BLOCKSIM_SOURCE_DIR) / "diagrams";

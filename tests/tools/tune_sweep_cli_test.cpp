@@ -21,7 +21,7 @@
 #include "tests/framework/tuning_fixtures.h"
 
 namespace blocksim {
-namespace {
+namespace tune_sweep_cli_test {
 
 namespace fs = std::filesystem;
 using cli_testing::slurp;

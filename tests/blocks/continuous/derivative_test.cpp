@@ -6,7 +6,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace derivative_test {
 
 TEST(Derivative, FilterStateForm) {
   testing::BlockHarness h("Derivative", {{"N", "100"}});

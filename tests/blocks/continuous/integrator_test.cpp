@@ -6,7 +6,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace integrator_test {
 
 TEST(Integrator, DerivativeIsTheInputAndOutputTheState) {
   testing::BlockHarness h("Integrator", {{"x0", "0.5"}, {"width", "2"}});

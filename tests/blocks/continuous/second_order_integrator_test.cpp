@@ -10,7 +10,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace second_order_integrator_test {
 
 TEST(SecondOrderIntegrator, FreeItIntegratesTwice) {
   testing::BlockHarness h("SecondOrderIntegrator", {{"x0", "1"}, {"v0", "2"}});

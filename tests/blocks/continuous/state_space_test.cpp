@@ -10,7 +10,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace state_space_test {
 
 TEST(StateSpace, EvaluatesTheMatricesAndTheirPartials) {
   testing::BlockHarness h("StateSpace", {{"A", "[0 1; -2 -3]"}, {"B", "[0; 1]"}, {"C", "[1 0; 0 1; 1 1]"},

@@ -6,7 +6,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace transfer_function_test {
 
 // 1/(s^2 + 3s + 2): y'' + 3y' + 2y = u with x0 = y, x1 = y'.
 TEST(TransferFunction, StrictlyProperSecondOrderMatchesTheOde) {

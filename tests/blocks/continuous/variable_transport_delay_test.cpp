@@ -8,7 +8,7 @@
 #include "tests/blocks/simulate_diagram.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace variable_transport_delay_test {
 
 // u = t^2 delayed by tau(t) = 0.5 + 0.25 sin t: y = (t - tau)^2 once t - tau >= 0,
 // y0 = -1 before. A cubic reproduces t^2, so the history adds no error at all.

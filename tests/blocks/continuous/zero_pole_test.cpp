@@ -7,7 +7,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace zero_pole_test {
 
 // (s + 1)(s^2 + 2s + 5): roots -1, -1 +- 2i.
 TEST(ZeroPole, ExpandsConjugatePairsIntoRealCoefficients) {

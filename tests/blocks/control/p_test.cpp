@@ -6,7 +6,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace p_test {
 
 TEST(P, ScalesTheError) {
   testing::BlockHarness h("P", {{"Kp", "10"}});

@@ -12,7 +12,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace pid_test {
 
 // Kp = 2, Ki = 3, Kd = 0.5, N = 10, Kb = 1, limits [-1, 4].
 testing::BlockHarness make(const std::string& anti_windup) {
@@ -162,7 +162,7 @@ TEST(Pid, RejectsBadParameters) {
 }  // namespace blocksim::blocks
 
 namespace blocksim::blocks {
-namespace {
+namespace pid_test {
 
 testing::BlockHarness setpoint_pid(std::map<std::string, std::string> extra = {}) {
   std::map<std::string, std::string> p{{"Kp", "2"}, {"Ki", "3"}, {"Kd", "0.5"}, {"N", "10"}, {"umin", "-5"},

@@ -11,7 +11,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace backlash_test {
 
 // The triangle wave u: 0 -> 1 on [0, 1], 1 -> -1 on [1, 3], -1 -> 0 on [3, 4], period 4,
 // through a play of width 0.4 from y0 = 0, by hand:

@@ -9,7 +9,7 @@
 #include "framework/testing/partials_check.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace coulomb_viscous_friction_test {
 
 TEST(CoulombViscousFriction, IsSignTimesCoulombPlusViscous) {
   testing::BlockHarness h("CoulombViscousFriction", {{"Fc", "2"}, {"Fv", "0.5"}});

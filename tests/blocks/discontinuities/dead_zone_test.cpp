@@ -6,7 +6,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace dead_zone_test {
 
 TEST(DeadZone, ZeroInsideShiftedOutside) {
   testing::BlockHarness h("DeadZone");

@@ -5,7 +5,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace hit_crossing_test {
 
 TEST(HitCrossing, DeclaresItsLevelAndDirectionAndCountsCrossings) {
   testing::BlockHarness h("HitCrossing", {{"offset", "2"}, {"direction", "falling"}});

@@ -8,7 +8,7 @@
 #include "tests/blocks/simulate_diagram.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace quantizer_test {
 
 TEST(Quantizer, RoundsToMultiplesOfTheInterval) {
   testing::BlockHarness h("Quantizer", {{"q", "0.5"}});

@@ -6,7 +6,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace rate_limiter_test {
 
 testing::BlockHarness make() {
   return testing::BlockHarness("RateLimiter",

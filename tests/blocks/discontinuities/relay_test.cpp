@@ -6,7 +6,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace relay_test {
 
 TEST(Relay, HysteresisFollowingItsInput) {
   testing::BlockHarness h("Relay", {{"on_point", "1"}, {"off_point", "-1"}, {"on_value", "5"}, {"off_value", "-5"}});

@@ -6,7 +6,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace saturation_test {
 
 TEST(Saturation, ClampsEveryElement) {
   testing::BlockHarness h("Saturation");
@@ -33,7 +33,7 @@ TEST(Saturation, RejectsLowerAboveUpper) {
 }  // namespace blocksim::blocks
 
 namespace blocksim::blocks {
-namespace {
+namespace saturation_test {
 
 // With detection on the engine holds the mode between events: the output keeps its
 // formula even where the input has crossed the limit, until the crossing is located.

@@ -7,7 +7,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace switch_test {
 
 // Returns y for control value u2, with in1 = [1, 2] and in3 = [30, 40].
 std::vector<double> run(testing::BlockHarness& h, double u2) {

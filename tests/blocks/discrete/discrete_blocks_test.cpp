@@ -6,7 +6,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace discrete_blocks_test {
 
 TEST(UnitDelay, OutputsThePreviousInput) {
   testing::BlockHarness h("UnitDelay", {{"Ts", "0.1"}, {"x0", "7"}});

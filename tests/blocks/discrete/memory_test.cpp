@@ -9,7 +9,7 @@
 #include "tests/blocks/simulate_diagram.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace memory_test {
 
 // A discrete diagram (no continuous states): the major steps are the sample hits,
 // so Memory is a one-hit lag, y[k] = u[k-1], x0 before the first hit.

@@ -8,7 +8,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace sensor_test {
 
 TEST(Sensor, QuantisesAndClipsWithoutNoise) {
   testing::BlockHarness h("Sensor", {{"q", "0.01"}, {"lower", "0"}, {"upper", "1"}, {"Ts", "1e-3"}});

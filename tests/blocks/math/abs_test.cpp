@@ -5,7 +5,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace abs_test {
 
 TEST(Abs, MagnitudeOfEveryElement) {
   testing::BlockHarness h("Abs");

@@ -5,7 +5,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace bias_test {
 
 TEST(Bias, AddsToEveryElement) {
   testing::BlockHarness h("Bias", {{"bias", "1.5"}});

@@ -6,7 +6,7 @@
 #include "framework/testing/partials_check.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace dot_product_test {
 
 TEST(DotProduct, SumsTheElementwiseProducts) {
   testing::BlockHarness h("DotProduct");

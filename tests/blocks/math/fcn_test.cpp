@@ -15,7 +15,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace fcn_test {
 
 using std::numbers::pi;
 

@@ -5,7 +5,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace gain_test {
 
 TEST(Gain, ScalesEveryElement) {
   testing::BlockHarness h("Gain", {{"K", "2.5"}});

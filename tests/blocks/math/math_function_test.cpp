@@ -9,7 +9,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace math_function_test {
 
 using testing::BlockHarness;
 

@@ -7,7 +7,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace matrix_gain_test {
 
 TEST(MatrixGain, MultipliesByTheRowMajorMatrix) {
   testing::BlockHarness h("MatrixGain", {{"K", "[1 2 3; 0 -1 0]"}, {"rows", "2"}});

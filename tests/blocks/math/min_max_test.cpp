@@ -7,7 +7,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace min_max_test {
 
 void set_three(testing::BlockHarness& h) {
   h.set_input("in1", std::vector{1.0, 5.0});

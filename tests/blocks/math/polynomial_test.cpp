@@ -6,7 +6,7 @@
 #include "framework/testing/partials_check.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace polynomial_test {
 
 TEST(Polynomial, EvaluatesDescendingCoefficientsElementwise) {
   testing::BlockHarness h("Polynomial", {{"coefficients", "2, -3, 0, 5"}});  // 2u^3 - 3u^2 + 5

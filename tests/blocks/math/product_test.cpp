@@ -7,7 +7,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace product_test {
 
 TEST(Product, MultipliesAndDivides) {
   testing::BlockHarness h("Product", {{"ops", "*/*"}});

@@ -5,7 +5,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace sign_test {
 
 TEST(Sign, MinusOneZeroOrOne) {
   testing::BlockHarness h("Sign");

@@ -7,7 +7,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace sum_test {
 
 TEST(Sum, AddsAndSubtractsBySign) {
   testing::BlockHarness h("Sum", {{"signs", "+-+"}});

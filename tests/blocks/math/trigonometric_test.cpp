@@ -9,7 +9,7 @@
 #include "framework/testing/partials_check.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace trigonometric_test {
 
 TEST(Trigonometric, FunctionsAndTheirPartials) {
   const double pi = std::numbers::pi;

@@ -8,7 +8,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace demux_test {
 
 TEST(Demux, SplitsIntoScalars) {
   testing::BlockHarness h("Demux", {{"outputs", "3"}});

@@ -6,7 +6,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace mux_test {
 
 TEST(Mux, ConcatenatesInOrder) {
   testing::BlockHarness h("Mux", {{"inputs", "3"}});

@@ -7,7 +7,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace selector_test {
 
 TEST(Selector, PicksOneBasedIndicesInAnyOrder) {
   testing::BlockHarness h("Selector", {{"indices", "3, 1, 3"}});

@@ -5,7 +5,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace terminator_test {
 
 TEST(Terminator, TakesAnyWidthAndOutputsNothing) {
   testing::BlockHarness h("Terminator");

@@ -7,7 +7,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace band_limited_white_noise_test {
 
 // Variance power/Ts: the held samples carry PSD `power` at low frequencies.
 TEST(BandLimitedWhiteNoise, SampleVarianceIsPowerOverTs) {

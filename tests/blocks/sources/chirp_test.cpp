@@ -11,7 +11,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace chirp_test {
 
 std::unique_ptr<Chirp> chirp(const std::map<std::string, std::string>& given) {
   const BlockType& t = Registry::instance().get("Chirp");

@@ -5,7 +5,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace clock_test {
 
 TEST(Clock, OutputsTime) {
   testing::BlockHarness h("Clock");

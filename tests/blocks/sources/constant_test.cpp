@@ -6,7 +6,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace constant_test {
 
 TEST(Constant, OutputsItsValueWithItsWidth) {
   testing::BlockHarness h("Constant", {{"value", "1, -2, 3.5"}});

@@ -11,7 +11,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace from_file_test {
 
 namespace fs = std::filesystem;
 

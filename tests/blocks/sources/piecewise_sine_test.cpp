@@ -9,7 +9,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace piecewise_sine_test {
 
 using std::numbers::pi;
 

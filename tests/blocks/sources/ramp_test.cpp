@@ -5,7 +5,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace ramp_test {
 
 TEST(Ramp, HoldsThenRises) {
   testing::BlockHarness h("Ramp", {{"slope", "2"}, {"start", "1"}, {"initial", "3"}});

@@ -8,7 +8,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace random_number_test {
 
 std::vector<double> draws(testing::BlockHarness& h, double ts, int n, bool backwards = false) {
   std::vector<double> out(static_cast<size_t>(n));

@@ -6,7 +6,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace repeating_sequence_test {
 
 double at(testing::BlockHarness& h, double t) {
   h.compute_outputs(t);

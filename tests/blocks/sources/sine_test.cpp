@@ -8,7 +8,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace sine_test {
 
 using std::numbers::pi;
 

@@ -8,7 +8,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace square_test {
 
 double at(testing::BlockHarness& h, double t) {
   h.compute_outputs(t);

@@ -6,7 +6,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace step_test {
 
 TEST(Step, JumpsAtItsTime) {
   testing::BlockHarness h("Step", {{"time", "0.5"}, {"initial", "2"}, {"final", "-1"}});

@@ -12,7 +12,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace lookup_1d_test {
 
 using testing::BlockHarness;
 

@@ -11,7 +11,7 @@
 #include "tests/blocks/rejects_param.h"
 
 namespace blocksim::blocks {
-namespace {
+namespace lookup_2d_test {
 
 using testing::BlockHarness;
 

@@ -8,7 +8,7 @@
 #include "framework/testing/partials_check.h"
 
 namespace blocksim::pneumatic {
-namespace {
+namespace chamber_leakage_test {
 
 // K = pi d h^3 / (24 mu l R T) with the defaults d = 15 mm, h = 3 um, l = 3 mm.
 TEST(ChamberLeakage, IsLaminarGapFlowInTheSquaresOfThePressures) {

@@ -9,7 +9,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim::pneumatic {
-namespace {
+namespace chamber_test {
 
 constexpr double kAA = 0.00017671458676442585;  // pi*0.015^2/4
 constexpr double kAB = 0.0001484402528821177;   // pi*(0.015^2 - 0.006^2)/4

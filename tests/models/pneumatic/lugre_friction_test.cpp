@@ -8,7 +8,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim::pneumatic {
-namespace {
+namespace lugre_friction_test {
 
 // MODEL.md 1.5 eq. 17 with the canonical parameters, written out independently.
 double steady_friction(double v) {

@@ -12,7 +12,7 @@
 #include "models/pneumatic/gas.h"
 
 namespace blocksim::pneumatic {
-namespace {
+namespace orifice_test {
 
 // Canonical values (MODEL.md 2), and hand-computed references (Python, double precision).
 constexpr double kAv = 7.83e-6;        // Av(10 V) [m^2]

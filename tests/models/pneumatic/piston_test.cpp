@@ -6,7 +6,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim::pneumatic {
-namespace {
+namespace piston_test {
 
 constexpr double kAA = 0.00017671458676442585;  // pi*0.015^2/4
 

@@ -11,7 +11,7 @@
 #include "framework/testing/partials_check.h"
 
 namespace blocksim::pneumatic {
-namespace {
+namespace pneumatic_line_test {
 
 // tau = l / sqrt(k R T); phi = exp(-(32 mu / D^2) R T l / (2 P c)) (Richer & Hurmuzlu 2000).
 TEST(PneumaticLine, DelayAndAttenuationFollowTheTubeModel) {

@@ -9,7 +9,7 @@
 #include "tests/blocks/simulate_diagram.h"
 
 namespace blocksim::pneumatic {
-namespace {
+namespace proportional_valve_test {
 
 TEST(ProportionalValve, SpoolIsASecondOrderSystem) {
   testing::BlockHarness h("ProportionalValve", {{"Cv", "1e-4"}, {"umax", "10"}, {"wn", "100"}, {"zeta", "0.5"}});

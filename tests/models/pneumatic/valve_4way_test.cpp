@@ -7,7 +7,7 @@
 #include "framework/testing/block_harness.h"
 
 namespace blocksim::pneumatic {
-namespace {
+namespace valve_4way_test {
 
 struct Areas {
   double PA, AE, PB, BE;

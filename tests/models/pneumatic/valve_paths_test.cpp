@@ -6,7 +6,7 @@
 #include "framework/testing/partials_check.h"
 
 namespace blocksim::pneumatic {
-namespace {
+namespace valve_paths_test {
 
 std::vector<double> areas(testing::BlockHarness& h) {
   return {h.output("area_PA"), h.output("area_AE"), h.output("area_PB"), h.output("area_BE")};
