@@ -59,7 +59,9 @@ add_test(NAME TestNamespacesCheck COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOUR
 
 # The benchmarks are not tests; this only checks that bench_actuator still runs (one
 # short case, one repetition: a few milliseconds).
-add_test(NAME BenchActuatorSmoke COMMAND bench_actuator --reps 1 --case E1a)
+if(TARGET bench_actuator)
+  add_test(NAME BenchActuatorSmoke COMMAND bench_actuator --reps 1 --case E1a)
+endif()
 
 # framework/README.md's layers: no include goes up the stack.
 add_test(NAME LayeringCheck COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}

@@ -26,19 +26,29 @@ std::string tidy(std::string text) {
   return text.empty() ? "no message" : text;
 }
 
+// One Graphviz context for the whole process, made on first use and never freed.
+// Freeing a context and making another is not safe in one process: the text layout
+// plugin (libgvplugin_pango) keeps the last font name it measured, a string that
+// gvFreeContext frees, and compares the next label's font with it (AddressSanitizer:
+// heap-use-after-free in textspan_size when `reproduce-paper --report` drew its second
+// diagram). The context is reachable through this pointer, so it is not a leak.
+GVC_t* process_context() {
+  static GVC_t* context = gvContext();
+  return context;
+}
+
 struct Session {
   explicit Session(std::string& messages) : lock(graphviz_mutex) {
     graphviz_messages = &messages;
     previous_handler = agseterrf(collect_message);
     previous_level = agseterr(AGERR);  // warnings (a pos ignored by dot) are not failures
-    context = gvContext();
+    context = process_context();
   }
   ~Session() {
     if (graph) {
       if (laid_out) gvFreeLayout(context, graph);
       agclose(graph);
     }
-    if (context) gvFreeContext(context);
     agseterr(previous_level);
     agseterrf(previous_handler);
     graphviz_messages = nullptr;

@@ -8,6 +8,13 @@ target_link_libraries(blocksim_baseline
          SUNDIALS::sunlinsoldense_shared
   PRIVATE blocksim::warnings)
 
+# The benchmark programs: off in the sanitizer build (tools/sanitizer-build), where
+# they would only add compile time to CI (the baseline above stays: tests use it).
+option(BLOCKSIM_BENCHMARKS "build the benchmark programs of tools/bench" ON)
+if(NOT BLOCKSIM_BENCHMARKS)
+  return()
+endif()
+
 # The command line the benchmarks share (CLI11, as blocksim's).
 add_library(blocksim_bench_options STATIC bench_options.cpp)
 target_include_directories(blocksim_bench_options PUBLIC ${PROJECT_SOURCE_DIR})

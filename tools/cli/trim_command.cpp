@@ -51,7 +51,7 @@ std::vector<std::string> units_of(const AnalysisArgs& args, const std::vector<St
   return out;
 }
 
-int trim(const TrimArgs& a) {
+int run_trim(const TrimArgs& a) {
   analysis::TrimSpec spec;
   spec.start = operating_point(a.analysis);
   spec.fixed = parse_fixed(a.fix);
@@ -105,7 +105,7 @@ Action add_trim_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--out", args->out, "operating-point file (default out/<diagram>_op.xml)");
   sub->add_flag("--quiet,-q", args->quiet, "print nothing on success");
-  return [args]() { return trim(*args); };
+  return [args]() { return run_trim(*args); };
 }
 
 }  // namespace blocksim::cli

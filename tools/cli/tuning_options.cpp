@@ -11,22 +11,19 @@
 #include "framework/io/parameter_file.h"
 #include "framework/text.h"
 #include "tools/cli/run_support.h"
+#include "tools/cli/option_error.h"
 
 namespace blocksim::cli {
 
 namespace {
 
-InputError bad(const std::string& option, const std::string& text, const std::string& why) {
-  return InputError(option + " '" + text + "': " + why);
-}
-
 // NAME=REST with a non-empty NAME and REST.
 std::pair<std::string, std::string> name_and_value(const std::string& text, const std::string& option,
                                                    const std::string& form) {
   auto eq = text.find('=');
-  if (eq == std::string::npos) throw bad(option, text, "expected " + form);
+  if (eq == std::string::npos) throw option_error(option, text, "expected " + form);
   std::string name = trim(text.substr(0, eq)), value = trim(text.substr(eq + 1));
-  if (name.empty() || value.empty()) throw bad(option, text, "expected " + form);
+  if (name.empty() || value.empty()) throw option_error(option, text, "expected " + form);
   return {name, value};
 }
 
@@ -78,10 +75,10 @@ std::vector<std::string> split_top_level(const std::string& text, const std::str
 double parse_constant(const std::string& text, const std::string& option, const std::string& whole) {
   try {
     double v = evaluate_expression(text, NameLookup{});
-    if (!std::isfinite(v)) throw bad(option, whole, "'" + text + "' is not a finite number");
+    if (!std::isfinite(v)) throw option_error(option, whole, "'" + text + "' is not a finite number");
     return v;
   } catch (const ParamError& e) {
-    throw bad(option, whole, e.what());
+    throw option_error(option, whole, e.what());
   }
 }
 
@@ -93,19 +90,19 @@ VarySpec parse_vary(const std::string& text) {
   for (size_t colon; (colon = range.find(':', from)) != std::string::npos; from = colon + 1)
     parts.push_back(trim(range.substr(from, colon - from)));
   parts.push_back(trim(range.substr(from)));
-  if (parts.size() < 2 || parts.size() > 3) throw bad(option, text, "expected " + form);
+  if (parts.size() < 2 || parts.size() > 3) throw option_error(option, text, "expected " + form);
   for (const auto& p : parts)
-    if (p.empty()) throw bad(option, text, "expected " + form);
+    if (p.empty()) throw option_error(option, text, "expected " + form);
   VarySpec v;
   v.name = name;
   v.lower = parse_constant(parts[0], option, text);
   v.upper = parse_constant(parts[1], option, text);
-  if (!(v.lower < v.upper)) throw bad(option, text, "LO must be less than HI");
+  if (!(v.lower < v.upper)) throw option_error(option, text, "LO must be less than HI");
   // The tuner scales by HI - LO and starts at the middle: both must stay finite.
-  if (!std::isfinite(v.upper - v.lower)) throw bad(option, text, "HI - LO overflows (the range is wider than 1.8e308)");
+  if (!std::isfinite(v.upper - v.lower)) throw option_error(option, text, "HI - LO overflows (the range is wider than 1.8e308)");
   if (parts.size() == 3) {
     v.start = parse_constant(parts[2], option, text);
-    if (*v.start < v.lower || *v.start > v.upper) throw bad(option, text, "START must lie in [LO, HI]");
+    if (*v.start < v.lower || *v.start > v.upper) throw option_error(option, text, "START must lie in [LO, HI]");
   }
   return v;
 }
@@ -114,12 +111,12 @@ GridAxis parse_grid(const std::string& text) {
   const std::string option = "--grid";
   auto [name, list] = name_and_value(text, option, "NAME=V1,V2,...");
   GridAxis axis{name, split_top_level(list, ",")};
-  if (axis.values.empty()) throw bad(option, text, "expected NAME=V1,V2,...");
+  if (axis.values.empty()) throw option_error(option, text, "expected NAME=V1,V2,...");
   for (const auto& v : axis.values) {
     try {
       expression_names(v);  // syntax only: values may name other parameters
     } catch (const ParamError& e) {
-      throw bad(option, text, e.what());
+      throw option_error(option, text, e.what());
     }
   }
   return axis;
@@ -129,24 +126,24 @@ Distribution parse_distribution(const std::string& text) {
   const std::string option = "--dist", form = "NAME=normal(MU,SIGMA) or NAME=uniform(LO,HI)";
   auto [name, spec] = name_and_value(text, option, form);
   auto open = spec.find('(');
-  if (open == std::string::npos || spec.back() != ')') throw bad(option, text, "expected " + form);
+  if (open == std::string::npos || spec.back() != ')') throw option_error(option, text, "expected " + form);
   std::string kind = trim(spec.substr(0, open));
   std::vector<std::string> args = split_top_level(spec.substr(open + 1, spec.size() - open - 2), ",");
   Distribution d;
   d.name = name;
   if (kind == "normal") d.kind = Distribution::Kind::Normal;
   else if (kind == "uniform") d.kind = Distribution::Kind::Uniform;
-  else throw bad(option, text, "unknown distribution '" + kind + "' (normal, uniform)");
-  if (args.size() != 2) throw bad(option, text, kind + " takes two numbers: " + form);
+  else throw option_error(option, text, "unknown distribution '" + kind + "' (normal, uniform)");
+  if (args.size() != 2) throw option_error(option, text, kind + " takes two numbers: " + form);
   d.a = parse_constant(args[0], option, text);
   d.b = parse_constant(args[1], option, text);
-  if (d.kind == Distribution::Kind::Normal && d.b < 0) throw bad(option, text, "SIGMA must be >= 0");
-  if (d.kind == Distribution::Kind::Uniform && !(d.a < d.b)) throw bad(option, text, "LO must be less than HI");
+  if (d.kind == Distribution::Kind::Normal && d.b < 0) throw option_error(option, text, "SIGMA must be >= 0");
+  if (d.kind == Distribution::Kind::Uniform && !(d.a < d.b)) throw option_error(option, text, "LO must be less than HI");
   // Samples are LO + (HI - LO) u and MU + SIGMA z with |z| < 40: none may overflow.
   if (d.kind == Distribution::Kind::Uniform && !std::isfinite(d.b - d.a))
-    throw bad(option, text, "HI - LO overflows (the range is wider than 1.8e308)");
+    throw option_error(option, text, "HI - LO overflows (the range is wider than 1.8e308)");
   if (d.kind == Distribution::Kind::Normal && !std::isfinite(std::abs(d.a) + 40 * d.b))
-    throw bad(option, text, "MU + 40 SIGMA overflows: samples would be infinite");
+    throw option_error(option, text, "MU + 40 SIGMA overflows: samples would be infinite");
   return d;
 }
 
@@ -158,7 +155,7 @@ ExperimentSpec parse_experiment(const std::string& text, const std::vector<std::
   keys.insert(keys.end(), extra_keys.begin(), extra_keys.end());
   const std::string key_list = join(keys, ", ");
   std::vector<std::string> items = split_top_level(text, ";,");
-  if (items.empty()) throw bad(option, text, "empty experiment (give NAME=VALUE items separated by ';')");
+  if (items.empty()) throw option_error(option, text, "empty experiment (give NAME=VALUE items separated by ';')");
   for (const auto& item : items) {
     auto eq = item.find('='), colon = item.find(':');
     if (eq != std::string::npos && (colon == std::string::npos || eq < colon)) {
@@ -167,21 +164,21 @@ ExperimentSpec parse_experiment(const std::string& text, const std::vector<std::
       continue;
     }
     if (colon == std::string::npos)
-      throw bad(option, text, "'" + item + "' is neither NAME=VALUE nor KEY:VALUE (" + key_list + ")");
+      throw option_error(option, text, "'" + item + "' is neither NAME=VALUE nor KEY:VALUE (" + key_list + ")");
     std::string key = trim(item.substr(0, colon)), value = trim(item.substr(colon + 1));
-    if (value.empty()) throw bad(option, text, "'" + key + ":' needs a value");
+    if (value.empty()) throw option_error(option, text, "'" + key + ":' needs a value");
     if (key == "diagram") e.diagram = value;
     else if (key == "objective") e.objective = value;
     else if (key == "error") e.error = value;
     else if (key == "weight") {
       e.weight = parse_constant(value, option, text);
-      if (*e.weight < 0) throw bad(option, text, "weight must be >= 0");
+      if (*e.weight < 0) throw option_error(option, text, "weight must be >= 0");
     } else if (key == "t-end") {
       e.t_end = parse_constant(value, option, text);
     } else if (std::find(extra_keys.begin(), extra_keys.end(), key) != extra_keys.end()) {
       e.extras.emplace_back(key, value);
     } else {
-      throw bad(option, text, "unknown key '" + key + "' (" + key_list + ")");
+      throw option_error(option, text, "unknown key '" + key + "' (" + key_list + ")");
     }
   }
   return e;
@@ -208,7 +205,7 @@ std::shared_ptr<const DiagramTemplate> TemplateCache::get(const std::string& pat
 void require_parameter(const DiagramTemplate& diagram, const std::string& name, const std::string& option,
                        const std::string& text) {
   if (std::string why = diagram.unknown_parameter_reason(name); !why.empty())
-    throw bad(option, text, diagram.file() + ": " + why);
+    throw option_error(option, text, diagram.file() + ": " + why);
 }
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) != 0; }
