@@ -49,6 +49,19 @@ add_library(blocksim_warnings INTERFACE)
 target_compile_options(blocksim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-restrict)
 add_library(blocksim::warnings ALIAS blocksim_warnings)
 
+# Unity batches for the test executables and the command line: their files are compiled
+# a few at a time in one translation unit, so gtest's, CLI11's and the framework's headers
+# are parsed once per batch instead of once per file. They are most of a build from
+# nothing, and CI builds twice (release, sanitizers): the test objects took about 60 %
+# less CPU (1,500 s to about 500 s, release). Off for the quickest rebuild of one file.
+option(BLOCKSIM_UNITY_BUILD "compile the tests and the command line in unity batches" ON)
+set(BLOCKSIM_UNITY_BATCH 8 CACHE STRING "source files per unity batch")
+function(blocksim_unity_batches target)
+  if(BLOCKSIM_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${BLOCKSIM_UNITY_BATCH})
+  endif()
+endfunction()
+
 add_subdirectory(framework)
 add_subdirectory(blocks)
 add_subdirectory(models)

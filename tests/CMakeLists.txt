@@ -1,21 +1,15 @@
 include(GoogleTest)
 add_subdirectory(plugins)
-# Unity batches: the test files of an executable are compiled a few at a time in one
-# translation unit, so gtest's, gmock's and the framework's headers are parsed once per
-# batch instead of once per file (measured: about 60 % less CPU for the test objects;
-# they are most of a build from nothing, and CI builds twice: release and sanitizers).
-# Each test file keeps its helpers in a namespace named after the file, so batched files
-# cannot collide. A file with its own compile definitions is compiled on its own (CMake).
-option(BLOCKSIM_UNITY_TESTS "compile the test executables in unity batches" ON)
-set(BLOCKSIM_UNITY_BATCH 8 CACHE STRING "test files per unity batch")
+# Unity batches (BLOCKSIM_UNITY_BUILD, the top CMakeLists.txt): each test file keeps its
+# helpers in a namespace named after the file, so batched files cannot collide
+# (TestNamespacesCheck below). A file with its own compile definitions is compiled on
+# its own (CMake does that).
 # One test executable per source area; each file there is a suite.
 foreach(area framework analysis blocks models diagrams cluster tools)
   file(GLOB_RECURSE area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
   if(area_tests)
     add_executable(${area}_tests ${area_tests})
-    if(BLOCKSIM_UNITY_TESTS)
-      set_target_properties(${area}_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${BLOCKSIM_UNITY_BATCH})
-    endif()
+    blocksim_unity_batches(${area}_tests)
     # tinyxml2: suites that check that a written SVG or XML file parses.
     target_link_libraries(${area}_tests PRIVATE blocksim::all blocksim::testing GTest::gtest_main
                           GTest::gmock blocksim::warnings tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)

@@ -11,6 +11,7 @@ file(GLOB serve_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/serve/*.cp
 list(APPEND cli_sources ${serve_sources})
 add_library(blocksim_cli STATIC ${cli_sources})
 add_library(blocksim::cli ALIAS blocksim_cli)
+blocksim_unity_batches(blocksim_cli)  # CLI11 and cpp-httplib are parsed once per batch
 target_link_libraries(blocksim_cli PUBLIC blocksim::all blocksim::paper blocksim::version CLI11::CLI11
                       nlohmann_json::nlohmann_json Threads::Threads PRIVATE PkgConfig::HTTPLIB tinyxml2::tinyxml2 blocksim::warnings)
 # Where `reproduce-paper` finds the shipped diagrams and `serve` the built editor

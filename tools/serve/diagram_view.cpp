@@ -8,6 +8,7 @@
 #include "framework/registry.h"
 #include "framework/text.h"
 #include "tools/serve/block_ports.h"
+#include "tools/serve/edit_helpers.h"
 
 namespace fs = std::filesystem;
 using tinyxml2::XMLElement;
@@ -32,11 +33,6 @@ std::vector<std::string> split_port_list(const std::string& text) {
 }
 
 namespace {
-
-std::string attr(const XMLElement* el, const char* name) {
-  const char* value = el->Attribute(name);
-  return value ? value : "";
-}
 
 nlohmann::json parameters_of(const XMLElement* level) {
   nlohmann::json params = nlohmann::json::array();

@@ -1,4 +1,5 @@
-// What the edits of the parts of a diagram share (diagram_edits.cpp, port_log_edits.cpp).
+// What the edits of the parts of a diagram share (diagram_edits.cpp, port_log_edits.cpp),
+// and with the editor's view of a diagram (diagram_view.cpp).
 #pragma once
 
 #include <tinyxml2.h>
@@ -8,6 +9,12 @@
 #include <string>
 
 namespace blocksim::serve {
+
+// The attribute's text, "" when the element does not have it.
+inline std::string attr(const tinyxml2::XMLElement* el, const char* name) {
+  const char* value = el->Attribute(name);
+  return value ? value : "";
+}
 
 // j[key] as a string; InputError "edits: WHERE: 'KEY' must be a string" otherwise.
 std::string text_of(const nlohmann::json& j, const char* key, const std::string& where);

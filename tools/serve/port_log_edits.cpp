@@ -12,11 +12,6 @@ namespace blocksim::serve {
 
 namespace {
 
-std::string attr(const XMLElement* el, const char* name) {
-  const char* value = el->Attribute(name);
-  return value ? value : "";
-}
-
 // Sets the optional text attributes `names` of `el` from `item`: changed ones set,
 // empty or missing ones removed.
 void set_optional(XMLElement* el, const nlohmann::json& item, std::initializer_list<const char*> names,
