@@ -13,6 +13,18 @@ namespace blocksim {
 std::string_view trim_view(std::string_view text);
 inline std::string trim(std::string_view text) { return std::string(trim_view(text)); }
 
+// True when `name` is an identifier: a letter or '_', then letters, digits and '_'
+// (block, port and parameter names). A loop, not std::regex: libstdc++'s regex
+// recurses once per character, and a name of a few hundred thousand letters
+// overflowed the stack.
+inline bool is_identifier(std::string_view name) {
+  auto letter = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; };
+  if (name.empty() || !letter(name.front())) return false;
+  for (char c : name)
+    if (!letter(c) && !(c >= '0' && c <= '9')) return false;
+  return true;
+}
+
 // `v` as an error message shows it: six significant digits, as std::ostream prints
 // a double ("0.5", "1e-09", "inf"); format_number (framework/io) gives the shortest
 // text that reads back exactly, for files.

@@ -10,7 +10,6 @@
 #include <list>
 #include <map>
 #include <memory>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -41,10 +40,7 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
-bool valid_name(const std::string& n) {
-  static const std::regex re("[A-Za-z_][A-Za-z0-9_]*");
-  return std::regex_match(n, re);
-}
+bool valid_name(const std::string& n) { return is_identifier(n); }
 
 struct Definition {
   std::string name;

@@ -42,12 +42,17 @@ std::string report_text(const SimulationResult& r) {
   return out.str();
 }
 
-// The JSON of every <script class="signal-data"> block.
+// The JSON of every <script class="signal-data"> block. Found with find, not std::regex:
+// libstdc++'s regex recurses once per character of a match, and a long record's block
+// overflowed the stack under AddressSanitizer.
 std::vector<nlohmann::json> data_blocks(const std::string& html) {
   std::vector<nlohmann::json> blocks;
-  const std::regex block(R"(<script type="application/json" class="signal-data"[^>]*>([^<]*)</script>)");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), block); it != std::sregex_iterator(); ++it)
-    blocks.push_back(nlohmann::json::parse((*it)[1].str()));
+  const std::string open = R"(<script type="application/json" class="signal-data")", close = "</script>";
+  for (size_t at = html.find(open); at != std::string::npos; at = html.find(open, at + 1)) {
+    const size_t body = html.find('>', at) + 1, end = html.find(close, body);
+    if (body == 0 || end == std::string::npos) break;
+    blocks.push_back(nlohmann::json::parse(html.substr(body, end - body)));
+  }
   return blocks;
 }
 

@@ -157,6 +157,13 @@ std::vector<Case> cases() {
       {"name_of_20000_letters",
        [](const fs::path& d) { return run_lag(d, R"(t_end="1")", {"--set", std::string(20000, 'K') + "=1"}); }, 2,
        "has no parameter 'KKKK"},
+      // Names were checked with std::regex, which recursed once per character: a
+      // block name of 300,000 characters overflowed the stack (exit 139).
+      {"block_name_of_300000_characters",
+       [](const fs::path& d) {
+         return run_xml(d, lag_diagram(R"(t_end="1")", "<block type=\"Gain\" name=\"9" + std::string(300000, 'a') + "\"/>\n"));
+       },
+       2, "invalid name '9aaaa"},
       {"monte_carlo_1e8",
        [](const fs::path& d) {
          write_file(d / "lag.xml", lag_diagram());
@@ -318,6 +325,15 @@ constexpr double kSanitizerSlowdown = 1.0;
 #else
 constexpr double kSanitizerSlowdown = 1.0;
 #endif
+
+// A valid name of 300,000 letters is only long: the diagram loads and runs.
+TEST_F(ReliabilityCli, AVeryLongBlockNameIsAcceptedWithoutRecursion) {
+  const std::string name(300000, 'g');
+  write_file(path("long.xml"), lag_diagram(R"(t_end="1")", "<block type=\"Gain\" name=\"" + name + "\" K=\"3\"/>\n"
+                                           "<connect from=\"lag\" to=\"" + name + "\"/>\n"));
+  const auto r = run({"check", path("long.xml").string()});
+  EXPECT_EQ(r.code, 0) << r.err.substr(0, 400);
+}
 
 // The 4,000-loop algebraic system: `check` compiles and reports it without solving it.
 TEST_F(ReliabilityCli, CheckOfFourThousandCoupledLoopsIsQuick) {

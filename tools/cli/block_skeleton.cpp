@@ -1,9 +1,9 @@
 #include "tools/cli/block_skeleton.h"
 
 #include <cctype>
-#include <regex>
 
 #include "framework/error.h"
+#include "framework/text.h"
 #include "framework/version.h"
 
 namespace blocksim::cli {
@@ -159,8 +159,11 @@ std::string snake_case(const std::string& pascal_case) {
 }
 
 std::vector<SkeletonFile> block_skeleton(const std::string& name) {
-  static const std::regex pascal("[A-Z][A-Za-z0-9]*");
-  if (!std::regex_match(name, pascal))
+  // PascalCase: a capital letter, then letters and digits (no std::regex: it recurses
+  // once per character, and the name comes from the command line).
+  const bool pascal = !name.empty() && name[0] >= 'A' && name[0] <= 'Z' && is_identifier(name) &&
+                      name.find('_') == std::string::npos;
+  if (!pascal)
     throw InputError("new-block: the block type name must be PascalCase (a capital letter, then letters and digits), got '" +
                      name + "'");
   const std::string snake = snake_case(name);

@@ -2,17 +2,32 @@
 
 #include <tinyxml2.h>
 
+#include <cctype>
 #include <fstream>
-#include <regex>
+#include <optional>
 #include <sstream>
 
 #include "framework/error.h"
 #include "framework/loader/xml_loader.h"
 #include "framework/model/compiled_model.h"
+#include "framework/text.h"
 
 namespace blocksim::serve {
 
 namespace {
+
+// The identifier right after the first `prefix` in `message` ("parameter 'gain'" gives
+// "gain"), followed by `end` when one is given; nothing otherwise. Not std::regex: its
+// recursion per character overflows the stack on a long name in a message.
+std::optional<std::string> name_after(const std::string& message, const std::string& prefix, char end = '\0') {
+  const size_t at = message.find(prefix);
+  if (at == std::string::npos) return std::nullopt;
+  size_t from = at + prefix.size(), to = from;
+  while (to < message.size() && (std::isalnum(static_cast<unsigned char>(message[to])) || message[to] == '_')) ++to;
+  const std::string name = message.substr(from, to - from);
+  if (!is_identifier(name) || (end && (to == message.size() || message[to] != end))) return std::nullopt;
+  return name;
+}
 
 const tinyxml2::XMLElement* element_at(const tinyxml2::XMLElement* level, int line) {
   for (const auto* c = level->FirstChildElement(); c; c = c->NextSiblingElement()) {
@@ -53,10 +68,8 @@ nlohmann::json located_error(const InputError& e, const std::string& xml, const 
           break;
         }
     }
-  static const std::regex parameter(R"(parameter '([A-Za-z_][A-Za-z0-9_]*)')");
-  static const std::regex setting(R"(<simulation> ([a-z_]+))");
-  std::smatch m;
-  if (std::regex_search(e.message(), m, parameter) || std::regex_search(e.message(), m, setting)) error["param"] = m[1].str();
+  if (auto name = name_after(e.message(), "parameter '", '\'')) error["param"] = *name;
+  else if (auto setting = name_after(e.message(), "<simulation> ")) error["param"] = *setting;
   return error;
 }
 
