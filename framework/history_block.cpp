@@ -2,8 +2,20 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace blocksim {
+
+void declare_delay_history_params(ParamSchema& s, std::string y0_unit) {
+  s.scalar("y0", std::move(y0_unit), "0",
+           "the delayed input's value before the start (the output reads it while t - delay < t0), every element")
+      .integer("buffer_limit", "0", "the most history samples kept (0: no limit); more fails the run",
+               checks::nonnegative());
+}
+
+void append_delay_breaking_points(double t0, double tau, double t_end, std::vector<double>& times) {
+  for (int k = 1; k <= kDelayBreakingPoints && t0 + k * tau <= t_end; ++k) times.push_back(t0 + k * tau);
+}
 
 History HistoryBlock::declare_history(InputPort u, double max_delay, double min_delay, long max_samples) {
   if (u.index < 0) throw std::logic_error("declare_history: an undeclared input");

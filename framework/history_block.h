@@ -21,12 +21,30 @@
 // pointers are the run's. A block is in one run at a time (framework/model).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "framework/block.h"
+#include "framework/param.h"
 #include "framework/signal_history.h"
 
 namespace blocksim {
+
+// The parameters every delay block declares (TransportDelay, VariableTransportDelay,
+// pneumatic::PneumaticLine), in one place so their names and texts agree: y0 [unit],
+// the delayed input's value before the start (a delay-differential equation's
+// initial history), and buffer_limit, the most history samples kept (0: no limit;
+// more fails the run naming the block; HistoryDecl::max_samples).
+void declare_delay_history_params(ParamSchema& s, std::string y0_unit = "-");
+
+// A constant delay's breaking points t0 + k tau, k = 1..kDelayBreakingPoints, that
+// are <= t_end, appended to `times` (Block::discontinuities). The delayed signal
+// jumps at t0 + tau (from y0 to u(t0)) and, in a delay-differential loop, the
+// solution's k-th derivative jumps at t0 + k tau (R. Bellman and K. L. Cooke,
+// "Differential-Difference Equations", 1963, ch. 3, the method of steps); a higher
+// derivative's jump is beyond BDF's order, so five are enough.
+inline constexpr int kDelayBreakingPoints = 5;
+void append_delay_breaking_points(double t0, double tau, double t_end, std::vector<double>& times);
 
 // A block-local history: the index of its declaration.
 struct History {

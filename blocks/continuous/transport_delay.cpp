@@ -5,10 +5,8 @@
 namespace blocksim::blocks {
 
 void TransportDelay::declare_params(ParamSchema& s) {
-  s.scalar("delay", "s", "1", "dead time tau, > 0", checks::positive())
-      .scalar("y0", "-", "0", "output until t0 + delay, every element")
-      .integer("buffer_limit", "0", "the most history samples kept (0: no limit); more fails the run",
-               checks::nonnegative());
+  s.scalar("delay", "s", "1", "dead time tau, > 0", checks::positive());
+  declare_delay_history_params(s);
 }
 
 TransportDelay::TransportDelay(const Params& p) : tau_(p.scalar("delay")), y0_(p.scalar("y0")) {
@@ -25,7 +23,7 @@ void TransportDelay::outputs(const Context& c) const {
 }
 
 void TransportDelay::discontinuities(double t0, double t_end, std::vector<double>& times) const {
-  for (int k = 1; k <= kBreakingPoints && t0 + k * tau_ <= t_end; ++k) times.push_back(t0 + k * tau_);
+  append_delay_breaking_points(t0, tau_, t_end, times);
 }
 
 void TransportDelay::partials(const Context&, const Partials&) const {}

@@ -8,13 +8,14 @@
 // jumps (t0 + tau, from y0 to u(t0)) and, in a delay-differential loop, where the
 // solution's derivatives jump (t0 + k tau: the k-th derivative, R. Bellman and K. L.
 // Cooke, "Differential-Difference Equations", 1963, ch. 3, the method of steps),
-// are solver stops for k = 1..5 (a higher derivative's jump is beyond BDF's order);
+// are solver stops for k = 1..5 (append_delay_breaking_points, framework/history_block.h);
 // so are the diagram's other edges moved by k tau (HistoryRecorder::stops), where a
 // delayed edge arrives.
 // No direct feedthrough: a loop through a TransportDelay is not algebraic.
 // Ports: in u (any width), out y (width of u).
-// Parameters: delay tau [s] > 0, y0 [-] (initial output), buffer_limit [-] (the most
-// samples kept, 0: no limit; more fails the run naming the block).
+// Parameters: delay tau [s] > 0; y0 [-] (u before the start: the output until
+// t0 + tau) and buffer_limit [-] (the most samples kept, 0: no limit; more fails the
+// run naming the block), declared by declare_delay_history_params.
 // Partials: none nonzero (y reads no present input or state).
 #pragma once
 
@@ -30,8 +31,6 @@ class TransportDelay : public Block, public HistoryBlock {
   void outputs(const Context& c) const override;
   void discontinuities(double t0, double t_end, std::vector<double>& times) const override;
   void partials(const Context& c, const Partials& p) const override;
-
-  static constexpr int kBreakingPoints = 5;
 
  private:
   double tau_, y0_;

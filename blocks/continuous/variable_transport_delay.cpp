@@ -7,10 +7,8 @@
 namespace blocksim::blocks {
 
 void VariableTransportDelay::declare_params(ParamSchema& s) {
-  s.scalar("max_delay", "s", "1", "longest delay kept; tau is clamped to [0, max_delay]", checks::positive())
-      .scalar("y0", "-", "0", "output while t - delay is before the start, every element")
-      .integer("buffer_limit", "0", "the most history samples kept (0: no limit); more fails the run",
-               checks::nonnegative());
+  s.scalar("max_delay", "s", "1", "longest delay kept; tau is clamped to [0, max_delay]", checks::positive());
+  declare_delay_history_params(s);
 }
 
 VariableTransportDelay::VariableTransportDelay(const Params& p)

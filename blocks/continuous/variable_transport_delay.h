@@ -10,7 +10,8 @@
 // near 0; cap the step with max_step for more).
 // y depends directly on tau, not on u: a loop through u is not algebraic.
 // Ports: in u (any width), tau [s] (scalar); out y (width of u).
-// Parameters: max_delay [s] > 0, y0 [-] (initial output), buffer_limit [-] (0: no limit).
+// Parameters: max_delay [s] > 0; y0 [-] (u before the start) and buffer_limit [-]
+// (0: no limit), declared by declare_delay_history_params (framework/history_block.h).
 // Partials: dy/dtau = -u'(t - d), the slope of the recorded cubic, where the clamp
 // is inactive (0 < tau < max_delay), else 0; dy/du = 0 (the present u is never read).
 #pragma once

@@ -11,6 +11,7 @@
 #include "framework/analysis/operating_point.h"
 #include "framework/loader/xml_loader.h"
 #include "framework/model/compiled_model.h"
+#include "framework/model/diagram.h"
 
 namespace blocksim::analysis {
 namespace {
@@ -90,6 +91,30 @@ TEST(PneumaticLinear, CascadeAAndBMatchDifferencesOfTheNonlinearModel) {
     EXPECT_NEAR(lin.B(i, 0), diff, 1e-5 * std::max(1.0, std::abs(diff))) << model->state_names()[i];
   }
   EXPECT_GT(lin.B.norm(), 0) << "the reference reaches the states at this point";
+}
+
+// A delay is a constant in a linearisation (docs/blocks.md, "History"; no Pade
+// approximation): there is no recorded past, so a PneumaticLine reads its valve end
+// as y0 and is the flow phi(P) y0. The valve flow has no effect (B's first column is
+// 0, where e^(-s tau) would be 1 at s = 0); the chamber pressure enters through phi:
+// d(mdot)/dP = phi Rt R T l / (2 c P^2) y0, computed here from the paper's formulas.
+TEST(PneumaticLinear, ALineIsAConstantFlowInALinearisation) {
+  Diagram d("line_linear");
+  d.add("Constant", "valve", {{"value", "1e-3"}});
+  d.add("Constant", "chamber", {{"value", "3e5"}});
+  d.add("PneumaticLine", "line", {{"y0", "2e-3"}});
+  d.add("Integrator", "mass");
+  d.connect("valve", "line.mdot_in");
+  d.connect("chamber", "line.P");
+  d.connect("line", "mass.u");
+  const LinearModel lin = linearize(std::move(d), {0, {}}, {{{"valve", "chamber"}, {"mass"}, {}}, "analytic"});
+  ASSERT_EQ(lin.B.rows(), 1);
+  ASSERT_EQ(lin.B.cols(), 2);
+  EXPECT_EQ(lin.B(0, 0), 0.0) << "the valve flow reaches the chamber only through the delay's past";
+  const double c = std::sqrt(1.4 * 287 * 293.15), P = 3e5;
+  const double decay = 32 * 1.81e-5 / (4e-3 * 4e-3) * 287 * 293.15 * 0.5 / (2 * c);
+  const double dmdot_dP = std::exp(-decay / P) * decay / (P * P) * 2e-3;  // 4.89e-11 kg/(s Pa)
+  EXPECT_NEAR(lin.B(0, 1), dmdot_dP, 1e-9 * dmdot_dP);
 }
 
 }  // namespace

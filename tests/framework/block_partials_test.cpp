@@ -256,11 +256,11 @@ std::vector<Case> cases() {
          h.set_input("PA", uniform(r, 1, 6) * kPa);
          h.set_input("PB", uniform(r, 1, 6) * kPa);
        }},
-      {"PneumaticLine", "PneumaticLine", {},
+      // No recorded past here: the valve end reads y0, so dmdot/dP = phi'(P) y0.
+      {"PneumaticLine", "PneumaticLine", {{"y0", "3e-3"}},
        [](BlockHarness& h, Rng& r) {
          h.set_input("mdot_in", uniform(r, -5e-3, 5e-3));
          h.set_input("P", uniform(r, 1, 6) * kPa);
-         h.states() = {uniform(r, -5e-3, 5e-3)};
        }},
       {"PID (setpoint, feed-forward, tracking)", "PID",
        {{"Kp", "2"}, {"Ki", "3"}, {"Kd", "0.5"}, {"N", "10"}, {"umin", "-1"}, {"umax", "4"}, {"structure", "setpoint"},

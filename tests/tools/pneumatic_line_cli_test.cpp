@@ -1,0 +1,76 @@
+// PneumaticLine as a user meets it through `blocksim`: bad parameters and the
+// refusal of a diagram whose algebraic loop (which needs IDA) contains the line are
+// bad input (exit 2, FILE:LINE naming the block, nothing written); the detailed
+// actuator that uses the line loads and checks clean.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "tests/tools/cli_support.h"
+
+namespace blocksim::cli_testing {
+namespace {
+
+class PneumaticLineCli : public CliTest {
+ protected:
+  // A line between a constant valve flow and a pressure; `pressure_from` drives its
+  // P ("supply": a constant; "loop": 3 bar minus 1e7 times its own output).
+  std::filesystem::path line_diagram(const std::string& line_attributes, const std::string& pressure_from) const {
+    const std::filesystem::path p = path("line.xml");
+    std::ofstream(p) << R"(<diagram name="line">
+  <block type="Constant" name="valve" value="1e-3"/>
+  <block type="Constant" name="supply" value="3e5"/>
+  <block type="Gain" name="drop" K="1e7"/>
+  <block type="Sum" name="loop" signs="+-"/>
+  <block type="PneumaticLine" name="tube" )" << line_attributes << R"(/>
+  <block type="Integrator" name="mass"/>
+  <connect from="valve" to="tube.mdot_in"/>
+  <connect from="supply" to="loop.in1"/>
+  <connect from="tube" to="drop"/>
+  <connect from="drop" to="loop.in2"/>
+  <connect from=")" << pressure_from << R"(" to="tube.P"/>
+  <connect from="tube" to="mass"/>
+  <log signal="mass" as="mass"/>
+  <simulation t_end="0.01"/>
+</diagram>
+)";
+    return p;
+  }
+};
+
+TEST_F(PneumaticLineCli, NonPositiveOrInfiniteParametersAreBadInputNamingBlockAndParameter) {
+  for (const std::string bad : {"l=\"0\"", "D=\"-4e-3\"", "mu=\"0\"", "T=\"inf\"", "k=\"1\"", "R=\"nan\""}) {
+    const std::filesystem::path diagram = line_diagram(bad, "supply");
+    const Result r = run({"run", diagram.string(), "--out", path("y.csv").string()});
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.out << r.err;
+    const std::string name = bad.substr(0, bad.find('='));
+    EXPECT_NE(r.err.find(diagram.string() + ":6: error:"), std::string::npos) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("'tube'"), std::string::npos) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("'" + name + "'"), std::string::npos) << bad << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(path("y.csv"))) << bad;
+  }
+}
+
+TEST_F(PneumaticLineCli, AnAlgebraicLoopThroughTheLineIsBadInputAndWritesNothing) {
+  const std::filesystem::path diagram = line_diagram("", "loop");
+  const Result r = run({"run", diagram.string(), "--out", path("y.csv").string()});
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find(diagram.string() + ":6: error: block 'tube' (PneumaticLine) records a signal history"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("this diagram's algebraic loops need ida"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path("y.csv")));
+  // Without the loop the same line runs.
+  const Result fine = run({"run", line_diagram("", "supply").string(), "--out", path("y.csv").string()});
+  EXPECT_EQ(fine.code, 0) << fine.out << fine.err;
+}
+
+TEST_F(PneumaticLineCli, TheDetailedActuatorChecksClean) {
+  const Result r =
+      run({"check", std::string(BLOCKSIM_SOURCE_DIR) + "/diagrams/variants/detailed_actuator/closed_loop_cascade.xml"});
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+}
+
+}  // namespace
+}  // namespace blocksim::cli_testing
