@@ -7,8 +7,8 @@
        data/valve_characteristic.csv by a Lookup1D (natural spline), split into the
        four paths by ValvePaths;
      - leakage past the piston seal from chamber A to chamber B (ChamberLeakage);
-     - a tube between each valve port and its chamber (PneumaticLine: delay l/c as a
-       lag, laminar attenuation);
+     - a tube between each valve port and its chamber (PneumaticLine: the valve flow
+       delayed by exactly l/c, attenuated by laminar friction);
      - sampled sensors with noise and quantisation (Sensor): the outports x, PA, PB are
        what the position and pressure sensors read, as on a test bench; v is the true
        velocity (the cascade's inner loop uses it as the paper does).
