@@ -104,11 +104,16 @@ SolverOptions HistoryRecorder::capped(SolverOptions o, SolverMethod method) cons
     const auto& d = blocks[static_cast<size_t>(b)];
     return "block '" + d.path + "' (" + d.type + ")";
   };
-  if (method == SolverMethod::Ida)
+  if (method == SolverMethod::Ida) {
+    // Chosen for the diagram's algebraic loops, or by the user on a diagram without.
+    const std::string why = model_.num_algebraic() > 0
+                                ? "this diagram's algebraic loops need ida: break them (a Memory or a delay in the "
+                                  "loop) or remove the history block"
+                                : "ida does not: choose one of those (the diagram has no algebraic loop)";
     throw InputError(blocks[static_cast<size_t>(signals_.front().block)].where,
                      who(signals_.front().block) + " records a signal history, which needs a solver that reports "
-                     "its steps (cvode-bdf, cvode-adams, rk4); this diagram's algebraic loops need ida: break "
-                     "them (a Memory or a delay in the loop) or remove the history block");
+                     "its steps (cvode-bdf, cvode-adams, rk4); " + why);
+  }
   double delay = 0;
   const int b = shortest_delay_block(delay);
   if (b < 0 || model_.num_states() == 0) return o;  // nothing integrates: no step to cap

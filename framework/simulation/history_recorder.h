@@ -9,7 +9,8 @@
 // back-end's max_step; RK4's fixed step must not be longer, or the run is refused);
 // a shorter delay (a VariableTransportDelay near 0) reads the last accepted step's
 // polynomial, extrapolated over at most one step. IDA does not report its steps, so
-// a diagram that needs it (algebraic loops) cannot have histories: refused too.
+// a diagram that needs it (algebraic loops) or chooses it cannot have histories:
+// refused too, saying which.
 #pragma once
 
 #include <memory>

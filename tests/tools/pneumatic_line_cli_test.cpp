@@ -1,6 +1,6 @@
 // PneumaticLine as a user meets it through `blocksim`: bad parameters and the
-// refusal of a diagram whose algebraic loop (which needs IDA) contains the line are
-// bad input (exit 2, FILE:LINE naming the block, nothing written); the detailed
+// refusal of a diagram whose algebraic loop (which needs IDA) contains the line, or
+// of IDA chosen for a diagram with a line, are bad input (exit 2, FILE:LINE naming the block, nothing written); the detailed
 // actuator that uses the line loads and checks clean.
 #include <gtest/gtest.h>
 
@@ -61,9 +61,18 @@ TEST_F(PneumaticLineCli, AnAlgebraicLoopThroughTheLineIsBadInputAndWritesNothing
       << r.err;
   EXPECT_NE(r.err.find("this diagram's algebraic loops need ida"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(path("y.csv")));
-  // Without the loop the same line runs.
-  const Result fine = run({"run", line_diagram("", "supply").string(), "--out", path("y.csv").string()});
+  // Without the loop the same line runs, but not under an IDA the user chose.
+  const std::filesystem::path no_loop = line_diagram("", "supply");
+  const Result fine = run({"run", no_loop.string(), "--out", path("y.csv").string()});
   EXPECT_EQ(fine.code, 0) << fine.out << fine.err;
+  std::filesystem::remove(path("y.csv"));
+  const Result ida = run({"run", no_loop.string(), "--solver", "ida", "--out", path("y.csv").string()});
+  EXPECT_EQ(ida.code, 2) << ida.out << ida.err;
+  EXPECT_NE(ida.err.find("needs a solver that reports its steps (cvode-bdf, cvode-adams, rk4); ida does not: "
+                         "choose one of those (the diagram has no algebraic loop)"),
+            std::string::npos)
+      << ida.err;
+  EXPECT_FALSE(std::filesystem::exists(path("y.csv")));
 }
 
 TEST_F(PneumaticLineCli, TheDetailedActuatorChecksClean) {
