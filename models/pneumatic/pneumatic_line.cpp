@@ -50,4 +50,5 @@ void PneumaticLine::partials(const Context& c, const Partials& p) const {
 }  // namespace blocksim::pneumatic
 
 BLOCKSIM_REGISTER_BLOCK(blocksim::pneumatic::PneumaticLine, "PneumaticLine", "pneumatic",
-                        "tube: mass flow delayed by l/c and attenuated by laminar friction (Richer & Hurmuzlu 2000)")
+                        "tube: mdot = phi(P) mdot_in(t - l/c), phi = exp(-32 mu R T l/(2 D^2 P c)), c = sqrt(k R T) "
+                        "(Richer & Hurmuzlu 2000); y0 before the start")
