@@ -20,7 +20,7 @@
 // through mdot_in (valve flow -> chamber pressure -> valve flow) is not algebraic.
 // Without a recorded past (a BlockHarness, `blocksim linearize`) every read gives y0,
 // so a linearisation sees the line as the constant flow phi(P) y0, as it sees a
-// TransportDelay as a constant (docs/blocks.md, "History blocks").
+// TransportDelay as a constant (docs/blocks.md, "History").
 // Ports: in mdot_in [kg/s] (valve end), P [Pa abs] (the line's pressure, the
 // chamber's); out mdot [kg/s] (chamber end). No states.
 // Parameters: l [m] length, D [m] inner diameter, mu [Pa s], k [-] > 1, R [J/(kg K)],
