@@ -1,7 +1,8 @@
 // The analytic Jacobian of the detailed actuator in the middle of a run, where its
 // PneumaticLines read the valve flow's recorded past: the chain rule over the
-// blocks' partials (the lines' dmdot/dP = phi'(P) mdot_in(t - tau) among them)
-// against central differences of the whole right-hand side at the same point.
+// blocks' partials (analysis::model_jacobian, as `blocksim linearize` takes it; the
+// lines' dmdot/dP = phi'(P) mdot_in(t - tau) among them) against central
+// differences of the whole right-hand side at the same point.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,8 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "framework/analysis/linearizer.h"
 #include "framework/jacobian/analytic_jacobian.h"
-#include "framework/jacobian/jacobian_sparsity.h"
 #include "framework/loader/xml_loader.h"
 #include "framework/model/compiled_model.h"
 #include "framework/simulation/simulator.h"
@@ -42,18 +43,6 @@ std::vector<double> detailed_actuator_differences(CompiledModel& m, double t, st
   return dense;
 }
 
-std::vector<double> detailed_actuator_analytic(CompiledModel& m, double t, const std::vector<double>& x) {
-  AnalyticJacobian jac(m, jacobian_sparsity(m));
-  std::vector<double> values(static_cast<size_t>(jac.pattern().nonzeros()));
-  EXPECT_TRUE(jac.evaluate(t, x.data(), values.data()));
-  const int n = m.num_states();
-  std::vector<double> dense(static_cast<size_t>(n) * n, 0.0);
-  const SparsityPattern& p = jac.pattern();
-  for (int j = 0; j < n; ++j)
-    for (int k = p.col_start[j]; k < p.col_start[j + 1]; ++k) dense[static_cast<size_t>(p.rows[k]) * n + j] = values[k];
-  return dense;
-}
-
 TEST(DetailedActuatorJacobian, MidRunTheAnalyticJacobianMatchesDifferencesThroughTheLines) {
   LoadedDiagram loaded =
       load_diagram(BLOCKSIM_SOURCE_DIR "/diagrams/variants/detailed_actuator/closed_loop_cascade.xml");
@@ -69,8 +58,10 @@ TEST(DetailedActuatorJacobian, MidRunTheAnalyticJacobianMatchesDifferencesThroug
   const double t = sim.time();
   const std::vector<double> x = sim.state();
   std::vector<double> noise;
-  const std::vector<double> analytic = detailed_actuator_analytic(*m, t, x);
   const std::vector<double> fd = detailed_actuator_differences(*m, t, x, noise);
+  std::string method, reason;
+  const Eigen::MatrixXd analytic = analysis::model_jacobian(*m, t, x, "analytic", method, reason);
+  ASSERT_EQ(method, "analytic");
   const int n = m->num_states();
   const auto& names = m->state_names();
   int nonzeros = 0;
@@ -83,8 +74,8 @@ TEST(DetailedActuatorJacobian, MidRunTheAnalyticJacobianMatchesDifferencesThroug
     for (int j = 0; j < n; ++j) row_max = std::max(row_max, std::abs(fd[static_cast<size_t>(i) * n + j]));
     for (int j = 0; j < n; ++j) {
       const size_t k = static_cast<size_t>(i) * n + j;
-      nonzeros += analytic[k] != 0;
-      EXPECT_NEAR(analytic[k], fd[k], 1e-6 * std::abs(fd[k]) + noise[k] + 1e-9 * row_max)
+      nonzeros += analytic(i, j) != 0;
+      EXPECT_NEAR(analytic(i, j), fd[k], 1e-6 * std::abs(fd[k]) + noise[k] + 1e-9 * row_max)
           << names[i] << " / " << names[j];
     }
   }
