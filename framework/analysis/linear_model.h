@@ -25,6 +25,10 @@ struct LinearModel {
   std::string method_reason;  // why differences, "" for analytic
   double time = 0;             // the operating point's time
   bool loop_transfer = false;  // outputs are the loop transfer's (L = -y/u, sign applied)
+  // The blocks that read a recorded past (TransportDelay, PneumaticLine, Memory...):
+  // outside a run there is none, so each reads its initial value and is a constant
+  // here (no e^(-s tau); docs/blocks.md, "History"). Their paths, in diagram order.
+  std::vector<std::string> constant_history_blocks;
 };
 
 // Eigenvalues of A.

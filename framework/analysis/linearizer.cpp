@@ -5,6 +5,7 @@
 #include <map>
 
 #include "framework/error.h"
+#include "framework/history_block.h"
 #include "framework/jacobian/analytic_jacobian.h"
 #include "framework/jacobian/jacobian_sparsity.h"
 
@@ -155,6 +156,9 @@ LinearModel linearize(Diagram diagram, const OperatingPoint& op, const Linearize
   }
   lin.time = op.time;
   lin.loop_transfer = inst.loop_transfer;
+  for (const BlockInstance& b : model->diagram().blocks())
+    if (const auto* h = dynamic_cast<const HistoryBlock*>(b.block.get()); h && !h->histories().empty())
+      lin.constant_history_blocks.push_back(b.path);
   return lin;
 }
 

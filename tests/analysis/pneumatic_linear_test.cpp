@@ -115,6 +115,7 @@ TEST(PneumaticLinear, ALineIsAConstantFlowInALinearisation) {
   const double decay = 32 * 1.81e-5 / (4e-3 * 4e-3) * 287 * 293.15 * 0.5 / (2 * c);
   const double dmdot_dP = std::exp(-decay / P) * decay / (P * P) * 2e-3;  // 4.89e-11 kg/(s Pa)
   EXPECT_NEAR(lin.B(0, 1), dmdot_dP, 1e-9 * dmdot_dP);
+  EXPECT_EQ(lin.constant_history_blocks, std::vector<std::string>{"line"}) << "the model says which blocks it held";
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "tests/tools/cli_support.h"
@@ -79,6 +80,19 @@ TEST_F(PneumaticLineCli, TheDetailedActuatorChecksClean) {
   const Result r =
       run({"check", std::string(BLOCKSIM_SOURCE_DIR) + "/diagrams/variants/detailed_actuator/closed_loop_cascade.xml"});
   EXPECT_EQ(r.code, 0) << r.out << r.err;
+}
+
+// The lines are constants in a linearisation, and the output says so.
+TEST_F(PneumaticLineCli, LinearizeNamesTheLinesItHoldsConstant) {
+  const Result r = run({"linearize", std::string(BLOCKSIM_SOURCE_DIR) + "/diagrams/variants/detailed_actuator/open_loop_step.xml",
+                        "--input", "u", "--output", "v", "--json", path("lin.json").string()});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("history blocks: constant, at their initial value (no past outside a run, no e^(-s tau)): "
+                       "plant/line_A plant/line_B\n"),
+            std::string::npos)
+      << r.out;
+  const nlohmann::json lin = nlohmann::json::parse(slurp(path("lin.json")));
+  EXPECT_EQ(lin["constant_history_blocks"], nlohmann::json::array({"plant/line_A", "plant/line_B"})) << lin.dump();
 }
 
 }  // namespace

@@ -70,6 +70,11 @@ void print_linear_summary(std::ostream& out, const analysis::LinearModel& m) {
       << " inputs, " << m.outputs.size() << " outputs; Jacobian " << m.method
       << (m.method_reason.empty() ? "" : " (" + m.method_reason + ")") << "\n";
   out << "modes of hybrid blocks: as at the operating point; discrete blocks: held (no sensitivity)\n";
+  if (!m.constant_history_blocks.empty()) {
+    out << "history blocks: constant, at their initial value (no past outside a run, no e^(-s tau)):";
+    for (const std::string& path : m.constant_history_blocks) out << " " << path;
+    out << "\n";
+  }
   if (m.loop_transfer) out << "loop transfer L = -y/u at the opening (negative feedback)\n";
   auto list = [&](const std::vector<std::complex<double>>& values) {
     std::string text;

@@ -51,6 +51,7 @@ nlohmann::json linear_model_json(const analysis::LinearModel& m) {
   j["jacobian"] = m.method;
   j["jacobian_reason"] = m.method_reason;
   j["loop_transfer"] = m.loop_transfer;
+  j["constant_history_blocks"] = m.constant_history_blocks;
   j["states"] = named_json(m.states);
   j["inputs"] = named_json(m.inputs);
   j["outputs"] = named_json(m.outputs);
