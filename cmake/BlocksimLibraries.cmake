@@ -39,3 +39,25 @@ function(blocksim_block_anchor target anchor)
                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_LIBDIR}/cmake/blocksim/${anchor}_reference.cpp>)
   install(FILES ${reference} DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/blocksim)
 endfunction()
+
+# blocksim_module(NAME SOURCES... [LINK libraries...]): an optional back-end
+# (framework/module.h): the shared module blocksim_NAME.so in <libdir>/blocksim/ of
+# the build tree and of the installation, loaded by load_module() when first used, so
+# its libraries stay out of programs that never use it. Linked with --no-undefined
+# like the layers; every blocksim program depends on the blocksim_modules target so
+# that the modules are built whenever it is.
+if(NOT TARGET blocksim_modules)
+  add_custom_target(blocksim_modules)
+endif()
+function(blocksim_module name)
+  cmake_parse_arguments(PARSE_ARGV 1 module "" "" "LINK")
+  add_library(blocksim_${name}_module MODULE ${module_UNPARSED_ARGUMENTS})
+  set_target_properties(blocksim_${name}_module PROPERTIES
+    PREFIX "" OUTPUT_NAME blocksim_${name}
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/blocksim
+    INSTALL_RPATH "$ORIGIN/..")
+  target_link_libraries(blocksim_${name}_module PRIVATE ${module_LINK} blocksim::version blocksim::warnings)
+  target_link_options(blocksim_${name}_module PRIVATE LINKER:--no-undefined)
+  add_dependencies(blocksim_modules blocksim_${name}_module)
+  install(TARGETS blocksim_${name}_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/blocksim)
+endfunction()

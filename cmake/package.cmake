@@ -13,11 +13,12 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-# HDF5 and matio (run --out .h5/.mat) are private to libblocksim_io: dpkg-shlibdeps
-# adds their runtime libraries, and the CMake package does not need their -dev files.
+# HDF5, matio, libgvc, Ceres, Open MPI and cpp-httplib are inside the back-end modules
+# (lib/blocksim/*.so, framework/module.h): dpkg-shlibdeps adds their runtime libraries,
+# and the CMake package does not need their -dev files.
 # find_dependency(SUNDIALS) and (Eigen3), plus the compiler and CMake a block library is built with.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libsundials-dev, libsuitesparse-dev, libeigen3-dev, cmake (>= 3.24), g++")
-# libblocksim_cluster links Open MPI's library (a shlibdeps Depends); running on
+# The module blocksim_mpi links Open MPI's library (a shlibdeps Depends); running on
 # several ranks also takes its launcher, mpirun (docs/cluster.md).
 set(recommends "")
 if(MPI_CXX_FOUND)

@@ -12,7 +12,7 @@
 #   studies    -> loader, io, simulation
 #   analysis   -> studies (operating points, linearisation, frequency response)
 #   embed      -> studies   (the embedding API, framework/embed/blocksim.h)
-#   cluster    -> studies   (sweeps and tuning over MPI; MPI::MPI_CXX when Open MPI is there)
+#   cluster    -> studies   (sweeps and tuning over MPI; Open MPI in the module "mpi" when it is there)
 #
 # blocksim_framework_layer(NAME DIR [PUBLIC deps...] [PRIVATE deps...]): every .cpp
 # in DIR is compiled into the shared library blocksim_NAME (alias blocksim::NAME,
@@ -38,7 +38,7 @@ add_library(blocksim_version INTERFACE)
 add_library(blocksim::version ALIAS blocksim_version)
 target_include_directories(blocksim_version INTERFACE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 
-# dl: block libraries loaded at run time (plugin.cpp).
+# dl: block libraries (plugin.cpp) and back-end modules (module.cpp) loaded at run time.
 blocksim_framework_layer(api .
   PRIVATE PkgConfig::MUPARSER ${CMAKE_DL_LIBS} blocksim::version)
 blocksim_framework_layer(model model
@@ -59,16 +59,22 @@ blocksim_framework_layer(simulation simulation
 blocksim_framework_layer(loader loader
   PUBLIC blocksim::model blocksim::simulation
   PRIVATE tinyxml2::tinyxml2)
-# HDF5 and matio: the binary run files; libgvc draws diagrams in the process
-# (io/graphviz_render.h); fmt gives the CSV's digits (io/shortest_double.h); the report embeds the plotting library web/report installs
+# fmt gives the CSV's digits (io/shortest_double.h); the report embeds the plotting library web/report installs
 # (io/report_assets.cmake). All private: no installed header includes them.
 blocksim_framework_layer(io io
   PUBLIC blocksim::simulation
-  PRIVATE tinyxml2::tinyxml2 HDF5::HDF5 PkgConfig::MATIO PkgConfig::GVC nlohmann_json::nlohmann_json fmt::fmt)
+  PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json fmt::fmt)
 include(io/report_assets.cmake)
+# The optional back-ends of io (framework/module.h), loaded when used: HDF5 and matio
+# write the binary run files, libgvc draws diagrams in the process (io/graphviz_render.h).
+blocksim_module(hdf5 io/hdf5/hdf5_module.cpp LINK blocksim::io HDF5::HDF5)
+blocksim_module(mat io/mat/mat_module.cpp LINK blocksim::io PkgConfig::MATIO)
+blocksim_module(graphviz io/graphviz/graphviz_module.cpp LINK blocksim::io PkgConfig::GVC)
 blocksim_framework_layer(studies studies
   PUBLIC blocksim::loader blocksim::io blocksim::simulation
-  PRIVATE Threads::Threads NLopt::nlopt Ceres::ceres Eigen3::Eigen)
+  PRIVATE Threads::Threads NLopt::nlopt Eigen3::Eigen)
+# Ceres' Levenberg-Marquardt for `fit` (studies/least_squares.h), loaded when a fit runs.
+blocksim_module(ceres studies/ceres/ceres_module.cpp LINK blocksim::studies Ceres::ceres)
 blocksim_framework_layer(embed embed
   PUBLIC blocksim::studies)
 
@@ -77,8 +83,10 @@ blocksim_framework_layer(analysis analysis
 blocksim_framework_layer(cluster cluster
   PUBLIC blocksim::studies
   PRIVATE Threads::Threads)
+# Open MPI is the module "mpi" (cluster/message_transport.h), loaded when a launcher
+# started the process.
 if(MPI_CXX_FOUND)
-  target_link_libraries(blocksim_cluster PRIVATE MPI::MPI_CXX)
+  blocksim_module(mpi cluster/mpi/mpi_module.cpp LINK blocksim::cluster MPI::MPI_CXX)
   target_compile_definitions(blocksim_cluster PRIVATE BLOCKSIM_HAVE_MPI=1)
 endif()
 

@@ -12,6 +12,7 @@
 
 #include "framework/plugin_abi.h"
 #include "framework/registry.h"
+#include "framework/shared_library.h"
 
 namespace blocksim {
 namespace {
@@ -69,17 +70,14 @@ std::string named(const std::string& file, const SourceLocation& where) {
 }
 
 void* open_library(const std::string& file, const SourceLocation& where) {
-  dlerror();
-  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) {
-    const char* why = dlerror();
-    throw InputError(where, "cannot load block library" + named(file, where) + ": " + (why ? why : "unknown dlopen error"));
-  }
+  std::string why;
+  void* handle = open_shared_library(file, false, why);
+  if (!handle) throw InputError(where, "cannot load block library" + named(file, where) + ": " + why);
   return handle;
 }
 
 void check_abi_tag(void* handle, const std::string& file, const SourceLocation& where) {
-  const auto* tag = static_cast<const char*>(dlsym(handle, BLOCKSIM_PLUGIN_ABI_TAG_SYMBOL));
+  const char* tag = shared_library_abi_tag(handle);
   if (!tag)
     throw InputError(where, "not a blocksim block library" + named(file, where) +
                                 " (it has no " BLOCKSIM_PLUGIN_ABI_TAG_SYMBOL "; build it with blocksim_add_block_library)");

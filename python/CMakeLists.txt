@@ -8,6 +8,7 @@ set_target_properties(blocksim_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/blocksim)
 target_link_libraries(blocksim_python PRIVATE blocksim::all blocksim::version blocksim::warnings)
+add_dependencies(blocksim_python blocksim_modules)  # the back-ends it loads when used (framework/module.h)
 
 # The pure Python part, copied at configure time (an edit re-runs the configure).
 file(GLOB package_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/blocksim/*.py)

@@ -10,7 +10,7 @@ foreach(area framework analysis blocks models diagrams cluster tools)
                           GTest::gmock blocksim::warnings tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
     target_compile_definitions(${area}_tests PRIVATE
       BLOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BLOCKSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    add_dependencies(${area}_tests test_plugins)
+    add_dependencies(${area}_tests test_plugins blocksim_modules)
     if(area STREQUAL "tools")
       target_link_libraries(${area}_tests PRIVATE blocksim::baseline blocksim::paper blocksim_fuzz_targets)
       # cli_test runs the `blocksim` command itself.

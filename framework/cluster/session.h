@@ -2,8 +2,10 @@
 //
 // MPI is initialised only when a launcher started the process (mpirun, mpiexec or
 // srun: their environment variables OMPI_COMM_WORLD_SIZE, PMIX_RANK, PMI_RANK or
-// PMI_SIZE). A plain `blocksim sweep` never calls MPI_Init: Open MPI's singleton
-// start spawns its runtime daemon and took 1.1-1.5 s on the 2-core build machine,
+// PMI_SIZE), and then through the module "mpi" (message_transport.h), so a process
+// that is not part of a job never loads Open MPI. A plain `blocksim sweep` never
+// calls MPI_Init: Open MPI's singleton start spawns its runtime daemon and took
+// 1.1-1.5 s on the 2-core build machine,
 // which every sweep and tune of the test suite would pay. Without a launcher (or in
 // a build without MPI) the process is rank 0 of 1 and no MPI call is made.
 //
@@ -19,6 +21,8 @@
 
 namespace blocksim::cluster {
 
+class MessageTransport;
+
 // True when the environment says a parallel launcher started this process.
 bool launched_by_mpi_launcher();
 
@@ -33,7 +37,7 @@ class Session {
   int rank() const { return rank_; }
   int size() const { return size_; }
   bool is_root() const { return rank_ == 0; }
-  bool uses_mpi() const { return mpi_; }
+  bool uses_mpi() const { return transport_ != nullptr; }
 
   // Ends every rank of the job with this exit code (after printing `message` on this
   // rank's stderr): for an error on one rank that the others cannot see.
@@ -66,11 +70,8 @@ class Session {
   bool try_receive(int tag, std::string& bytes, int& source) const;
 
  private:
-  struct Outbox;  // sends under way, with their bytes
-  void complete_sends(bool wait) const;
   int rank_ = 0, size_ = 1;
-  bool mpi_ = false;
-  std::unique_ptr<Outbox> outbox_;
+  std::unique_ptr<MessageTransport> transport_;  // Open MPI's (the module "mpi"); none for a job of one rank
 };
 
 }  // namespace blocksim::cluster

@@ -14,6 +14,13 @@
 
 namespace blocksim {
 
+// The writer, from the module "hdf5" (framework/io/hdf5/, framework/module.h), loaded
+// at the first call. Throws IoError (ModuleUnavailable when the module cannot be loaded).
 std::unique_ptr<RunFileWriter> make_hdf5_row_writer(const std::string& path);
+
+// The module's table.
+struct Hdf5WriterModule {
+  std::unique_ptr<RunFileWriter> (*open)(const std::string& path);
+};
 
 }  // namespace blocksim

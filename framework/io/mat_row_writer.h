@@ -21,10 +21,15 @@ namespace blocksim {
 
 inline constexpr std::size_t kMaxMatV5Bytes = std::size_t{32} << 20;
 
-// `expected_rows`: the most rows the run can give (its output times).
+// `expected_rows`: the most rows the run can give (its output times). The writer comes
+// from the module "mat" (framework/io/mat/, framework/module.h), loaded at the first
+// call. Throws IoError (ModuleUnavailable when the module cannot be loaded).
 std::unique_ptr<RunFileWriter> make_mat_row_writer(const std::string& path, std::size_t expected_rows);
 
-// The MATLAB variable name of a column ("plant/x" -> "plant_x", "2x" -> "v_2x").
-std::string matlab_name(const std::string& column);
+// The module's table. A MATLAB variable is named after its column ("plant/x" ->
+// "plant_x", "2x" -> "v_2x").
+struct MatWriterModule {
+  std::unique_ptr<RunFileWriter> (*open)(const std::string& path, std::size_t expected_rows);
+};
 
 }  // namespace blocksim

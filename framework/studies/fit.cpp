@@ -1,7 +1,5 @@
 #include "framework/studies/fit.h"
 
-#include <ceres/ceres.h>
-
 #include <algorithm>
 #include <cmath>
 #include <csignal>
@@ -9,7 +7,9 @@
 
 #include "framework/error.h"
 #include "framework/interrupt.h"
+#include "framework/module.h"
 #include "framework/studies/fit_evaluator.h"
+#include "framework/studies/least_squares.h"
 
 namespace blocksim {
 
@@ -54,52 +54,6 @@ std::vector<double> difference_jacobian(FitEvaluator& evaluator, const std::vect
   return jacobian;
 }
 
-// The fit's residuals as one Ceres residual block over one parameter block.
-class SimulationResiduals : public ceres::CostFunction {
- public:
-  SimulationResiduals(FitEvaluator& evaluator, const std::vector<TunedParameter>& params, double step_fraction)
-      : evaluator_(evaluator), params_(params), step_fraction_(step_fraction) {
-    set_num_residuals(static_cast<int>(evaluator.residual_count()));
-    mutable_parameter_block_sizes()->push_back(static_cast<int>(params.size()));
-  }
-
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    std::vector<double> x(parameters[0], parameters[0] + params_.size());
-    try {
-      const PointResiduals& r = evaluator_.at(x, "levenberg-marquardt");
-      std::copy(r.residuals.begin(), r.residuals.end(), residuals);
-      // No Jacobian where the runs fail: Ceres then takes the point as a failed step.
-      if (jacobians && jacobians[0] && !r.ok) return false;
-      if (jacobians && jacobians[0]) {
-        try {
-          std::vector<double> J = difference_jacobian(evaluator_, params_, x, step_fraction_);
-          std::copy(J.begin(), J.end(), jacobians[0]);
-        } catch (const Interrupted&) {
-          // A zero gradient ends the solve quietly (a failed evaluation here makes
-          // Ceres log an error); fit() then reports the interrupt.
-          std::fill(jacobians[0], jacobians[0] + r.residuals.size() * params_.size(), 0.0);
-        }
-      }
-      return true;
-    } catch (const Interrupted&) {
-      return false;  // no exception through Ceres: a failed evaluation, and StopOnInterrupt ends the solve
-    }
-  }
-
- private:
-  FitEvaluator& evaluator_;
-  const std::vector<TunedParameter>& params_;
-  double step_fraction_;
-};
-
-// Ends Ceres' iterations once an interrupt is requested.
-class StopOnInterrupt : public ceres::IterationCallback {
- public:
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
-    return interrupt_requested() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
-  }
-};
-
 // Stage 1: the tuner's global method on S from the start, then its BOBYQA for
 // local_evals runs; returns the best point.
 std::vector<double> derivative_free_stage(FitEvaluator& evaluator, const std::vector<TunedParameter>& params,
@@ -125,33 +79,53 @@ std::vector<double> derivative_free_stage(FitEvaluator& evaluator, const std::ve
   return evaluator.best();
 }
 
-// Stage 2: Levenberg-Marquardt with bounds from x, which it leaves at the estimate.
+// The residuals at x, and their difference Jacobian when `jacobian` is not null, for
+// the least-squares stage. No exception leaves it (none may cross Ceres): an
+// interrupt during the residuals is a failed point, one during the Jacobian a zero
+// gradient (a failed evaluation there makes Ceres log an error); both end the solve
+// (stop_requested), and fit() then reports the interrupt.
+bool simulated_residuals(FitEvaluator& evaluator, const std::vector<TunedParameter>& params, double step_fraction,
+                         const double* point, double* residuals, double* jacobian) {
+  std::vector<double> x(point, point + params.size());
+  try {
+    const PointResiduals& r = evaluator.at(x, "levenberg-marquardt");
+    std::copy(r.residuals.begin(), r.residuals.end(), residuals);
+    if (!jacobian) return true;
+    if (!r.ok) return false;  // no Jacobian where the runs fail: Ceres then takes the point as a failed step
+    try {
+      std::vector<double> J = difference_jacobian(evaluator, params, x, step_fraction);
+      std::copy(J.begin(), J.end(), jacobian);
+    } catch (const Interrupted&) {
+      std::fill(jacobian, jacobian + r.residuals.size() * params.size(), 0.0);
+    }
+    return true;
+  } catch (const Interrupted&) {
+    return false;
+  }
+}
+
+// Stage 2: Levenberg-Marquardt with bounds from x (least_squares.h, Ceres in its
+// module), which it leaves at the estimate.
 void least_squares_stage(FitEvaluator& evaluator, const std::vector<TunedParameter>& params, const FitOptions& o,
                          std::vector<double>& x, FitResult& result) {
-  ceres::Problem problem;
-  problem.AddResidualBlock(new SimulationResiduals(evaluator, params, o.step_fraction), nullptr, x.data());
-  for (size_t j = 0; j < params.size(); ++j) {
-    problem.SetParameterLowerBound(x.data(), static_cast<int>(j), params[j].lower);
-    problem.SetParameterUpperBound(x.data(), static_cast<int>(j), params[j].upper);
+  const auto& solver = load_module<LeastSquaresModule>("ceres", "fitting parameters (Levenberg-Marquardt)");
+  LeastSquaresProblem problem;
+  problem.residuals = static_cast<int>(evaluator.residual_count());
+  problem.parameters = static_cast<int>(params.size());
+  for (const auto& p : params) {
+    problem.lower.push_back(p.lower);
+    problem.upper.push_back(p.upper);
   }
-  ceres::Solver::Options options;
-  options.minimizer_type = ceres::TRUST_REGION;
-  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = o.max_iterations;
-  options.function_tolerance = o.function_tolerance;
-  options.parameter_tolerance = o.parameter_tolerance;
-  options.num_threads = 1;  // the runs of a Jacobian are what runs in parallel
-  // With bounds Ceres would follow each step with a projected line search, a
-  // Jacobian (2n runs) per trial point: the trust region alone is enough.
-  options.max_num_line_search_step_size_iterations = 0;
-  options.logging_type = ceres::SILENT;
-  StopOnInterrupt stop;
-  options.callbacks.push_back(&stop);
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
-  result.iterations = static_cast<int>(summary.iterations.size()) - 1;
-  result.stop_reason = ceres::TerminationTypeToString(summary.termination_type) + std::string(": ") + summary.message;
+  problem.evaluate = [&](const double* point, double* residuals, double* jacobian) {
+    return simulated_residuals(evaluator, params, o.step_fraction, point, residuals, jacobian);
+  };
+  problem.stop_requested = [] { return interrupt_requested(); };
+  problem.max_iterations = o.max_iterations;
+  problem.function_tolerance = o.function_tolerance;
+  problem.parameter_tolerance = o.parameter_tolerance;
+  const LeastSquaresOutcome outcome = solver.solve(problem, x.data());
+  result.iterations = outcome.iterations;
+  result.stop_reason = outcome.stop_reason;
 }
 
 // The estimate x and what it gives: its residuals (recorded), the bounds it sits on,

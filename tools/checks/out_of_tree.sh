@@ -28,9 +28,12 @@ if ldd "$blocksim" | grep libblocksim_ | grep -v "$prefix/" ; then
   echo "out_of_tree: $blocksim links libraries outside the prefix" >&2; exit 1
 fi
 
-# Every library they need resolves (Open MPI's too, which the package's users do not
-# find_package: it is used inside libblocksim_cluster only).
-if ldd "$blocksim" "$prefix"/lib/libblocksim_cluster.so | grep "not found"; then
+# Every library they need resolves, the back-end modules' too (HDF5, Ceres, Open MPI,
+# ..., which the package's users do not find_package: framework/module.h).
+for module in hdf5 mat graphviz ceres serve; do
+  [ -f "$prefix/lib/blocksim/blocksim_$module.so" ] || { echo "out_of_tree: the $module module is not installed" >&2; exit 1; }
+done
+if ldd "$blocksim" "$prefix"/lib/libblocksim_cluster.so "$prefix"/lib/blocksim/*.so | grep "not found"; then
   echo "out_of_tree: a library of the installed blocksim is not found" >&2; exit 1
 fi
 
@@ -68,6 +71,15 @@ if command -v mpirun >/dev/null; then
   mpirun -n 2 --oversubscribe "${asroot[@]}" "$blocksim" "${sweep[@]}" --jobs 1 --out "$work/sweep2.csv"
   cmp "$work/sweep1.csv" "$work/sweep2.csv"
 fi
+
+step "the installed back-end modules: HDF5, MAT and SVG through the installed blocksim"
+lag=$prefix/share/blocksim/diagrams/examples/first_order_lag.xml
+(unset BLOCKSIM_MODULE_DIR
+ "$blocksim" run "$lag" --out "$work/lag.h5" --quiet
+ "$blocksim" run "$lag" --out "$work/lag.mat" --quiet
+ "$blocksim" draw "$lag" -o "$work/lag.svg")
+head -c 8 "$work/lag.h5" | grep -q HDF
+grep -q '<svg' "$work/lag.svg"
 
 step "new-block skeleton: generate, build, test"
 "$blocksim" new-block FirstOrderLag --dir "$work/skeleton" >/dev/null

@@ -30,4 +30,11 @@ Action add_serve_command(CLI::App& app);
 // the option parser's fuzz target both register through here.
 std::map<CLI::App*, Action> add_all_commands(CLI::App& app);
 
+// As add_all_commands when argv[1] is not a command's name (help, version, a
+// mistake); otherwise that command in full and the others by name only, without
+// their options: the parse and the messages are the same, and a run does not build
+// the dozen other commands' options first (CLI11 took 3.3 M instructions for all of
+// them, 1.9 % of a cascade run's solve; docs/performance.md, third pass).
+std::map<CLI::App*, Action> add_commands_for(CLI::App& app, int argc, const char* const* argv);
+
 }  // namespace blocksim::cli

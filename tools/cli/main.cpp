@@ -2,6 +2,7 @@
 #include <iostream>
 #include <map>
 
+#include "framework/module.h"
 #include "framework/version.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/exit_codes.h"
@@ -11,7 +12,7 @@ int main(int argc, char** argv) {
   CLI::App app{"blocksim: block-diagram simulation of physical control systems"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "blocksim " BLOCKSIM_VERSION_STRING);
-  const std::map<CLI::App*, blocksim::cli::Action> actions = blocksim::cli::add_all_commands(app);
+  const std::map<CLI::App*, blocksim::cli::Action> actions = blocksim::cli::add_commands_for(app, argc, argv);
   std::vector<std::string> plugins;
   blocksim::cli::add_plugin_options(app, plugins);
   try {
@@ -24,7 +25,13 @@ int main(int argc, char** argv) {
   return blocksim::cli::run_reporting_errors([&] {
     blocksim::cli::load_plugins(plugins);
     for (auto* sub : app.get_subcommands())
-      if (auto it = actions.find(sub); it != actions.end()) return it->second();
+      if (auto it = actions.find(sub); it != actions.end()) {
+        try {
+          return it->second();
+        } catch (const blocksim::ModuleUnavailable& e) {  // a back-end this command needs (exit 4)
+          throw blocksim::ModuleUnavailable("blocksim " + sub->get_name() + ": " + e.what());
+        }
+      }
     return int{blocksim::cli::kExitBadInput};
   });
 }

@@ -1,3 +1,5 @@
+// The MAT writer module (framework/io/mat_row_writer.h says what it writes): matio
+// (and the libhdf5 of its v7.3 files) are loaded only with it.
 #include "framework/io/mat_row_writer.h"
 
 #include <matio.h>
@@ -6,8 +8,11 @@
 #include <vector>
 
 #include "framework/error.h"
+#include "framework/module_entry.h"
 
 namespace blocksim {
+
+namespace {
 
 std::string matlab_name(const std::string& column) {
   std::string name;
@@ -15,8 +20,6 @@ std::string matlab_name(const std::string& column) {
   if (name.empty() || !std::isalpha(static_cast<unsigned char>(name.front()))) name = "v_" + name;
   return name.substr(0, 63);  // MATLAB's longest name
 }
-
-namespace {
 
 // A matvar_t that does not own its data (MAT_F_DONT_COPY_DATA), freed when it goes.
 struct MatVar {
@@ -119,10 +122,13 @@ class MatRowWriter : public RunFileWriter {
   std::vector<std::vector<double>> gathered_;  // v5: the columns until close
 };
 
-}  // namespace
-
-std::unique_ptr<RunFileWriter> make_mat_row_writer(const std::string& path, std::size_t expected_rows) {
+std::unique_ptr<RunFileWriter> open_mat_row_writer(const std::string& path, std::size_t expected_rows) {
   return std::make_unique<MatRowWriter>(path, expected_rows);
 }
 
+constexpr MatWriterModule kMatModule{open_mat_row_writer};
+
+}  // namespace
 }  // namespace blocksim
+
+BLOCKSIM_DEFINE_MODULE(mat, blocksim::kMatModule)

@@ -1,3 +1,5 @@
+// The HDF5 writer module (framework/io/hdf5_row_writer.h says what it writes):
+// libhdf5 and its dependencies (libcurl, GnuTLS, ...) are loaded only with it.
 #include "framework/io/hdf5_row_writer.h"
 
 #include <hdf5.h>
@@ -6,6 +8,7 @@
 #include <utility>
 
 #include "framework/error.h"
+#include "framework/module_entry.h"
 
 namespace blocksim {
 namespace {
@@ -117,10 +120,13 @@ class Hdf5RowWriter : public RunFileWriter {
   hsize_t rows_ = 0;
 };
 
-}  // namespace
-
-std::unique_ptr<RunFileWriter> make_hdf5_row_writer(const std::string& path) {
+std::unique_ptr<RunFileWriter> open_hdf5_row_writer(const std::string& path) {
   return std::make_unique<Hdf5RowWriter>(path);
 }
 
+constexpr Hdf5WriterModule kHdf5Module{open_hdf5_row_writer};
+
+}  // namespace
 }  // namespace blocksim
+
+BLOCKSIM_DEFINE_MODULE(hdf5, blocksim::kHdf5Module)
