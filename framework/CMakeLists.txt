@@ -44,14 +44,18 @@ blocksim_framework_layer(api .
 blocksim_framework_layer(model model
   PUBLIC blocksim::api
   PRIVATE Boost::graph)
-# CVODE (dense, band and KLU linear solvers, libsuitesparse-dev) and IDA; public
+# CVODE (dense and band linear solvers; KLU, libsuitesparse-dev, in a module); public
 # because the installed solvers/sundials_support.h includes SUNDIALS' headers.
 blocksim_framework_layer(solvers solvers
   PUBLIC blocksim::api
-         SUNDIALS::cvode_shared SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
+         SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
-          SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared
-          SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunlinsolklu_shared)
+          SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared)
+# IDA (solvers/ida_solver.h) and KLU (solvers/klu_linear_solver.h) are modules, loaded
+# for a model with algebraic loops and for a sparse linear solver.
+blocksim_module(ida solvers/ida/ida_module.cpp LINK blocksim::solvers SUNDIALS::ida_shared)
+blocksim_module(klu solvers/klu/klu_module.cpp LINK blocksim::solvers
+                SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunlinsolklu_shared)
 blocksim_framework_layer(jacobian jacobian
   PUBLIC blocksim::model blocksim::solvers)
 blocksim_framework_layer(simulation simulation
@@ -72,8 +76,10 @@ blocksim_module(mat io/mat/mat_module.cpp LINK blocksim::io PkgConfig::MATIO)
 blocksim_module(graphviz io/graphviz/graphviz_module.cpp LINK blocksim::io PkgConfig::GVC)
 blocksim_framework_layer(studies studies
   PUBLIC blocksim::loader blocksim::io blocksim::simulation
-  PRIVATE Threads::Threads NLopt::nlopt Eigen3::Eigen)
-# Ceres' Levenberg-Marquardt for `fit` (studies/least_squares.h), loaded when a fit runs.
+  PRIVATE Threads::Threads Eigen3::Eigen)
+# NLopt's searches for `tune` and fit's first stage (studies/tuner.h), and Ceres'
+# Levenberg-Marquardt for `fit` (studies/least_squares.h), loaded when they run.
+blocksim_module(nlopt studies/nlopt/nlopt_module.cpp LINK blocksim::studies NLopt::nlopt)
 blocksim_module(ceres studies/ceres/ceres_module.cpp LINK blocksim::studies Ceres::ceres)
 blocksim_framework_layer(embed embed
   PUBLIC blocksim::studies)

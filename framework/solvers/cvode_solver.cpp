@@ -27,7 +27,6 @@
 #include <sundials/sundials_nonlinearsolver.h>
 #include <sunlinsol/sunlinsol_band.h>
 #include <sunlinsol/sunlinsol_dense.h>
-#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
@@ -43,8 +42,10 @@
 
 #include "framework/error.h"
 #include "framework/interrupt.h"
+#include "framework/module.h"
 #include "framework/solvers/sparsity_pattern.h"
 #include "framework/solvers/backends.h"
+#include "framework/solvers/klu_linear_solver.h"
 #include "framework/solvers/step_observer.h"
 #include "framework/solvers/output_root_check.h"
 #include "framework/solvers/sundials_support.h"
@@ -384,9 +385,10 @@ class CvodeSolver : public RootLocatingSolver, public StepReporter {
       col_start_.assign(p.col_start.begin(), p.col_start.end());
       row_index_.assign(p.rows.begin(), p.rows.end());
       increments_.assign(n_, 0.0);
-      matrix_.reset(SUNSparseMatrix(n_, n_, p.nonzeros(), CSC_MAT, ctx_));
+      const auto& klu = load_module<KluModule>("klu", "the KLU sparse linear solver");
+      matrix_.reset(klu.csc_matrix(n_, p.nonzeros(), ctx_));
       ss::check_created(matrix_.get(), "SUNSparseMatrix");
-      linear_.reset(SUNLinSol_KLU(y_.get(), matrix_.get(), ctx_));
+      linear_.reset(klu.solver(y_.get(), matrix_.get(), ctx_));
       ss::check_created(linear_.get(), "SUNLinSol_KLU");
     }
     check(CVodeSetLinearSolver(mem_.get(), linear_.get(), matrix_.get()), "CVodeSetLinearSolver", t);

@@ -47,9 +47,18 @@ class DaeProblem {
   virtual const std::vector<int>& root_directions() const;
 };
 
+// IDA is the module "ida" (framework/solvers/ida/, framework/module.h), loaded by the
+// first of these calls: a model without algebraic loops never maps libsundials_ida.
+// Throws ModuleUnavailable (exit 4) when the module cannot be loaded.
 std::unique_ptr<Solver> make_ida_solver(const SolverOptions& options, DaeProblem& problem);
 // An ODE x' = f(t, x) as the DAE without algebraic unknowns (`--solver ida` on a
 // diagram without loops, for comparison with CVODE).
 std::unique_ptr<Solver> make_ida_solver(const SolverOptions& options, OdeProblem& problem);
+
+// The module's table: the two solvers above.
+struct IdaModule {
+  std::unique_ptr<Solver> (*for_dae)(const SolverOptions& options, DaeProblem& problem);
+  std::unique_ptr<Solver> (*for_ode)(const SolverOptions& options, OdeProblem& problem);
+};
 
 }  // namespace blocksim

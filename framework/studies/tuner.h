@@ -76,9 +76,16 @@ struct TuneResult {
 using TunerObjective = std::function<std::pair<double, bool>(const std::vector<double>& x)>;
 
 // Throws InputError for an unknown algorithm, empty or inverted bounds, a start
-// outside them, or max_evals < 2.
+// outside them, or max_evals < 2. NLopt is the module "nlopt" (framework/studies/nlopt/,
+// framework/module.h), loaded at the first call; ModuleUnavailable when it cannot be.
 TuneResult minimize(const std::vector<TunedParameter>& parameters, const TunerObjective& objective,
                     const TunerOptions& options);
+
+// The module's table: minimize() itself.
+struct TunerModule {
+  TuneResult (*minimize)(const std::vector<TunedParameter>& parameters, const TunerObjective& objective,
+                         const TunerOptions& options);
+};
 
 // Names accepted by TunerOptions::local and ::global, for help texts.
 const std::vector<std::string>& local_algorithms();
