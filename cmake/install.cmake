@@ -1,5 +1,6 @@
 # `cmake --install build --prefix P`: the blocksim command, the shared libraries, the
-# public headers (under P/include/blocksim, included as "framework/block.h"), the
+# back-end modules (P/lib/blocksim/blocksim_*.so, installed by blocksim_module() in
+# cmake/BlocksimLibraries.cmake; framework/module.h), the public headers (under P/include/blocksim, included as "framework/block.h"), the
 # shipped diagrams and XML libraries (P/share/blocksim/diagrams) and the CMake package
 # (P/lib/cmake/blocksim): find_package(blocksim 0.2 CONFIG REQUIRED) gives
 # blocksim::framework, blocksim::blocks, blocksim::models, blocksim::testing (and each
