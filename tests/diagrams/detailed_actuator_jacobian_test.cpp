@@ -17,7 +17,7 @@
 #include "framework/simulation/simulator.h"
 
 namespace blocksim {
-namespace {
+namespace detailed_actuator_jacobian_test {
 
 // d(dx/dt)/dx at (t, x), dense row-major, by central differences; `noise` gets
 // each entry's rounding error, 100 eps |dx_i/dt| / h_j (the truncation error is

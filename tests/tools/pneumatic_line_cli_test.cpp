@@ -11,7 +11,7 @@
 #include "tests/tools/cli_support.h"
 
 namespace blocksim::cli_testing {
-namespace {
+namespace pneumatic_line_cli_test {
 
 class PneumaticLineCli : public CliTest {
  protected:
